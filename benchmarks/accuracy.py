@@ -16,12 +16,11 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 import gidsym  # noqa: E402
-import pinocchio_ref as pr  # noqa: E402
-from cases import batch_inputs, bsp, loads_dict, random_chain, random_tree, rel_err, smooth_motion  # noqa: E402
-from gidsym.conventional import inverse_dynamics_conventional  # noqa: E402
+from gidsym.reference import pinocchio as pr  # noqa: E402
+from gidsym.reference.cases import batch_inputs, bsp, loads_dict, random_chain, random_tree, rel_err, smooth_motion  # noqa: E402
+from gidsym.reference.conventional import inverse_dynamics_conventional  # noqa: E402
 
 
 def main() -> int:

@@ -21,7 +21,7 @@ validated inputs and preallocated outputs (``CompiledLibrary.call_arrays``), for
 
 Ratios are derivative time / plain time, same run, same frames. Compile time: generation
 (CasADi codegen + templates) and gcc, into a fresh cache folder, at the ``-O`` level that
-:func:`gidsym.backends.c_derivatives.opt_level_for` picks from the operation count (printed).
+:func:`gidsym.compiled.derivatives.opt_level_for` picks from the operation count (printed).
 Targets of the issue (lower limb): J bsp ≤ 5×, regressor ≤ 3×, J kinematics ≤ 15×.
 """
 
@@ -39,15 +39,14 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 import gidsym  # noqa: E402
 from common import best, chain_for, tiled  # noqa: E402
-from cases import batch_inputs, smooth_motion  # noqa: E402
-from gidsym import derivatives as dv  # noqa: E402
-from gidsym.backends import c_derivatives  # noqa: E402
-from gidsym.batch import Batch, prepare  # noqa: E402
+from gidsym.reference.cases import batch_inputs, smooth_motion  # noqa: E402
+from gidsym.derivatives import jacobians as dv  # noqa: E402
+from gidsym.compiled import derivatives as c_derivatives  # noqa: E402
+from gidsym.backends.batch import Batch, prepare  # noqa: E402
 
 GROUPS = ("bsp", "kinematics", "loads", "gravity")
 

@@ -10,7 +10,7 @@ C-contiguous float64, so N = 1e6 streams from memory. Columns (ns per frame, bes
 --repeat runs):
 
 * ``C 1t``, ``C 2t``: ``solver(**arrays, threads=k)``, the whole call a user makes (validation
-  by gidsym.batch.prepare, the quaternion check in C, output allocation);
+  by gidsym.backends.batch.prepare, the quaternion check in C, output allocation);
 * ``C 1t native``, ``C 2t native``: the same built with ``march="native"``: with AVX the
   per-segment kernels over vectors of 8 (AVX-512) or 4 frames (gidsym/backends/c_lanes.py);
 * ``kernel``: the compiled batch loop alone (preallocated outputs, no validation, 1 thread);
@@ -45,19 +45,18 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 import gidsym  # noqa: E402
 from common import best, chain_for, tiled  # noqa: E402
-from cases import batch_inputs, bsp, loads_dict, smooth_motion  # noqa: E402
+from gidsym.reference.cases import batch_inputs, bsp, loads_dict, smooth_motion  # noqa: E402
 from gidsym.backends.casadi_model import cached_function  # noqa: E402
 
 
 def vm_runner(chain: gidsym.Chain, N: int, arrays: Dict[str, np.ndarray]) -> Callable[[], None]:
     f = cached_function(chain, "lean", "quaternion", "input", False)
     sig = gidsym.build(chain).signature()
-    batch = gidsym.batch.prepare(chain, arrays)
+    batch = gidsym.backends.batch.prepare(chain, arrays)
     const = [i for i, s in enumerate(sig.inputs) if not s.per_frame]
     fm = f.map("fm", "serial", N, const, [])
     buf, trigger = fm.buffer()
@@ -86,7 +85,7 @@ def vm_runner(chain: gidsym.Chain, N: int, arrays: Dict[str, np.ndarray]) -> Cal
 def pinocchio_runner(chain: gidsym.Chain, case: Dict[str, object], frames: int):
     """(timed loop, reference check) for Pinocchio on the first `frames` frames of `case`."""
     import pinocchio as pin
-    import pinocchio_ref as pr
+    from gidsym.reference import pinocchio as pr
 
     mass, com, inertia, parent = bsp(chain)
     model = pr.build_model(mass, com, inertia, parent)
@@ -168,7 +167,7 @@ def main(argv: List[str] | None = None) -> int:
             r["C 2t"] = best(lambda: solver(threads=2, **arrays), rep) / N
             r["C 1t native"] = best(lambda: native(**arrays), rep) / N
             r["C 2t native"] = best(lambda: native(threads=2, **arrays), rep) / N
-            batch = gidsym.batch.prepare(chain, arrays)
+            batch = gidsym.backends.batch.prepare(chain, arrays)
             ins = [np.ascontiguousarray(batch.frames[s.name]) if s.per_frame else
                    np.ascontiguousarray({"gravity": batch.gravity, "mass": batch.mass, "com": batch.com,
                                          "inertia": batch.inertia6}[s.name]) for s in solver.signature.inputs]

@@ -11,10 +11,9 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "tests"))
 
 import gidsym  # noqa: E402
-from cases import random_chain  # noqa: E402
+from gidsym.reference.cases import random_chain  # noqa: E402
 
 
 def chain_for(n: int) -> gidsym.Chain:

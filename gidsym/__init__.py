@@ -6,14 +6,15 @@ model (:func:`build`) and export it as CasADi functions, or evaluate it over fra
 """
 
 from .api import build, evaluate
-from .backends.c_solver import Solver, compile
+from .compiled.solver import Solver, compile
 from .backends.casadi_model import CASADI_VERSION, SymbolicModel, count_operations, load_function, save_function
-from .derivatives import bsp_to_pi, jacobian, jacobian_function, pi_to_bsp, regressor, regressor_function
-from .bsp import full_body, lower_limb, preset, upper_limb
-from .uncertainty import plot_band, plot_bands, propagate
+from .derivatives.jacobians import bsp_to_pi, jacobian, jacobian_function, pi_to_bsp, regressor, regressor_function
+from .model.bsp import full_body, lower_limb, preset, upper_limb
+from .derivatives.uncertainty import plot_band, plot_bands, propagate
 from .errors import ChainError, CompilerError, DataError, GidsymError, InputError
-from .model import FREE, Chain, Segment
-from .pipeline import Load, Result, Trial, process, read_c3d, read_dumas_mat
+from .model.chain import FREE, Chain, Segment
+from .lab import Load, Result, Trial, read_c3d, read_dumas_mat
+from .lab import process
 
 __version__ = "0.1.0"
 

@@ -7,9 +7,9 @@ from typing import Dict
 import numpy as np
 
 from .backends.casadi_model import SymbolicModel
-from .batch import prepare
-from .dynamics import FORMS
-from .model import Chain
+from .backends.batch import prepare
+from .core.dynamics import FORMS
+from .model.chain import Chain
 
 BACKENDS = ("numpy", "casadi", "c")
 
@@ -43,7 +43,7 @@ def evaluate(
     if form not in FORMS:
         raise ValueError(f"form {form!r}: expected one of {FORMS}")
     if backend == "c":
-        from .backends.c_solver import compile as compile_solver
+        from .compiled.solver import compile as compile_solver
 
         return compile_solver(chain, entry=entry, form=form)(scs=scs, **arrays)
     batch = prepare(chain, arrays, entry=entry)

@@ -9,9 +9,9 @@ from typing import List
 
 import numpy as np
 
-from .bsp import PRESETS, preset
+from .model.bsp import PRESETS, preset
 from .errors import GidsymError
-from .model import Chain
+from .model.chain import Chain
 
 
 def _chain(args: argparse.Namespace) -> Chain:
@@ -24,7 +24,7 @@ def _chain(args: argparse.Namespace) -> Chain:
 
 def _peaks_per_kg(result) -> List[str]:  # type: ignore[no-untyped-def]
     """Lines of peak JCS moments (N·m/kg) and powers (W/kg) over the first gait cycle."""
-    from . import outputs
+    from .lab import outputs
 
     m = outputs.body_mass(result) or 1.0
     unit = "/kg" if outputs.body_mass(result) else ""
@@ -50,7 +50,7 @@ def _demo_backend(requested, chain):  # type: ignore[no-untyped-def]
     ``"casadi"``."""
     if requested:
         return requested, "as asked"
-    from .backends.c_solver import compile as compile_solver
+    from .compiled.solver import compile as compile_solver
     from .errors import CompilerError
 
     try:
@@ -68,10 +68,12 @@ def cmd_demo(args: argparse.Namespace) -> int:
     against the same trial's exact (analytic) derivatives."""
     import tempfile
 
-    from . import export, outputs, runner
+    from .lab import files as export
+    from .lab import outputs
+    from .lab import runner
     from .api import evaluate
-    from .pipeline.process import chain_for, process
-    from .synthetic import gait, gait_result
+    from .lab.process import chain_for, process
+    from .lab.synthetic import gait, gait_result
 
     trial = gait(**DEMO_TRIAL)
     backend, why = _demo_backend(args.backend, chain_for(trial))
@@ -132,7 +134,7 @@ def cmd_info(args: argparse.Namespace) -> int:
 
 def cmd_run(args: argparse.Namespace) -> int:
     """Process a trial (or a folder of trials) and write CSV, .sto and PNG outputs."""
-    from . import runner
+    from .lab import runner
 
     paths = runner.find_trials(Path(args.trial))
     opts = runner.RunOptions(out=args.out, chain_file=args.chain, preset=args.preset, frame=args.frame,
@@ -152,7 +154,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 def cmd_generate(args: argparse.Namespace) -> int:
     """Write the standalone C folder of a chain."""
-    from .backends import c_emit
+    from .codegen import emit as c_emit
 
     chain = _chain(args)
     paths = c_emit.emit(chain, args.output, entry=args.entry, form=args.form, name=args.name)

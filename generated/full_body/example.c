@@ -1,4 +1,4 @@
-/* GENERATED FILE: DO NOT EDIT. Written by gidsym from templates/example.c.j2
+/* GENERATED FILE: DO NOT EDIT. Written by gidsym from gidsym/codegen/templates/example.c.j2
  * for chain 'full_body' (canonical chain sha256 5e8953f349e9214b5143a5d75de983ae5e173f382d6826135af3d123b39771f8), entry 'quaternion', form 'lean'.
  * Edit the chain file or the template and regenerate (gidsym generate) instead. */
 /* Example: read frames from a CSV file (default example_input.csv), evaluate full_body_batch over

@@ -1,4 +1,4 @@
-/* GENERATED FILE: DO NOT EDIT. Written by gidsym from templates/functions.c.j2
+/* GENERATED FILE: DO NOT EDIT. Written by gidsym from gidsym/codegen/templates/functions.c.j2
  * for chain 'full_body' (canonical chain sha256 5e8953f349e9214b5143a5d75de983ae5e173f382d6826135af3d123b39771f8), entry 'quaternion', form 'lean'.
  * Edit the chain file or the template and regenerate (gidsym generate) instead. */
 /* The per-frame functions full_body, full_body_scs, written by CasADi's CodeGenerator

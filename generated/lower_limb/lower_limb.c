@@ -1,4 +1,4 @@
-/* GENERATED FILE: DO NOT EDIT. Written by gidsym from templates/functions.c.j2
+/* GENERATED FILE: DO NOT EDIT. Written by gidsym from gidsym/codegen/templates/functions.c.j2
  * for chain 'lower_limb' (canonical chain sha256 cd905ee0aa86b9974bc7e711643ea75be9d7a86171dd22e1c6481ddf189fb795), entry 'quaternion', form 'lean'.
  * Edit the chain file or the template and regenerate (gidsym generate) instead. */
 /* The per-frame functions lower_limb, lower_limb_scs, written by CasADi's CodeGenerator

@@ -1,4 +1,4 @@
-# GENERATED FILE: DO NOT EDIT. Written by gidsym from templates/CMakeLists.txt.j2
+# GENERATED FILE: DO NOT EDIT. Written by gidsym from gidsym/codegen/templates/CMakeLists.txt.j2
 # for chain 'upper_limb' (canonical chain sha256 4880165d24fd406c826c30efe90b4b24e0e7d5ce24e34a8d1abdc94e3d82f392), entry 'quaternion', form 'lean'.
 # Edit the chain file or the template and regenerate (gidsym generate) instead.
 #

@@ -6,7 +6,7 @@ from typing import Dict
 
 import numpy as np
 
-from ..batch import Batch
+from .batch import Batch
 from .casadi_model import cached_function
 
 

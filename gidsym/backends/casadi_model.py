@@ -1,7 +1,7 @@
 """The symbolic model as CasADi ``SX`` and its export as a named ``casadi.Function``.
 
-:class:`SymbolicModel` runs :func:`gidsym.dynamics.tree_wrenches` on SX symbols laid out as
-the slots of :class:`gidsym.signature.Signature`, so the CasADi function's inputs and outputs
+:class:`SymbolicModel` runs :func:`gidsym.core.dynamics.tree_wrenches` on SX symbols laid out as
+the slots of :class:`gidsym.core.signature.Signature`, so the CasADi function's inputs and outputs
 are exactly the documented slots (names, shapes, order).
 """
 
@@ -13,9 +13,9 @@ from typing import Dict, List, Tuple, Union
 
 import casadi as ca
 
-from ..dynamics import FORMS, to_scs, tree_wrenches
-from ..model import Chain
-from ..signature import Signature, segment_inputs
+from ..core.dynamics import FORMS, to_scs, tree_wrenches
+from ..model.chain import Chain
+from ..core.signature import Signature, segment_inputs
 
 #: The CasADi version that generated output (operation counts, C code) is pinned to.
 CASADI_VERSION = "3.8.2"
@@ -24,7 +24,7 @@ CASADI_VERSION = "3.8.2"
 class SymbolicModel:
     """The Dumas model of one chain as CasADi SX expressions.
 
-    ``form``: ``"lean"`` (default) or ``"paper"`` (see :mod:`gidsym.dynamics`); ``entry``:
+    ``form``: ``"lean"`` (default) or ``"paper"`` (see :mod:`gidsym.core.dynamics`); ``entry``:
     ``"quaternion"`` (p, pddot, q, qdot, qddot) or ``"motion"`` (p, q, omega, alpha, acom).
     """
 
@@ -60,7 +60,7 @@ class SymbolicModel:
         return [syms[s.name] for s in sig.inputs], [outs[s.name] for s in sig.outputs], sig
 
     def function(self, bsp: str = "input", scs: bool = False, name: str | None = None, cse: bool = True) -> ca.Function:
-        """A ``casadi.Function`` with named inputs and outputs (see :mod:`gidsym.signature`).
+        """A ``casadi.Function`` with named inputs and outputs (see :mod:`gidsym.core.signature`).
 
         ``bsp="input"`` (default): mass, com, inertia are runtime inputs; ``"constant"``: the
         chain's numeric values are folded in (inputs remain only for groups with a free field;

@@ -6,9 +6,9 @@ from typing import Dict, List, Tuple
 
 import numpy as np
 
-from ..batch import Batch
-from ..dynamics import to_scs, tree_wrenches
-from ..signature import segment_inputs
+from .batch import Batch
+from ..core.dynamics import to_scs, tree_wrenches
+from ..core.signature import segment_inputs
 
 
 def accessors(batch: Batch) -> Dict[str, object]:

@@ -1,7 +1,7 @@
 """The same model on sympy symbols: exact expressions for checks and LaTeX printing.
 
-SymPy is for checking and printing, not speed (../shared/CODEGEN.md): no ``simplify`` or
-``expand`` is applied; expressions are exactly what :mod:`gidsym.dynamics` writes.
+SymPy is for checking and printing, not speed (docs/codegen.md): no ``simplify`` or
+``expand`` is applied; expressions are exactly what :mod:`gidsym.core.dynamics` writes.
 """
 
 from __future__ import annotations
@@ -10,9 +10,9 @@ from typing import Dict, List, Tuple
 
 import sympy
 
-from ..dynamics import tree_wrenches
-from ..model import Chain
-from ..signature import Signature, segment_inputs
+from ..core.dynamics import tree_wrenches
+from ..model.chain import Chain
+from ..core.signature import Signature, segment_inputs
 
 _COMP = {3: "xyz", 4: "sxyz", 6: ("xx", "yy", "zz", "xy", "xz", "yz"), 1: ("",)}
 _TEX = {"pddot": r"\ddot{p}", "qdot": r"\dot{q}", "qddot": r"\ddot{q}", "mass": "m", "com": "c",

@@ -1,0 +1,185 @@
+"""The batch interface: validation of user arrays and their layout as model slots.
+
+Frame axis first, segment axis second, segments in chain order (see :mod:`gidsym.core.signature`
+for the table of names, shapes, frames and units). The load named ``ground`` may be given as
+``cop``, ``grf``, ``grm``; every load ``L`` as ``cop_L``, ``grf_L``, ``grm_L``. Forces and
+moments of loads are the measured action ON the segment (the ground reaction on the foot);
+gidsym applies the sign of docs/method.md §2 itself.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Dict, Mapping
+
+import numpy as np
+
+from ..errors import ChainError, InputError
+from ..model.chain import Chain, check_inertia, check_mass
+from ..core.signature import Signature
+
+#: Largest accepted deviation | |q| − 1 | of an input quaternion (quaternions are used as
+#: given, not renormalised: beyond this the attitude matrix is no longer a rotation).
+QUAT_NORM_TOL = 1e-6
+
+BSP_NAMES = ("mass", "com", "inertia")
+
+
+@dataclass
+class Batch:
+    """Validated inputs. ``frames[name]`` (T, cols, rows) float64 per-frame slots (per-segment
+    slots (T, n, rows), load slots (T, 1, 3)); ``mass`` (n,), ``com`` (n, 3), ``inertia6``
+    (n, 6) in slot order xx yy zz xy xz yz; ``gravity`` (3,)."""
+
+    signature: Signature
+    T: int
+    frames: Dict[str, np.ndarray]
+    mass: np.ndarray
+    com: np.ndarray
+    inertia6: np.ndarray
+    gravity: np.ndarray
+
+
+def _as_float(name: str, value: object) -> np.ndarray:
+    if isinstance(value, np.ma.MaskedArray):
+        raise InputError(f"input {name!r}: masked arrays are not accepted; mark missing frames with NaN")
+    arr = np.asarray(value)
+    if arr.dtype.kind not in "iuf":
+        raise InputError(f"input {name!r}: expected a float array, got dtype {arr.dtype}")
+    return arr.astype(np.float64, copy=False)
+
+
+def prepare(
+    chain: Chain, arrays: Mapping[str, object], entry: str = "quaternion", check_quaternions: bool = True
+) -> Batch:
+    """Check names, shapes, dtypes, quaternion norms and BSP overrides; raise one clear
+    :class:`InputError` naming the input, segment, frame and what was expected.
+
+    ``check_quaternions=False`` leaves the norm check to the caller (the compiled solver does
+    it in C while evaluating, then calls :func:`check_quaternions` for the message)."""
+    sig = Signature(chain, entry=entry, bsp="input")
+    n = chain.n
+    arrays = dict(arrays)
+    if "ground" in chain.loads:
+        for k in ("cop", "grf", "grm"):
+            if k in arrays:
+                if f"{k}_ground" in arrays:
+                    raise InputError(f"input {k!r} given twice (as {k!r} and {k}_ground)")
+                arrays[f"{k}_ground"] = arrays.pop(k)
+    expected = {s.name for s in sig.inputs}
+    unknown = sorted(set(arrays) - expected)
+    if unknown:
+        hint = ""
+        if any(u in ("cop", "grf", "grm") for u in unknown):
+            hint = f"; chain {chain.name!r} has no load named 'ground' (its loads: {', '.join(chain.loads) or 'none'})"
+        raise InputError(
+            f"unknown input(s) {unknown} for chain {chain.name!r} (entry {entry!r}); expected "
+            f"{sorted(expected)}{hint}"
+        )
+    frame_slots = [s for s in sig.inputs if s.per_frame]
+    missing = [s.name for s in frame_slots if s.name not in arrays] + (["gravity"] if "gravity" not in arrays else [])
+    if missing:
+        raise InputError(f"missing input(s) {missing} for chain {chain.name!r} (entry {entry!r})")
+    T = None
+    frames: Dict[str, np.ndarray] = {}
+    for s in frame_slots:
+        arr = _as_float(s.name, arrays[s.name])
+        shape = (n, s.rows) if s.per_segment else (s.rows,)
+        if arr.ndim != len(shape) + 1 or arr.shape[1:] != shape:
+            raise InputError(
+                f"input {s.name!r}: expected shape {s.batch_shape().replace('n', str(n))} "
+                f"(frames, {'segments in order ' + ', '.join(chain.names) + ', ' if s.per_segment else ''}"
+                f"components), got {arr.shape}"
+            )
+        if T is None:
+            T = arr.shape[0]
+        elif arr.shape[0] != T:
+            raise InputError(f"input {s.name!r} has {arr.shape[0]} frames, {frame_slots[0].name!r} has {T}")
+        frames[s.name] = arr if s.per_segment else arr[:, None, :]
+    assert T is not None
+    if T == 0:
+        raise InputError("no frames: the inputs have T = 0")
+    if check_quaternions:
+        _check_quaternions(chain, frames["q"])
+    _place_unloaded_cops(chain, frames)
+    g = _as_float("gravity", arrays["gravity"])
+    if g.shape != (3,) or not np.all(np.isfinite(g)):
+        raise InputError(f"input 'gravity': expected 3 finite numbers (m/s², ICS), got {g.tolist()}")
+    mass, com, inertia6 = _bsp(chain, arrays)
+    return Batch(sig, T, frames, mass, com, inertia6, g)
+
+
+def _place_unloaded_cops(chain: Chain, frames: Dict[str, np.ndarray]) -> None:
+    """A load with zero force and moment has no point of application: a force plate reports its
+    centre of pressure as NaN below its contact threshold (docs/method.md §6). In such frames, and only
+    there, the cop is set to the loaded segment's proximal point, which changes nothing in the
+    wrench (the lever arm multiplies a zero force) but keeps NaN out of a swing phase. A NaN cop
+    with a non-zero force stays NaN: that frame is missing data."""
+    for load, i in chain.loads.items():
+        cop = frames[f"cop_{load}"]
+        free = np.isnan(cop).any(axis=-1)[:, 0]
+        if not free.any():
+            continue
+        zero = np.all(frames[f"grf_{load}"][:, 0] == 0, axis=-1) & np.all(frames[f"grm_{load}"][:, 0] == 0, axis=-1)
+        fix = free & zero
+        if fix.any():
+            cop = cop.copy()
+            cop[fix, 0] = frames["p"][fix, i]
+            frames[f"cop_{load}"] = cop
+
+
+def check_quaternions(chain: Chain, q: np.ndarray) -> None:
+    """Raise :class:`InputError` on the first quaternion of ``q`` (T, n, 4) that is not of unit
+    norm within :data:`QUAT_NORM_TOL`, naming its segment and frame."""
+    _check_quaternions(chain, q)
+
+
+def _check_quaternions(chain: Chain, q: np.ndarray) -> None:
+    norm = np.linalg.norm(q, axis=-1)
+    bad = np.abs(norm - 1.0) > QUAT_NORM_TOL  # NaN frames compare False: missing data passes
+    if np.any(bad):
+        t, i = np.argwhere(bad)[0]
+        raise InputError(
+            f"input 'q', segment {chain.names[i]!r}, frame {t}: quaternion norm {norm[t, i]:.9g}; "
+            f"expected a unit quaternion (| |q| − 1 | ≤ {QUAT_NORM_TOL:g}); "
+            f"{int(bad.sum())} such entries in all"
+        )
+
+
+def _bsp(chain: Chain, arrays: Mapping[str, object]):  # type: ignore[no-untyped-def]
+    n = chain.n
+    base = chain.bsp_arrays()
+    mass, com, inertia = base["mass"], base["com"], base["inertia"]
+    try:
+        if "mass" in arrays:
+            m = _as_float("mass", arrays["mass"])
+            if m.shape != (n,):
+                raise InputError(f"input 'mass': expected shape ({n},) (kg per segment), got {m.shape}")
+            mass = np.array([check_mass(m[i], f"input 'mass', segment {chain.names[i]!r}", allow_zero=True) for i in range(n)])
+        if "com" in arrays:
+            c = _as_float("com", arrays["com"])
+            if c.shape != (n, 3):
+                raise InputError(f"input 'com': expected shape ({n}, 3) (m, SCS from P_i), got {c.shape}")
+            if not np.all(np.isfinite(c)):
+                bad = chain.names[int(np.argwhere(~np.isfinite(c))[0][0])]
+                raise InputError(f"input 'com', segment {bad!r}: expected finite values (m, SCS from P_i)")
+            com = c
+        if "inertia" in arrays:
+            I = _as_float("inertia", arrays["inertia"])
+            if I.shape != (n, 3, 3):
+                raise InputError(f"input 'inertia': expected shape ({n}, 3, 3) (kg·m², SCS, at the CoM), got {I.shape}")
+            inertia = np.array([check_inertia(I[i], f"input 'inertia', segment {chain.names[i]!r}") for i in range(n)])
+    except ChainError as e:
+        raise InputError(str(e)) from None
+    for name, arr in (("mass", mass), ("com", com), ("inertia", inertia)):
+        bad = [chain.names[i] for i in np.flatnonzero(np.isnan(arr.reshape(n, -1)).any(axis=1))]
+        if bad:
+            raise InputError(
+                f"segment(s) {bad}: field {name!r} is declared free in chain {chain.name!r}; "
+                f"pass {name}= with the values of all {n} segments"
+            )
+    inertia6 = np.stack(
+        [inertia[:, 0, 0], inertia[:, 1, 1], inertia[:, 2, 2], inertia[:, 0, 1], inertia[:, 0, 2], inertia[:, 1, 2]],
+        axis=1,
+    )
+    return mass, np.ascontiguousarray(com), inertia6

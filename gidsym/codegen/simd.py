@@ -1,0 +1,152 @@
+"""SIMD over frames: per-segment step kernels printed as C over vectors of frames, and the
+tree-walking driver that chains them, for the shared library gidsym loads from Python.
+
+Why: the whole-chain function (the reference, :mod:`gidsym.codegen.emit`) evaluates one
+frame per call, one value per instruction. Here every instruction works on a vector of ``W``
+frames (GNU C vector extensions: ``W = 2`` with the SSE2 of every x86-64 or NEON, 4 with AVX,
+8 with AVX-512, the last two with an ``-march`` that enables them, e.g. ``march="native"``),
+and the model is cut into kernels
+generated once and called per segment, which keeps the code (and its compile time) flat in
+the number of segments:
+
+* ``step``: Eq. 16 for one segment, ``(kinematics, mass, com, inertia, gravity, F_d, M_d) →
+  (F, M)`` (:func:`gidsym.core.dynamics.proximal_wrench` of :func:`gidsym.core.dynamics.inertial_terms`);
+* ``child``: one distal neighbour's wrench moved to the proximal point, ``(p, p_j, F_j, M_j) →
+  (F_j, M_j + (p_j − p) × F_j)`` and ``load``: one external load, ``(p, cop, grf, grm) → (−grf,
+  −grm − (cop − p) × grf)`` (both :func:`gidsym.core.dynamics.distal_wrench`);
+* ``scs``: ``(q, F, M) → (Rᵀ F, Rᵀ M)`` (:func:`gidsym.core.dynamics.to_scs`).
+
+The driver visits the segments children first, sums the distal terms in the order of
+:func:`gidsym.core.dynamics.tree_wrenches` (children in order, then loads), and the kernels are the
+CasADi graphs of the same functions, printed instruction by instruction: the arithmetic is
+the same operations on the same operands as the whole-chain code, so the results are bitwise
+identical to it (the tests hold them equal). Blocks of ``W`` frames start at multiples of
+``W`` of the absolute frame index (the threaded runner splits at such multiples); the last
+``T mod W`` frames go through the whole-chain code.
+
+Only the operations the model uses are printed (``+ − × ÷``, negation, square, twice,
+constants); anything else raises ``NotImplementedError`` (the whole-chain path still works).
+"""
+
+from __future__ import annotations
+
+from typing import Dict, List, Sequence, Tuple
+
+import casadi as ca
+
+from ..core.dynamics import SegmentInputs, distal_wrench, inertial_terms, proximal_wrench, to_scs
+from ..model.chain import Chain
+from ..core.signature import Signature
+from .templates import render
+
+_BINARY = {ca.OP_ADD: "+", ca.OP_SUB: "-", ca.OP_MUL: "*", ca.OP_DIV: "/"}
+
+
+def lane_code(f: ca.Function, cname: str) -> str:
+    """C of ``static void cname(const gidsym_v* restrict a, gidsym_v* restrict r)``: ``f``'s
+    algorithm on vectors of frames. Input ``i`` nonzero ``k`` is ``a[offset_i + k]``, output
+    ``j`` nonzero ``k`` is ``r[offset_j + k]`` (offsets: cumulative nonzero counts)."""
+    if not f.is_a("SXFunction"):
+        raise NotImplementedError(f"{f.name()}: only SX functions are printed over lanes")
+    off_in = [sum(f.nnz_in(j) for j in range(i)) for i in range(f.n_in())]
+    off_out = [sum(f.nnz_out(j) for j in range(i)) for i in range(f.n_out())]
+    nw = f.sz_w()
+    lines = [f"static void {cname}(const gidsym_v* restrict a, gidsym_v* restrict r) {{"]
+    for i in range(0, nw, 12):
+        lines.append("  gidsym_v " + ", ".join(f"w{j}" for j in range(i, min(nw, i + 12))) + ";")
+    for k in range(f.n_instructions()):
+        op = f.instruction_id(k)
+        i = f.instruction_input(k)
+        o = f.instruction_output(k)
+        if op == ca.OP_INPUT:
+            lines.append(f"  w{o[0]} = a[{off_in[i[0]] + i[1]}];")
+        elif op == ca.OP_OUTPUT:
+            lines.append(f"  r[{off_out[o[0]] + o[1]}] = w{i[0]};")
+        elif op == ca.OP_CONST:
+            lines.append(f"  w{o[0]} = GIDSYM_SPLAT({float(f.instruction_constant(k))!r});")
+        elif op in _BINARY:
+            lines.append(f"  w{o[0]} = w{i[0]} {_BINARY[op]} w{i[1]};")
+        elif op == ca.OP_NEG:
+            lines.append(f"  w{o[0]} = -w{i[0]};")
+        elif op == ca.OP_SQ:
+            lines.append(f"  w{o[0]} = w{i[0]} * w{i[0]};")
+        elif op == ca.OP_TWICE:
+            lines.append(f"  w{o[0]} = w{i[0]} + w{i[0]};")  # exact: 2x
+        else:
+            raise NotImplementedError(f"{f.name()}: CasADi operation {op} is not printed over lanes")
+    lines.append("}")
+    return "\n".join(lines)
+
+
+def _sym(name: str, n: int) -> Tuple[ca.SX, Tuple[ca.SX, ...]]:
+    s = ca.SX.sym(name, n)
+    return s, tuple(s[k] for k in range(n))
+
+
+def step_functions(entry: str, form: str) -> Dict[str, ca.Function]:
+    """The four per-segment kernels as SX functions (see the module docstring)."""
+    kin_names = ("p", "pddot", "q", "qdot", "qddot") if entry == "quaternion" else ("p", "q", "omega", "alpha", "acom")
+    sizes = {"p": 3, "pddot": 3, "q": 4, "qdot": 4, "qddot": 4, "omega": 3, "alpha": 3, "acom": 3}
+    syms: Dict[str, Tuple[ca.SX, tuple]] = {k: _sym(k, sizes[k]) for k in kin_names}
+    for k, m in (("mass", 1), ("com", 3), ("inertia", 6), ("gravity", 3), ("Fd", 3), ("Md", 3)):
+        syms[k] = _sym(k, m)
+    v = {k: s[1] for k, s in syms.items()}
+    seg = SegmentInputs(mass=v["mass"][0], com=v["com"], inertia=v["inertia"], **{k: v[k] for k in kin_names})
+    F, M = proximal_wrench(seg.mass, inertial_terms(seg, form), v["gravity"], v["Fd"], v["Md"])
+    vec = lambda t: ca.vertcat(*[ca.SX(x) if not isinstance(x, ca.SX) else x for x in t])  # noqa: E731
+    step_in = list(kin_names) + ["mass", "com", "inertia", "gravity", "Fd", "Md"]
+    out = {"step": ca.Function("step", [syms[k][0] for k in step_in], [vec(F), vec(M)], step_in, ["F", "M"])}
+    p, pj, Fj, Mj = (_sym(k, 3) for k in ("p", "pj", "Fj", "Mj"))
+    dF, dM = distal_wrench(p[1], [(pj[1], Fj[1], Mj[1])], [])
+    out["child"] = ca.Function("child", [p[0], pj[0], Fj[0], Mj[0]], [vec(dF), vec(dM)], ["p", "pj", "Fj", "Mj"], ["dF", "dM"])
+    cop, grf, grm = (_sym(k, 3) for k in ("cop", "grf", "grm"))
+    dF, dM = distal_wrench(p[1], [], [(cop[1], grf[1], grm[1])])
+    out["load"] = ca.Function("load", [p[0], cop[0], grf[0], grm[0]], [vec(dF), vec(dM)], ["p", "cop", "grf", "grm"], ["dF", "dM"])
+    q = _sym("q", 4)
+    F_, M_ = _sym("F", 3), _sym("M", 3)
+    out["scs"] = ca.Function("scs", [q[0], F_[0], M_[0]], [vec(to_scs(q[1], F_[1])), vec(to_scs(q[1], M_[1]))],
+                             ["q", "F", "M"], ["F_scs", "M_scs"])
+    return out
+
+
+def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str) -> str:
+    """``NAME_lanes.c``: the kernels over lanes and ``NAME_batch_lanes`` / ``NAME_scs_batch_lanes``
+    (same arguments and layout as the batch drivers), compiled only where GNU vector
+    extensions and AVX are available (``GIDSYM_LANES`` > 0)."""
+    fns = step_functions(entry, form)
+    sig = Signature(chain, entry=entry)
+    n = chain.n
+    slot_index = {s.name: i for i, s in enumerate(sig.inputs)}
+    kin = [s for s in sig.inputs if s.per_segment and s.per_frame]
+    segments = []
+    for i in chain.order:
+        terms: List[Dict[str, object]] = []
+        for j in chain.children[i]:
+            terms.append({"kind": "child", "j": j})
+        for ld in chain.segment_loads[i]:
+            terms.append({"kind": "load", "cop": slot_index[f"cop_{ld}"], "grf": slot_index[f"grf_{ld}"],
+                          "grm": slot_index[f"grm_{ld}"]})
+        segments.append({"i": i, "name": chain.names[i], "terms": terms})
+    step_in = [str(x) for x in fns["step"].name_in()]
+    streams = [{"expr": f"in[{slot_index[s.name]}]", "size": s.size(n), "write": 0} for s in sig.inputs if s.per_frame]
+    streams += [{"expr": f"out[{j}]", "size": 3 * n, "write": 1} for j in range(2)]
+    return render(
+        "lanes.c.j2",
+        origin=origin,
+        name=name,
+        n=n,
+        kernels={k: lane_code(f, f"gidsym_{k}") for k, f in fns.items()},
+        kin=[{"name": s.name, "rows": s.rows, "index": slot_index[s.name], "offset": _offset(step_in, fns["step"], s.name)}
+             for s in kin],
+        const_offsets={k: _offset(step_in, fns["step"], k) for k in ("mass", "com", "inertia", "gravity", "Fd", "Md")},
+        step_in_size=sum(fns["step"].nnz_in(i) for i in range(fns["step"].n_in())),
+        index={k: slot_index[k] for k in ("gravity", "mass", "com", "inertia")},
+        segments=segments,
+        q_offset=_offset(step_in, fns["step"], "q"),
+        streams=streams,
+    )
+
+
+def _offset(names: Sequence[str], f: ca.Function, name: str) -> int:
+    k = list(names).index(name)
+    return sum(f.nnz_in(i) for i in range(k))

@@ -1,0 +1,249 @@
+"""The compiled solver: a chain's model as generated C, built once, called on numpy batches.
+
+.. code-block:: python
+
+    solver = gidsym.compile(chain)                    # entry="quaternion" | "motion", march="native"
+    out = solver(p=p, pddot=pddot, q=q, qdot=qdot, qddot=qddot, cop=cop, grf=grf, grm=grm,
+                 gravity=(0, -9.81, 0), threads=2)    # {"F", "M"}: (T, n, 3), ICS
+    out = solver(..., scs=True)                       # also "F_scs", "M_scs" (each SCS)
+
+The inputs are the batch interface of :func:`gidsym.evaluate` (validated by
+:func:`gidsym.backends.batch.prepare`, same errors). The library is built from the very sources of the
+standalone folder (:func:`gidsym.codegen.emit.folder_sources`: ``NAME.c``, ``NAME_batch.c``:
+the whole-chain functions, the reference) plus the SIMD kernels of
+:mod:`gidsym.codegen.simd` (vectors of 2 frames with SSE2, 8 with AVX-512 under
+``march="native"``; bitwise identical to the whole-chain functions, ``simd=False`` leaves them
+out) and the threaded runner, with :mod:`gidsym.compiled.build` (gcc, content-hash cache).
+
+Zero copy: per-frame batch arrays ``(T, n, rows)`` that are C-contiguous float64 are exactly
+the ``T`` column-major ``rows × n`` blocks the C code reads; anything else is converted once.
+Outputs are written by the C code straight into the returned ``(T, n, 3)`` arrays. The
+quaternion norm check of the batch interface runs in C, block by block while the frames are
+in cache (numpy's check alone would cost several times the evaluation); when it finds a bad
+quaternion the message is the batch interface's own. ``threads`` splits the frames into
+contiguous blocks (at multiples of the vector width): every frame is computed by the same
+code, so any number of threads gives bitwise identical results. A frame with a NaN input gives NaN in that frame's outputs only.
+
+Optional blocked layout (:mod:`gidsym.compiled.blocked`): ``solver.pack(**arrays)``,
+``solver.run_blocked(blocked, threads=k)``, ``solver.unpack(result)``: the same kernels reading
+contiguous vectors of frames instead of gathering them.
+
+A fresh process finds a cached library without generating any code: the cache records it
+under a *recipe* (the chain file, entry, form, flags, compiler and a fingerprint of gidsym's
+code generating modules and templates), so ``compile`` costs milliseconds when cached.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from functools import lru_cache
+from pathlib import Path
+from typing import Dict, List, Mapping, Optional, Tuple, Union
+
+import numpy as np
+
+from ..backends.batch import Batch, check_quaternions, prepare
+from ..errors import InputError
+from ..model.chain import Chain
+from ..core.signature import Signature
+from ..codegen.templates import templates_dir
+from . import blocked as c_blocked
+from . import build as c_build
+from ..codegen import emit as c_emit
+from ..codegen import simd as c_lanes
+from .blocked import Blocked
+from ..backends.casadi_model import CASADI_VERSION
+
+
+@lru_cache(maxsize=1)
+def code_fingerprint() -> str:
+    """SHA-256 of everything generated code depends on: gidsym's Python sources (the model,
+    the emitter), the templates and CasADi's version."""
+    import casadi
+
+    h = hashlib.sha256(f"casadi {casadi.__version__} pinned {CASADI_VERSION}".encode())
+    pkg = Path(__file__).resolve().parents[1]
+    files = sorted(pkg.rglob("*.py")) + sorted(templates_dir().glob("*.j2"))
+    for f in files:
+        h.update(str(f.relative_to(f.parents[1])).encode() + b"\0" + f.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
+class Solver:
+    """A compiled chain model (build it with :func:`compile`)."""
+
+    def __init__(self, chain: Chain, entry: str, form: str, name: str, library: c_build.CompiledLibrary,
+                 simd: bool = True) -> None:
+        self.chain = chain
+        self.entry = entry
+        self.form = form
+        self.name = name
+        self.library = library
+        self.signature = Signature(chain, entry=entry, bsp="input")
+        self._inputs = self.signature.inputs
+        self._q_index = [s.name for s in self._inputs].index("q")
+        lanes = getattr(library._lib, f"{name}_lanes", None) if simd else None
+        #: frames per vector of the compiled code (1: the whole-chain functions, one frame at a time)
+        self.lanes = max(1, int(lanes())) if lanes is not None else 1
+
+    def __repr__(self) -> str:
+        return (f"<gidsym.Solver {self.name!r}: chain {self.chain.name!r}, {self.chain.n} segments, entry {self.entry!r}, "
+                f"{self.lanes} frame(s) per vector, {self.library.path}>")
+
+    def __call__(
+        self,
+        *,
+        threads: int = 1,
+        scs: bool = False,
+        out: Optional[Mapping[str, np.ndarray]] = None,
+        **arrays: object,
+    ) -> Dict[str, np.ndarray]:
+        """Wrenches ``F``, ``M`` (T, n, 3), ICS (and ``F_scs``, ``M_scs`` when ``scs``): the
+        wrench ON each segment AT its proximal point BY its proximal neighbour. ``arrays``: the
+        batch interface (see :func:`gidsym.evaluate`). ``threads``: an integer >= 1. ``out``:
+        arrays to write the results into (C-contiguous float64 (T, n, 3), e.g. reused from the
+        previous call of a stream of equal-length batches: it saves allocating and the
+        operating system's zeroing of fresh memory); results not in ``out`` are allocated."""
+        batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=False)
+        return self.evaluate_batch(batch, threads=threads, scs=scs, out=out)
+
+    def evaluate_batch(
+        self, batch: Batch, threads: int = 1, scs: bool = False, out: Optional[Mapping[str, np.ndarray]] = None
+    ) -> Dict[str, np.ndarray]:
+        """Evaluate a validated :class:`~gidsym.backends.batch.Batch` (quaternions checked here)."""
+        n, T = self.chain.n, batch.T
+        inputs: List[Optional[np.ndarray]] = []
+        for s in self._inputs:
+            if s.per_frame:
+                a = batch.frames[s.name]
+            elif s.name == "gravity":
+                a = batch.gravity
+            elif s.name == "inertia":
+                a = batch.inertia6
+            else:
+                a = getattr(batch, s.name)
+            inputs.append(np.ascontiguousarray(a, dtype=np.float64))
+        names = ["F", "M"] + (["F_scs", "M_scs"] if scs else [])
+        out = dict(out or {})
+        unknown = sorted(set(out) - set(names))
+        if unknown:
+            raise InputError(f"out: unknown output(s) {unknown}; the outputs are {names}")
+        outputs = []
+        for nm in names:
+            a = out.get(nm)
+            if a is None:
+                a = np.empty((T, n, 3))
+            elif not (isinstance(a, np.ndarray) and a.shape == (T, n, 3) and a.dtype == np.float64
+                      and a.flags.c_contiguous and a.flags.writeable):
+                raise InputError(f"out[{nm!r}]: expected a writeable C-contiguous float64 array of shape ({T}, {n}, 3)")
+            outputs.append(a)
+        fname = self.name + ("_scs" if scs else "")
+        bad, _ = self.library.call_arrays(fname, T, inputs, outputs, threads, quaternions=inputs[self._q_index])
+        if bad >= 0:
+            check_quaternions(self.chain, batch.frames["q"])  # raises the batch interface's message
+        return dict(zip(names, outputs))
+
+    def pack(self, **arrays: object) -> Blocked:
+        """The batch interface's ``arrays`` (validated as :meth:`__call__` does, quaternions
+        included) in the optional blocked layout of :mod:`gidsym.compiled.blocked`:
+        per-frame slots ``(B, S, W)``, ``W = self.lanes``, ``B = ceil(T / W)``. Done once;
+        then :meth:`run_blocked` reads contiguous vectors of frames."""
+        batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=True)
+        return c_blocked.pack_batch(self, batch)
+
+    def run_blocked(self, blocked: Blocked, threads: int = 1, scs: bool = False,
+                    out: Optional[Blocked] = None) -> Blocked:
+        """Evaluate packed inputs (:meth:`pack`): a :class:`~gidsym.compiled.blocked.Blocked`
+        of ``F``, ``M`` (and ``F_scs``, ``M_scs`` when ``scs``), each ``(B, 3 n, W)``, ICS (SCS),
+        bitwise identical to :meth:`__call__`'s. ``out``: a previous result to write into."""
+        return c_blocked.run(self, blocked, threads=threads, scs=scs, out=out)
+
+    def unpack(self, result: Blocked) -> Dict[str, np.ndarray]:
+        """:meth:`run_blocked`'s result as ``{name: (T, n, 3)}`` arrays, as :meth:`__call__` returns."""
+        return c_blocked.unpack(self, result)
+
+
+def _recipe(chain: Chain, entry: str, form: str, name: str, options: c_build.BuildOptions, cc: Optional[str]) -> str:
+    comp = c_build.find_compiler(cc)
+    parts = ["gidsym solver", str(c_build.CACHE_FORMAT), code_fingerprint(), chain.to_toml(), entry, form, name,
+             " ".join(options.cflags()), " ".join(options.ldflags()), comp.path, " ".join(comp.args), comp.version]
+    if options.march == "native":
+        parts.append(c_build._cpu_identity())
+    return "\n".join(parts)
+
+
+def build_solver_library(
+    chain: Chain,
+    entry: str = "quaternion",
+    form: str = "lean",
+    name: Optional[str] = None,
+    options: c_build.BuildOptions = c_build.BuildOptions(),
+    cache_dir: Union[str, Path, None] = None,
+    cc: Optional[str] = None,
+    simd: bool = True,
+    force: bool = False,
+) -> c_build.BuiltLibrary:
+    """Generate (unless the recipe is cached) and build the solver library of a chain.
+    ``force``: rebuild even a cached library (one that does not load)."""
+    name = c_emit.check_c_name(chain, name)
+    Signature(chain, entry=entry)  # validates entry
+    recipe = _recipe(chain, entry, form, name, options, cc) + f"\nsimd {simd}"
+    built = None if force else c_build.recipe_lookup(recipe, cache_dir)
+    if built is not None:
+        return built
+    kernels, files = c_emit.model_library_sources(chain, entry, form, name)
+    origin = c_emit.chain_origin(chain, entry, form)
+    if simd:
+        files[f"{name}_lanes.c"] = c_lanes.lanes_source(chain, entry, form, name, origin)
+    files, units = c_build.library_units(kernels, name, origin, files, lanes=simd)
+    built = c_build.build_library(files, name, units, c_build.kernels_manifest(kernels), options, cache_dir, cc,
+                                  force=force)
+    c_build.recipe_record(recipe, built, cache_dir)
+    return built
+
+
+_SOLVERS: Dict[Tuple[object, ...], Solver] = {}
+
+
+def compile(  # noqa: A001 - gidsym.compile, as the issue names it
+    chain: Chain,
+    *,
+    entry: str = "quaternion",
+    form: str = "lean",
+    opt_level: Optional[int] = None,
+    march: Optional[str] = None,
+    name: Optional[str] = None,
+    cache_dir: Union[str, Path, None] = None,
+    cc: Optional[str] = None,
+    simd: bool = True,
+) -> Solver:
+    """Compile ``chain``'s model to a shared library and return its :class:`Solver`.
+
+    ``entry``: ``"quaternion"`` (p, pddot, q, qdot, qddot) or ``"motion"`` (p, q, omega,
+    alpha, acom); ``form``: ``"lean"`` or ``"paper"``; ``opt_level``: gcc ``-O`` level
+    (default 3); ``march``: e.g. ``"native"`` (the library then only runs on this CPU type);
+    ``name``: the C symbol prefix (default the chain name); ``cache_dir``: default
+    ``$GIDSYM_CACHE_DIR`` or the user cache; ``cc``: the compiler (default ``$CC`` or gcc);
+    ``simd``: evaluate vectors of frames with the per-segment kernels of
+    :mod:`gidsym.codegen.simd` where the compiler and CPU allow (2 frames per vector with
+    SSE2 or NEON, 4 with AVX, 8 with AVX-512 under ``march="native"``); ``False`` runs the
+    whole-chain functions of the standalone folder only. Both give bitwise identical results.
+    Raises :class:`~gidsym.errors.CompilerError` when no compiler works.
+    """
+    options = c_build.BuildOptions(c_build.DEFAULT_OPT_LEVEL if opt_level is None else opt_level, march)
+    name = c_emit.check_c_name(chain, name)
+    key = (chain, entry, form, name, options, str(c_build.cache_root(cache_dir)), cc or os.environ.get("CC", ""), simd)
+    solver = _SOLVERS.get(key)
+    if solver is None or not solver.library.path.exists():
+        built = build_solver_library(chain, entry, form, name, options, cache_dir, cc, simd)
+        try:
+            library = c_build.load(built)
+        except OSError:  # a cached library that does not load (truncated, foreign): rebuild once
+            if not built.cached:
+                raise
+            library = c_build.load(build_solver_library(chain, entry, form, name, options, cache_dir, cc, simd,
+                                                        force=True))
+        solver = Solver(chain, entry, form, name, library, simd)
+        _SOLVERS[key] = solver
+    return solver

@@ -1,0 +1,383 @@
+"""C3D trials (through ezc3d) → :class:`Trial` of one leg.
+
+What is read, and how (docs/method.md §6):
+
+* points in ``POINT:UNITS`` (mm, cm or m) → m; a point at exactly (0, 0, 0) or with a negative
+  residual is missing (NaN); subject prefixes (``"Name:RASI"``) are dropped;
+* time: frame ``k`` is at ``(first_frame + k) / POINT:RATE`` (the events' clock);
+* force plates (``FORCE_PLATFORM``, types 1–4): channels in their ``ANALOG:UNITS`` → SI
+  (type 4: ``CAL_MATRIX`` applied to the raw channels, giving N and N × the point unit, as
+  ezc3d and BTK read it), moments moved to the surface centre with the plate origin's
+  depth, resampled to the kinematic rate with anti-aliasing, CoP where ``|F_z| ≥
+  threshold_n``, free moment, as the ground reaction on the foot
+  (:mod:`gidsym.lab.forceplate`); each contact frame is assigned to the foot standing on
+  the plate (stance from the events), two feet on one plate are NaN, a foot in stance off the
+  plates gets a NaN load ``unmeasured`` (:func:`gidsym.lab.forceplate.assign_feet`);
+* events ``EVENT:CONTEXTS`` + ``LABELS`` (``"Right Foot Strike"``) at ``EVENT:TIMES``
+  (minutes × 60 + seconds);
+* body mass (kg) and height (``PROCESSING:Bodymass``, ``PROCESSING:Height``, or
+  ``SUBJECTS:WEIGHT``/``HEIGHT``; a height above 3 is taken as mm);
+* the vertical: opposite to the plates' normals (their z axes point into the floor), else Z.
+
+Segment frames, ``frames=``:
+
+* ``"axis-points"`` (default): the origin/anterior/lateral/proximal points that Vicon Plug-in
+  Gait and pyCGM2 store (``PELO PELA PELL PELP``, ``RFEO``…, ``RTIO``…, ``RFOO``…), mapped to
+  ISB axes by :data:`gidsym.lab.frames.AXIS_POINT_CONVENTIONS`. Those models put each
+  segment's origin at its DISTAL joint centre (femur at the knee, tibia at the ankle), so the
+  ISB proximal points are: foot ← tibia origin (ankle JC), shank ← femur origin (knee JC),
+  thigh ← the hip JC point ``RHJC`` if stored, else the femur's proximal axis point ``RFEP``
+  (it lies at the hip JC: the femur's axes have the femur's length; on ``walk.c3d`` the point
+  is fixed in the pelvis frame to 10⁻¹² m, and the pelvis origin is the mid-point of both).
+* ``"markers"``: Plug-in Gait markers (``ASI PSI KNE ANK HEE TOE``), knee and ankle joint
+  centres given as points (``RKJC``, ``RAJC``), hip joint centres by the Harrington et al.
+  (2007) regression on pelvis width and depth (:func:`gidsym.lab.frames.lower_limb_from_markers`).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Dict, List, Union
+
+import numpy as np
+
+from ..errors import DataError
+from .events import stance_mask
+from . import forceplate as fp
+from .frames import frame_from_axis_points, lower_limb_from_markers
+from .trial import Load, Trial
+
+_LENGTH = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
+SIDES = {"right": "R", "left": "L"}
+FRAMES = ("axis-points", "markers")
+
+
+class C3DFile:
+    """The parts of a C3D file the trial needs, validated, in SI."""
+
+    def __init__(self, path: Union[str, Path]) -> None:
+        import ezc3d
+
+        self.path = Path(path)
+        if not self.path.is_file():
+            raise DataError(f"{self.path}: no such file")
+        check_size(self.path)
+        try:
+            c = ezc3d.c3d(str(self.path))
+        except Exception as e:  # ezc3d raises OSError/RuntimeError on damaged headers
+            raise DataError(f"{self.path}: cannot read as C3D ({type(e).__name__}: {e})") from None
+        self.c = c
+        P = c["parameters"]
+        self.params = P
+        h = c["header"]["points"]
+        expected = int(h["last_frame"]) - int(h["first_frame"]) + 1
+        pts = np.asarray(c["data"]["points"], float)
+        if pts.shape[2] != expected:
+            raise DataError(f"{self.path}: truncated or damaged: the header announces {expected} frames, "
+                            f"the file holds {pts.shape[2]}")
+        self.T = expected
+        self.rate = float(self.param("POINT", "RATE", [c["header"]["points"]["frame_rate"]])[0])
+        if not self.rate > 0:
+            raise DataError(f"{self.path}: POINT:RATE {self.rate}: expected a positive frame rate")
+        self.t0 = int(h["first_frame"]) / self.rate
+        units = str(self.param("POINT", "UNITS", ["mm"])[0]).strip()
+        if units not in _LENGTH:
+            raise DataError(f"{self.path}: POINT:UNITS {units!r}: expected one of {sorted(_LENGTH)}")
+        self.scale = _LENGTH[units]
+        labels = [str(s).split(":")[-1].strip() for s in self.param("POINT", "LABELS", [])]
+        xyz = pts[:3] * self.scale
+        if pts.shape[0] > 3:
+            xyz[:, pts[3] < 0] = np.nan
+        zero = np.all(pts[:3] == 0, axis=0)
+        xyz[:, zero] = np.nan
+        self.points: Dict[str, np.ndarray] = {}
+        for i, lab in enumerate(labels[: xyz.shape[1]]):
+            self.points.setdefault(lab, xyz[:, i, :].T)
+        an = np.asarray(c["data"]["analogs"], float)
+        self.analogs = an[0] if an.ndim == 3 else np.zeros((0, 0))
+        self.analog_rate = float(self.param("ANALOG", "RATE", [0.0])[0])
+        if self.analogs.size and self.analogs.shape[1] != round(self.T * self.analog_rate / self.rate):
+            raise DataError(f"{self.path}: truncated or damaged: {self.analogs.shape[1]} analog samples at "
+                            f"{self.analog_rate:g} Hz for {self.T} frames at {self.rate:g} Hz")
+
+    def param(self, group: str, name: str, default=None):  # type: ignore[no-untyped-def]
+        g = self.params.get(group)
+        if not isinstance(g, dict) or name not in g:
+            return default
+        v = g[name]["value"]
+        return v if len(np.atleast_1d(v)) else default
+
+    # -- subject, events --------------------------------------------------------------------------
+    def body_mass(self) -> float | None:
+        for g, k in (("PROCESSING", "Bodymass"), ("SUBJECTS", "WEIGHT"), ("PROCESSING", "BodyMass")):
+            v = self.param(g, k)
+            if v is not None and np.isfinite(float(np.ravel(v)[0])) and float(np.ravel(v)[0]) > 0:
+                return float(np.ravel(v)[0])
+        return None
+
+    def height(self) -> float | None:
+        for g, k in (("PROCESSING", "Height"), ("SUBJECTS", "HEIGHT")):
+            v = self.param(g, k)
+            if v is not None and float(np.ravel(v)[0]) > 0:
+                h = float(np.ravel(v)[0])
+                return h / 1000 if h > 3 else h
+        return None
+
+    def events(self) -> Dict[str, List[float]]:
+        labels = self.param("EVENT", "LABELS", [])
+        contexts = self.param("EVENT", "CONTEXTS", [""] * len(labels))
+        times = self.param("EVENT", "TIMES")
+        out: Dict[str, List[float]] = {}
+        if times is None or not len(labels):
+            return out
+        times = np.asarray(times, float).reshape(2, -1) if np.size(times) >= 2 * len(labels) else None
+        if times is None:
+            raise DataError(f"{self.path}: EVENT:TIMES does not hold a (minutes, seconds) pair per event")
+        for k, lab in enumerate(labels):
+            key = f"{str(contexts[k]).strip()} {str(lab).strip()}".strip()
+            out.setdefault(key, []).append(float(times[0, k] * 60 + times[1, k]))
+        return {k: sorted(v) for k, v in out.items()}
+
+    # -- plates --------------------------------------------------------------------------------------
+    def plates(self) -> List[fp.Plate]:
+        used = int(np.ravel(self.param("FORCE_PLATFORM", "USED", [0]))[0])
+        if used == 0:
+            return []
+        types = np.ravel(self.param("FORCE_PLATFORM", "TYPE", []))
+        corners = np.asarray(self.param("FORCE_PLATFORM", "CORNERS", []), float)
+        origin = np.asarray(self.param("FORCE_PLATFORM", "ORIGIN", []), float)
+        cal = self.param("FORCE_PLATFORM", "CAL_MATRIX")
+        if len(types) < used or corners.size < 12 * used or origin.size < 3 * used:
+            raise DataError(f"{self.path}: FORCE_PLATFORM: USED = {used} but TYPE, CORNERS or ORIGIN "
+                            "describe fewer plates")
+        corners = corners.reshape(3, 4, -1, order="F") if corners.ndim != 3 else corners
+        origin = origin.reshape(3, -1, order="F") if origin.ndim != 2 else origin
+        out = []
+        for k in range(used):
+            C = None
+            if int(types[k]) == 4:
+                calm = np.asarray(cal, float) if cal is not None else np.zeros(0)
+                if calm.ndim != 3 or calm.shape[2] <= k:
+                    raise DataError(f"{self.path}: force plate {k + 1} is type 4 but FORCE_PLATFORM:CAL_MATRIX "
+                                    f"holds no 6 × 6 matrix for it (shape {calm.shape})")
+                C = calm[:, :, k]
+            out.append(fp.Plate(k + 1, int(types[k]), corners[:, :, k].T * self.scale,
+                                origin[:, k] * self.scale, C, moment_scale=self.scale))
+        return out
+
+    def plate_data(self, threshold_n: float) -> List[fp.PlateData]:
+        plates = self.plates()
+        if not plates:
+            return []
+        if not self.analog_rate > 0 or self.analogs.size == 0:
+            raise DataError(f"{self.path}: FORCE_PLATFORM describes {len(plates)} plate(s) but the file has no analog data")
+        chan = np.asarray(self.param("FORCE_PLATFORM", "CHANNEL", []), int)
+        labels = list(self.param("ANALOG", "LABELS", []))
+        units = list(self.param("ANALOG", "UNITS", [""] * len(labels)))
+        out = []
+        for pl in plates:
+            nums = chan[:, pl.index - 1] if chan.ndim == 2 and chan.shape[1] >= pl.index else []
+            ch = fp.plate_channels(pl.index, nums, self.analogs, labels, units, self.scale, pl.type)
+            out.append(fp.process_plate(pl, ch, self.analog_rate, self.rate, self.T, threshold_n))
+        return out
+
+
+#: Frames added before and after each stance phase when looking for stance frames off the
+#: plates (gait events and plate thresholds differ by a frame or two).
+STANCE_SLACK = 2
+
+
+def _over_plate(plate: fp.Plate, foot: fp.Foot, up: np.ndarray, rate: float, stance: np.ndarray | None) -> np.ndarray:
+    """(T,) the foot's heel or toe standing on the plate (:func:`gidsym.lab.forceplate.on_plate`)."""
+    return fp.on_plate(plate, foot.heel, up, rate, stance) | fp.on_plate(plate, foot.toe, up, rate, stance)
+
+
+def _dilate(mask: np.ndarray, k: int) -> np.ndarray:
+    """(T,) ``mask`` grown by ``k`` frames on each side of each True run."""
+    out = mask.copy()
+    for s in range(1, k + 1):
+        out[s:] |= mask[:-s]
+        out[:-s] |= mask[s:]
+    return out
+
+
+def check_size(path: Path) -> None:
+    """Refuse a truncated file from its own header (ezc3d reads what is there and shrinks its
+    frame count to match): the data section starts at block ``DATA_START`` and holds, per frame,
+    ``points × 4`` and ``analog values`` numbers of 2 (integer) or 4 (float) bytes."""
+    import struct
+
+    raw = path.read_bytes()[:512] if path.stat().st_size >= 512 else b""
+    size = path.stat().st_size
+    if len(raw) < 512 or raw[1] != 0x50:
+        raise DataError(f"{path}: not a C3D file (no C3D header: {size} bytes, key byte "
+                        f"{raw[1] if len(raw) > 1 else None!r}, expected 80)")
+    block = raw[0]
+    with path.open("rb") as fh:
+        fh.seek((block - 1) * 512 + 3)
+        proc = fh.read(1)
+    endian = ">" if proc == bytes([86]) else "<"  # 84 Intel, 85 DEC: little-endian integers; 86 MIPS
+    n_points, n_analog, first, last = struct.unpack(endian + "4H", raw[2:10])
+    scale = struct.unpack(endian + "f", raw[12:16])[0] if proc != bytes([85]) else -1.0 if raw[15] & 0x80 else 1.0
+    data_start = struct.unpack(endian + "H", raw[16:18])[0]
+    frames = last - first + 1
+    width = 4 if scale < 0 else 2
+    need = (data_start - 1) * 512 + frames * (n_points * 4 + n_analog) * width
+    if last >= first and size < need:
+        have = (size - (data_start - 1) * 512) // max((n_points * 4 + n_analog) * width, 1)
+        raise DataError(f"{path}: truncated or damaged: the header announces {frames} frames "
+                        f"({need} bytes), the file has {size} bytes ({max(have, 0)} whole frames)")
+
+
+def _need(f: C3DFile, names: List[str], what: str) -> Dict[str, np.ndarray]:
+    missing = [n for n in names if n not in f.points]
+    if missing:
+        raise DataError(f"{f.path}: {what} needs the point(s) {missing}, not in the file "
+                        f"(it has {len(f.points)} points: {', '.join(list(f.points)[:12])}…)")
+    return {n: f.points[n] for n in names}
+
+
+def _leg_axis_points(f: C3DFile, s: str) -> Dict[str, np.ndarray]:
+    seg = {"pelvis": "PEL", "thigh": f"{s}FE", "shank": f"{s}TI", "foot": f"{s}FO"}
+    names = [seg[k] + a for k in seg for a in "OALP"]
+    pts = _need(f, names, "frames='axis-points'")
+    R = {k: frame_from_axis_points({a: pts[seg[k] + a] for a in "OALP"}, kind="foot" if k == "foot" else "default")
+         for k in seg}
+    hjc = f.points.get(f"{s}HJC", pts[f"{s}FEP"])
+    return {"R_foot": R["foot"], "R_shank": R["shank"], "R_thigh": R["thigh"], "R_pelvis": R["pelvis"],
+            "p_foot": pts[f"{s}TIO"], "p_shank": pts[f"{s}FEO"], "p_thigh": hjc, "p_pelvis": pts["PELO"]}
+
+
+def _leg_markers(f: C3DFile, s: str, side: str) -> Dict[str, np.ndarray]:
+    names = ["RASI", "LASI", "RPSI", "LPSI", f"{s}KNE", f"{s}ANK", f"{s}HEE", f"{s}TOE", f"{s}KJC", f"{s}AJC"]
+    m = _need(f, names, "frames='markers'")
+    out = lower_limb_from_markers(m, side, m[f"{s}KJC"], m[f"{s}AJC"])
+    return {"R_foot": out["R_foot"], "R_shank": out["R_shank"], "R_thigh": out["R_thigh"],
+            "R_pelvis": out["R_pelvis"], "p_foot": m[f"{s}AJC"], "p_shank": m[f"{s}KJC"], "p_thigh": out["hjc"],
+            "p_pelvis": (m["RASI"] + m["LASI"]) / 2}
+
+
+def _foot(f: C3DFile, s: str, side: str, leg: Dict[str, np.ndarray]) -> fp.Foot:
+    """A foot for the plate assignment: the HEE and TOE markers (else the ankle joint centre and
+    0.2 m ahead of it along the foot's X axis), stance from the events when the file has them."""
+    ankle = leg["p_foot"]
+    heel = f.points.get(f"{s}HEE", ankle)
+    toe = f.points.get(f"{s}TOE", ankle + 0.2 * leg["R_foot"][:, :, 0])
+    stance = stance_mask(f.events(), side, f.t0 + np.arange(f.T) / f.rate, margin=0)
+    return fp.Foot(heel, toe, stance)
+
+
+def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-points",
+             threshold_n: float = fp.DEFAULT_THRESHOLD_N, contact_radius: float = 0.15,
+             gravity: np.ndarray | None = None, require_plates: bool = True) -> Trial:
+    """One leg (``side``) of a C3D gait trial as a :class:`Trial` (module docstring):
+    foot, shank, thigh with the pelvis above, loads ``plate1``… on the foot (the plates this
+    foot touches; ``unmeasured``, NaN where the events put the foot on the ground off the
+    plates), events, body mass and height. ``require_plates``: a file without force plates
+    raises :class:`DataError` (joint moments need them), else reads the kinematics (with only
+    the ``unmeasured`` load when the file has events). ``gravity``: (3,) m/s² ICS, default
+    from the plates' normals."""
+    if side not in SIDES:
+        raise DataError(f"side {side!r}: expected one of {sorted(SIDES)}")
+    if frames not in FRAMES:
+        raise DataError(f"frames {frames!r}: expected one of {FRAMES}")
+    f = C3DFile(path)
+    notes: List[str] = []
+    legs = {}
+    for sd, s in SIDES.items():
+        try:
+            legs[sd] = _leg_axis_points(f, s) if frames == "axis-points" else _leg_markers(f, s, sd)
+        except DataError:
+            if sd == side:
+                raise
+            notes.append(f"{sd} leg: no frames ({frames}); its foot is not a candidate for the plates")
+    leg = legs[side]
+    data = f.plate_data(threshold_n)
+    if not data:
+        if require_plates:
+            raise DataError(f"{f.path}: no force plates (FORCE_PLATFORM:USED = 0 or absent): joint moments "
+                            "need the ground reaction; read_c3d(..., require_plates=False) reads the kinematics only")
+        notes.append("no force plates in the file: the trial has no external loads")
+    if gravity is None:
+        if data:
+            up = -np.mean([d.plate.frame[:, 2] for d in data], axis=0)
+            axis = int(np.argmax(np.abs(up)))
+            up_axis = np.zeros(3)
+            up_axis[axis] = np.sign(up[axis])
+        else:
+            up_axis = np.array([0.0, 0.0, 1.0])
+        gravity = -9.81 * up_axis + 0.0  # + 0.0: no −0.0 components in the note
+        notes.append(f"gravity {gravity.tolist()} m/s² (vertical {'from the plate normals' if data else 'assumed Z'})")
+    g = np.asarray(gravity, float)
+    up = -g / np.linalg.norm(g)
+    loads: Dict[str, Load] = {}
+    feet = {sd: _foot(f, SIDES[sd], sd, legs[sd]) for sd in legs}
+    covered = np.zeros(f.T, bool)  # frames where a plate's load on this foot is known or NaN
+    events_stance = stance_mask(f.events(), side, f.t0 + np.arange(f.T) / f.rate, margin=-STANCE_SLACK)
+    for d in data:
+        notes += d.notes
+        if not d.contact.any():
+            notes.append(f"{d.name}: never loaded above {threshold_n:g} N: ignored")
+            continue
+        a = fp.assign_feet(d, feet, up, f.rate, contact_radius)
+        notes += a.notes
+        mine = a.frames.get(side, np.zeros(f.T, bool))
+        # frames where the plate's wrench is missing (NaN analog samples) and this foot is over it
+        lost = ~np.all(np.isfinite(d.F), axis=1) & _over_plate(d.plate, feet[side], up, f.rate, events_stance)
+        if not (mine.any() or lost.any()):
+            continue
+        covered |= mine | lost
+        on = mine & d.contact
+        cop = np.where(on[:, None], d.cop, d.plate.centre)
+        grf = np.where(on[:, None], d.F, 0.0)
+        grm = np.where(on[:, None], d.free, 0.0)
+        amb = (a.ambiguous & mine) | lost
+        grf[amb] = grm[amb] = cop[amb] = np.nan
+        loads[d.name] = Load(cop=cop, grf=grf, grm=grm, segment="foot")
+    # Stance widened by STANCE_SLACK frames (events and plate thresholds differ by a frame or
+    # two): a stance frame with no plate measuring this foot has an unknown load, NaN, never zero.
+    ft = feet[side]
+    stance = stance_mask(f.events(), side, f.t0 + np.arange(f.T) / f.rate, margin=-STANCE_SLACK)
+    how = "from the events"
+    if stance is None:  # no events of this side: the foot on the floor by its heel/toe height and speed
+        level = float(np.mean([d.plate.centre @ up for d in data])) if data else float(
+            np.nanpercentile(np.concatenate([ft.heel @ up, ft.toe @ up]), 2)) - 0.04
+        low = fp.grounded(ft.heel, up, level, f.rate) | fp.grounded(ft.toe, up, level, f.rate)
+        stance = _dilate(low, STANCE_SLACK)
+        how = (f"no {side} events: judged from the heel/toe markers below 0.08 m "
+               f"{'over the plates' if data else 'above the lowest foot marker'} and slower than 0.5 m/s")
+    over = np.zeros(f.T, bool)  # over a plate that measures (a frame below its threshold: a zero load, known)
+    for d in data:
+        if d.contact.any():
+            over |= fp.on_plate(d.plate, ft.heel, up, f.rate, stance) | fp.on_plate(d.plate, ft.toe, up, f.rate, stance)
+    off = stance & ~covered & ~over
+    if off.any():
+        grf = np.zeros((f.T, 3))
+        grf[off] = np.nan
+        loads["unmeasured"] = Load(cop=np.where(off[:, None], np.nan, np.zeros((f.T, 3))), grf=grf, grm=grf.copy(),
+                                   segment="foot")
+        notes.append(f"{side} foot in stance ({how}) without a plate under it at {int(off.sum())} "
+                     "frame(s): its ground reaction is unknown there (load 'unmeasured', NaN)")
+    active = {n: np.any(np.nan_to_num(ld.grf) != 0, axis=1) for n, ld in loads.items() if n != "unmeasured"}
+    names = list(active)
+    for i, a in enumerate(names):
+        for b in names[i + 1:]:
+            k = int((active[a] & active[b]).sum())
+            if k:
+                notes.append(f"{side} foot on two plates at once ({a} and {b}, {k} frame(s)): both loads applied")
+    lengths: Dict[str, float] = {}
+    s = SIDES[side]
+    if f"{s}TOE" in f.points:
+        with np.errstate(invalid="ignore"):
+            d = np.linalg.norm(f.points[f"{s}TOE"] - leg["p_foot"], axis=1)
+        if np.isfinite(d).any():
+            lengths["foot"] = float(np.nanmedian(d))
+    p = np.stack([leg["p_foot"], leg["p_shank"], leg["p_thigh"]], axis=1)
+    R = np.stack([leg["R_foot"], leg["R_shank"], leg["R_thigh"]], axis=1)
+    return Trial(
+        name=f"{f.path.stem} ({side})", rate=f.rate, segments=("foot", "shank", "thigh"), p=p, R=R,
+        R_above=leg["R_pelvis"], p_above=leg["p_pelvis"], w=None, loads=loads, gravity=g,
+        body_mass=f.body_mass(), height=f.height(), chain=None, events=f.events(),
+        joint_names=("ankle", "knee", "hip"), joint_sequences=("zyx", "zxy", "zxy"), t0=f.t0,
+        side=side, lengths=lengths or None, notes=notes,
+    )

@@ -1,0 +1,350 @@
+"""From poses to the inputs of the dynamics: quaternions, derivatives, zero-lag filters.
+
+Named processing choices (docs/method.md §6):
+
+* Rotation matrix → quaternion by Shepperd's method (the largest of ``1 + tr``,
+  ``1 + 2R_xx − tr``, ``1 + 2R_yy − tr``, ``1 + 2R_zz − tr`` picks the stable formula, no
+  singularity), then sign continuity (``q`` and ``−q`` are one attitude: flip when
+  ``q_k · q_{k−1} < 0``, comparing across gaps with the last finite frame), then the residual
+  ``max |R(q) − R|`` checked.
+* Derivatives: ``"central"`` differences with MATLAB ``gradient`` semantics (central inside,
+  one-sided first differences at the two ends: ``numpy.gradient(edge_order=1)``), or a cubic
+  ``"spline"`` (``scipy.interpolate.make_smoothing_spline``, smoothing by generalised
+  cross-validation unless ``lam`` is given) differentiated analytically.
+* Zero-lag Butterworth: ``scipy.signal.butter(order, fc / (f / 2))`` run forward and backward
+  by ``filtfilt`` with MATLAB's edge handling: odd reflection of ``3 (max(len(a), len(b)) − 1)``
+  samples at each end, initial conditions from ``lfilter_zi`` (scipy's default pads
+  ``3 max(len(a), len(b))``, three samples more: 15 against 12 for order 4; we set ``padlen``
+  so the Dumas toolbox's numbers are reproduced).
+* Two orders, by name: ``"differentiate-then-filter"`` (the Dumas toolbox:
+  ``q̇ = gradient(q)``, ``q̈ = gradient(q̇)``, ``p̈ = gradient(gradient(p))``, then ω, α and the
+  centre-of-mass acceleration of Eqs. 21–23 formed, and only those filtered; they feed the
+  ``entry="motion"`` of :func:`gidsym.evaluate`), and ``"filter-then-differentiate"`` (filter
+  ``p`` and the quaternion components, renormalise ``q``, then differentiate; entry
+  ``"quaternion"``).
+
+Missing frames (NaN) split a signal into runs of finite frames; each run is differentiated and
+filtered on its own, so a gap never spreads. A run too short for the filter (``≤ padlen``
+frames) or for a derivative (1 frame) becomes NaN and is reported.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Dict, List, Tuple
+
+import numpy as np
+
+from ..core import dynamics
+from ..core import spatial as sp
+from ..errors import DataError
+
+#: Largest accepted residual max |R(q) − R| after the quaternion extraction.
+RESIDUAL_TOL = 1e-9
+
+DERIVATIVES = ("differentiate-then-filter", "filter-then-differentiate")
+DIFFERENTIATORS = ("central", "spline")
+
+
+# -- quaternions ----------------------------------------------------------------------------------
+def quaternion_from_matrix(R: np.ndarray) -> np.ndarray:
+    """Shepperd's extraction: ``R`` (..., 3, 3) SCS → ICS rotations → unit ``q`` (..., 4),
+    scalar first, with ``R(q) = R``. NaN matrices give NaN quaternions. No sign continuity
+    (see :func:`quaternion_continuity`)."""
+    R = np.asarray(R, dtype=float)
+    shape = R.shape[:-2]
+    M = R.reshape(-1, 3, 3)
+    q = np.full((M.shape[0], 4), np.nan)
+    ok = np.all(np.isfinite(M), axis=(1, 2))
+    M = M[ok]
+    tr = M[:, 0, 0] + M[:, 1, 1] + M[:, 2, 2]
+    cand = np.stack([1 + tr, 1 + 2 * M[:, 0, 0] - tr, 1 + 2 * M[:, 1, 1] - tr, 1 + 2 * M[:, 2, 2] - tr], axis=1)
+    k = np.argmax(cand, axis=1)
+    out = np.empty((M.shape[0], 4))
+    d32, d13, d21 = M[:, 2, 1] - M[:, 1, 2], M[:, 0, 2] - M[:, 2, 0], M[:, 1, 0] - M[:, 0, 1]
+    s32, s13, s21 = M[:, 2, 1] + M[:, 1, 2], M[:, 0, 2] + M[:, 2, 0], M[:, 1, 0] + M[:, 0, 1]
+    two = 2 * np.sqrt(np.max(cand, axis=1))  # 4 |q_k|
+    # each case: the largest component from the diagonal, the others from off-diagonal terms
+    rows = {
+        0: (0.25 * two, d32 / two, d13 / two, d21 / two),
+        1: (d32 / two, 0.25 * two, s21 / two, s13 / two),
+        2: (d13 / two, s21 / two, 0.25 * two, s32 / two),
+        3: (d21 / two, s13 / two, s32 / two, 0.25 * two),
+    }
+    for case, comps in rows.items():
+        sel = k == case
+        out[sel] = np.stack(comps, axis=1)[sel]
+    out /= np.linalg.norm(out, axis=1, keepdims=True)
+    q[ok] = out
+    return q.reshape(shape + (4,))
+
+
+def quaternion_continuity(q: np.ndarray) -> np.ndarray:
+    """Flip signs along the frame axis (axis 0) so that consecutive finite frames have
+    ``q_k · q_prev ≥ 0`` (``prev``: the last finite frame, across gaps). ``q`` (T, ..., 4)."""
+    q = np.array(q, dtype=float, copy=True)
+    flat = q.reshape(q.shape[0], -1, 4)
+    for j in range(flat.shape[1]):
+        prev = None
+        for t in range(flat.shape[0]):
+            if not np.all(np.isfinite(flat[t, j])):
+                continue
+            if prev is not None and np.dot(flat[t, j], prev) < 0:
+                flat[t, j] = -flat[t, j]
+            prev = flat[t, j]
+    return flat.reshape(q.shape)
+
+
+def matrix_from_quaternion(q: np.ndarray) -> np.ndarray:
+    """``R(q)`` (..., 3, 3) of Eq. 24 (the model's own kernel, :func:`gidsym.core.spatial.attitude_matrix`)."""
+    q = np.asarray(q, dtype=float)
+    R = sp.attitude_matrix(tuple(q[..., k] for k in range(4)))
+    return np.stack([np.stack(row, axis=-1) for row in R], axis=-2)
+
+
+def quaternion_product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a ⊗ b`` (..., 4) of quaternion arrays (..., 4), broadcast (:func:`gidsym.core.spatial.quat_mul`)."""
+    a, b = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(b, dtype=float))
+    return np.stack(sp.quat_mul(tuple(a[..., k] for k in range(4)), tuple(b[..., k] for k in range(4))), axis=-1)
+
+
+def quaternions(R: np.ndarray, what: str = "R", names: Tuple[str, ...] | None = None) -> np.ndarray:
+    """``R`` (T, n, 3, 3) → continuous unit quaternions (T, n, 4), residual checked: raises
+    :class:`DataError` if ``max |R(q) − R| > RESIDUAL_TOL`` at any finite frame."""
+    q = quaternion_continuity(quaternion_from_matrix(R))
+    with np.errstate(invalid="ignore"):
+        res = np.max(np.abs(matrix_from_quaternion(q) - R), axis=(-2, -1))
+    bad = np.isfinite(res) & (res > RESIDUAL_TOL)
+    if np.any(bad):
+        idx = np.argwhere(bad)[0]
+        seg = f", segment {names[idx[1]]!r}" if names is not None and len(idx) > 1 else ""
+        raise DataError(f"{what}{seg}, frame {idx[0]}: quaternion residual max |R(q) − R| = "
+                        f"{res[tuple(idx)]:.3g} > {RESIDUAL_TOL:g}: the matrix is not a rotation")
+    return q
+
+
+# -- runs of finite frames --------------------------------------------------------------------------
+def finite_runs(mask: np.ndarray) -> List[Tuple[int, int]]:
+    """``[(start, stop), ...]`` half-open runs where ``mask`` (T,) is True."""
+    m = np.concatenate([[False], np.asarray(mask, bool), [False]])
+    d = np.diff(m.astype(int))
+    return [(int(a), int(b)) for a, b in zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1))]
+
+
+def frame_ranges(frames: np.ndarray, most: int = 6) -> str:
+    """Frame indices as runs: ``[3, 4, 5, 9]`` → ``"3–5, 9"`` (at most ``most`` runs shown)."""
+    frames = np.asarray(frames, int)
+    if frames.size == 0:
+        return "none"
+    mask = np.zeros(int(frames.max()) + 1, bool)
+    mask[frames] = True
+    parts = [f"{a}" if b - a == 1 else f"{a}–{b - 1}" for a, b in finite_runs(mask)]
+    return ", ".join(parts[:most]) + (f", … ({len(parts)} ranges)" if len(parts) > most else "")
+
+
+def by_runs(fn: Callable[[np.ndarray], np.ndarray], x: np.ndarray, min_len: int = 1,
+            notes: List[str] | None = None, what: str = "signal") -> np.ndarray:
+    """Apply ``fn`` to each run of frames where all of ``x[t]`` is finite (axis 0); frames of
+    runs shorter than ``min_len`` (and missing frames) are NaN in the output, and noted."""
+    x = np.asarray(x, dtype=float)
+    out: np.ndarray | None = None
+    finite = np.all(np.isfinite(x.reshape(x.shape[0], -1)), axis=1)
+    for a, b in finite_runs(finite):
+        if b - a < min_len:
+            if notes is not None:
+                notes.append(f"{what}: frames {a}–{b - 1} ({b - a} frame(s) between gaps) "
+                             f"too short to process (needs ≥ {min_len}): set to NaN")
+            continue
+        y = fn(x[a:b])
+        if out is None:
+            out = np.full((x.shape[0],) + y.shape[1:], np.nan)
+        out[a:b] = y
+    if out is None:  # no run long enough: the output has the input's shape (fn keeps widths here)
+        out = np.full(x.shape, np.nan)
+    return out
+
+
+# -- derivatives and filters ----------------------------------------------------------------------
+def gradient(x: np.ndarray, dt: float) -> np.ndarray:
+    """MATLAB ``gradient(x, dt)`` along axis 0: central differences inside, one-sided at the
+    ends (one finite run; see :class:`Differentiator` for signals with gaps)."""
+    x = np.asarray(x, dtype=float)
+    if x.shape[0] < 2:
+        return np.full(x.shape, np.nan)
+    return np.gradient(x, dt, axis=0, edge_order=1)
+
+
+def spline_derivatives(x: np.ndarray, dt: float, lam: float | None = None) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Cubic smoothing spline along axis 0 (``make_smoothing_spline``; ``lam`` None: GCV):
+    ``(value, first, second derivative)`` at the samples."""
+    x = np.asarray(x, dtype=float)
+    from scipy import interpolate
+
+    t = np.arange(x.shape[0]) * dt
+    flat = x.reshape(x.shape[0], -1)
+    outs = [np.empty_like(flat) for _ in range(3)]
+    for j in range(flat.shape[1]):
+        s = interpolate.make_smoothing_spline(t, flat[:, j], lam=lam)
+        for k in range(3):
+            outs[k][:, j] = s(t, nu=k)
+    return tuple(o.reshape(x.shape) for o in outs)  # type: ignore[return-value]
+
+
+def butter_coefficients(rate: float, cutoff_hz: float, order: int = 4) -> Tuple[np.ndarray, np.ndarray]:
+    """MATLAB ``butter(order, fc / (f / 2))``: low-pass ``(b, a)``."""
+    if not (0 < cutoff_hz < rate / 2):
+        raise DataError(f"cut-off {cutoff_hz!r} Hz: expected 0 < fc < half the sampling rate ({rate / 2:g} Hz)")
+    if int(order) != order or order < 1:
+        raise DataError(f"filter order {order!r}: expected a positive integer")
+    from scipy import signal  # lazy: scipy.signal costs ~0.5 s to import
+
+    b, a = signal.butter(int(order), cutoff_hz / (rate / 2))
+    return b, a
+
+
+def padlen(b: np.ndarray, a: np.ndarray) -> int:
+    """MATLAB ``filtfilt``'s edge padding: ``3 (max(len(a), len(b)) − 1)`` samples."""
+    return 3 * (max(len(a), len(b)) - 1)
+
+
+def butterworth(x: np.ndarray, rate: float, cutoff_hz: float, order: int = 4) -> np.ndarray:
+    """Zero-lag low-pass along axis 0 (one finite run): ``filtfilt(butter(order, fc/(f/2)))``
+    with MATLAB's padding. The effective order is ``2 × order`` (forward and backward)."""
+    b, a = butter_coefficients(rate, cutoff_hz, order)
+    x = np.asarray(x, dtype=float)
+    n = padlen(b, a)
+    if x.shape[0] <= n:
+        raise DataError(f"{x.shape[0]} frames: too few to filter (MATLAB filtfilt needs more than {n})")
+    from scipy import signal
+
+    return signal.filtfilt(b, a, x, axis=0, padtype="odd", padlen=n)
+
+
+@dataclass
+class Differentiator:
+    """Derivatives and filter of one trial's settings, applied run by run (gaps kept)."""
+
+    rate: float
+    cutoff_hz: float | None = 6.0
+    order: int = 4
+    method: str = "central"
+    lam: float | None = None
+    notes: List[str] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        if self.method not in DIFFERENTIATORS:
+            raise DataError(f"differentiator {self.method!r}: expected one of {DIFFERENTIATORS}")
+        if self.cutoff_hz is not None:
+            b, a = butter_coefficients(self.rate, self.cutoff_hz, self.order)
+            self._min_len = padlen(b, a) + 1
+        else:
+            self._min_len = 2 if self.method == "central" else 4
+
+    @property
+    def dt(self) -> float:
+        return 1.0 / self.rate
+
+    def filter(self, x: np.ndarray, what: str = "signal", note: bool = True) -> np.ndarray:
+        """The zero-lag low-pass of ``x`` along axis 0, run by run (runs too short: NaN,
+        noted in :attr:`notes` when ``note``)."""
+        if self.cutoff_hz is None:
+            return np.array(x, dtype=float)
+        return by_runs(lambda v: butterworth(v, self.rate, self.cutoff_hz, self.order), x,  # type: ignore[arg-type]
+                       self._min_len, self.notes if note else None, what)
+
+    def derivatives(self, x: np.ndarray, what: str = "signal") -> Tuple[np.ndarray, np.ndarray]:
+        """First and second time derivatives, run by run."""
+        if self.method == "central":
+            d1 = by_runs(lambda v: gradient(v, self.dt), x, self._min_len, self.notes, what)
+            d2 = by_runs(lambda v: gradient(v, self.dt), d1, self._min_len)
+            return d1, d2
+        k = x.shape[-1]
+        both = by_runs(lambda v: np.concatenate(spline_derivatives(v, self.dt, self.lam)[1:], axis=-1),
+                       x, max(self._min_len, 4), self.notes, what)
+        if both.shape[-1] != 2 * k:  # nothing long enough to fit
+            both = np.full(x.shape[:-1] + (2 * k,), np.nan)
+        return both[..., :k], both[..., k:]
+
+
+# -- the two orders ------------------------------------------------------------------------------------
+def _q_tuple(q: np.ndarray) -> Tuple[np.ndarray, ...]:
+    return tuple(q[..., k] for k in range(4))
+
+
+def _stack(v: Tuple) -> np.ndarray:  # type: ignore[type-arg]
+    return np.stack(np.broadcast_arrays(*v), axis=-1)
+
+
+def angular_velocity(q: np.ndarray, qdot: np.ndarray) -> np.ndarray:
+    """Eq. 22, ICS: ``[0; ω] = 2 q̇ ⊗ q*`` (..., 3) from (..., 4) arrays
+    (:func:`gidsym.core.dynamics.angular_velocity`)."""
+    return _stack(dynamics.angular_velocity(_q_tuple(qdot), sp.quat_conj(_q_tuple(q))))
+
+
+def angular_acceleration(q: np.ndarray, qdot: np.ndarray, qddot: np.ndarray) -> np.ndarray:
+    """Eq. 23, ICS: ``[0; α] = 2 (q̈ ⊗ q* + q̇ ⊗ q̇*)`` (..., 3) from (..., 4) arrays
+    (:func:`gidsym.core.dynamics.angular_acceleration`)."""
+    Q, Qd = _q_tuple(q), _q_tuple(qdot)
+    return _stack(dynamics.angular_acceleration(Qd, _q_tuple(qddot), sp.quat_conj(Q), sp.quat_conj(Qd)))
+
+
+def differentiate_then_filter(diff: Differentiator, p: np.ndarray, q: np.ndarray, com: np.ndarray,
+                              names: Tuple[str, ...]) -> Dict[str, np.ndarray]:
+    """The Dumas toolbox order (module docstring): ``p`` (T, n, 3), ``q`` (T, n, 4), ``com``
+    (n, 3) SCS → ``omega``, ``alpha``, ``acom`` (filtered, ICS, (T, n, 3)) and ``pdot``
+    (filtered ``gradient(p)``). ``p``, ``q`` themselves are used as given.
+
+    Also ``acom_com`` (T, n, 3, 3): ``∂acom/∂c^s``, how the centre-of-mass acceleration given
+    to the model moves with the centre of mass (column ``k``: the filtered acceleration of
+    the point at ``e_k`` of the SCS relative to ``P``). ``acom`` is affine in ``c^s`` (the
+    filter is linear), so this is exact: ``acom(c) = acom(0) + acom_com c``; the uncertainty
+    propagation needs it, as ``entry="motion"`` takes ``acom`` as an input."""
+    T, n = p.shape[:2]
+    out = {k: np.full((T, n, 3), np.nan) for k in ("omega", "alpha", "acom", "pdot")}
+    out["acom_com"] = np.full((T, n, 3, 3), np.nan)
+    zero3 = (np.zeros(T),) * 3
+    for i in range(n):
+        what = f"segment {names[i]!r}"
+        ok = np.all(np.isfinite(p[:, i]), axis=1) & np.all(np.isfinite(q[:, i]), axis=1)
+        pq = np.where(ok[:, None], np.concatenate([p[:, i], q[:, i]], axis=1), np.nan)
+        d1, d2 = diff.derivatives(pq, what)
+        pdot, pddot = d1[:, :3], d2[:, :3]
+        qdot, qddot = d1[:, 3:], d2[:, 3:]
+        qi = pq[:, 3:]
+        Q, Qd, Qdd = _q_tuple(qi), _q_tuple(qdot), _q_tuple(qddot)
+        omega = angular_velocity(qi, qdot)
+        alpha = angular_acceleration(qi, qdot, qddot)  # Eq. 23 in full, as the toolbox
+        # Eq. 21 through the model's own paper-form kernel (inertia irrelevant here)
+        c = tuple(float(v) for v in com[i])
+        terms = dynamics.inertial_terms_paper(tuple(pddot[:, k] for k in range(3)), Q, Qd, Qdd, c,
+                                              (0.0,) * 6)
+        acom = _stack(terms.acom)
+        out["omega"][:, i] = diff.filter(omega, f"{what} angular velocity")
+        out["alpha"][:, i] = diff.filter(alpha, f"{what} angular acceleration")
+        out["acom"][:, i] = diff.filter(acom, f"{what} centre-of-mass acceleration")
+        out["pdot"][:, i] = diff.filter(pdot, f"{what} velocity")
+        for k in range(3):
+            e_k = tuple(float(j == k) for j in range(3))
+            rel = dynamics.inertial_terms_paper(zero3, Q, Qd, Qdd, e_k, (0.0,) * 6).acom
+            out["acom_com"][:, i, :, k] = diff.filter(_stack(rel), what, note=False)
+    return out
+
+
+def filter_then_differentiate(diff: Differentiator, p: np.ndarray, q: np.ndarray,
+                              names: Tuple[str, ...]) -> Dict[str, np.ndarray]:
+    """Filter ``p`` and ``q`` (renormalised), then differentiate: ``p``, ``pdot``, ``pddot``
+    (T, n, 3), ``q``, ``qdot``, ``qddot`` (T, n, 4), ``omega`` (T, n, 3) ICS."""
+    T, n = p.shape[:2]
+    out = {k: np.full((T, n, 3), np.nan) for k in ("p", "pdot", "pddot", "omega")}
+    out.update({k: np.full((T, n, 4), np.nan) for k in ("q", "qdot", "qddot")})
+    for i in range(n):
+        what = f"segment {names[i]!r}"
+        ok = np.all(np.isfinite(p[:, i]), axis=1) & np.all(np.isfinite(q[:, i]), axis=1)
+        pq = np.where(ok[:, None], np.concatenate([p[:, i], q[:, i]], axis=1), np.nan)
+        f = diff.filter(pq, what)
+        f[:, 3:] /= np.linalg.norm(f[:, 3:], axis=1, keepdims=True)
+        d1, d2 = diff.derivatives(f, what)
+        out["p"][:, i], out["pdot"][:, i], out["pddot"][:, i] = f[:, :3], d1[:, :3], d2[:, :3]
+        out["q"][:, i], out["qdot"][:, i], out["qddot"][:, i] = f[:, 3:], d1[:, 3:], d2[:, 3:]
+        out["omega"][:, i] = angular_velocity(f[:, 3:], d1[:, 3:])
+    return out

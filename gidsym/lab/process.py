@@ -1,0 +1,314 @@
+"""A trial through the dynamics: :func:`process` → :class:`Result`.
+
+The steps, each named by an argument (docs/method.md §6):
+
+1. the chain: the trial's own (BSPs stored with it), else a preset (``lower_limb`` for
+   foot/shank/thigh, ``upper_limb`` for hand/forearm/arm) scaled by the trial's body mass and
+   its measured segment lengths, mirrored for the left side; its loads are the trial's loads;
+2. quaternions from the rotation matrices (Shepperd, sign continuity, residual checked);
+3. derivatives in the named order, ``"differentiate-then-filter"`` (the Dumas toolbox, through
+   ``entry="motion"``) or ``"filter-then-differentiate"`` (``entry="quaternion"``), central
+   differences or splines, zero-lag Butterworth of ``order`` at ``cutoff_hz``
+   (``None``: no filter), see :mod:`gidsym.lab.kinematics`;
+4. the dynamics on the chosen backend (``"numpy"`` reference, ``"casadi"``, ``"c"``).
+
+Missing frames stay NaN (a segment's missing frames make its own and every proximal wrench
+NaN there, never the others' frames); they are listed in ``Result.missing`` and ``notes``.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field, replace
+from typing import Any, Dict, List, Mapping, Sequence
+
+import numpy as np
+
+from ..api import evaluate
+from ..model.bsp import lower_limb, upper_limb
+from ..errors import DataError
+from ..model.chain import Chain
+from .kinematics import DERIVATIVES, Differentiator, differentiate_then_filter, filter_then_differentiate, frame_ranges, matrix_from_quaternion, quaternions
+from .trial import Trial
+
+log = logging.getLogger("gidsym")
+
+PRESET_FOR = {("foot", "shank", "thigh"): lower_limb, ("hand", "forearm", "arm"): upper_limb}
+
+
+@dataclass
+class Result:
+    """The joint wrenches of a processed trial, and the kinematics that produced them.
+
+    ``F``, ``M`` (T, n, 3): the wrench ON each segment AT its proximal point BY its proximal
+    neighbour (N, N·m, ICS), segments in chain order (for foot, shank, thigh: ankle, knee,
+    hip); ``q`` (T, n, 4), ``R`` (T, n, 3, 3) the attitudes used; ``omega`` (T, n, 3) angular
+    velocities (rad/s, ICS, filtered as the derivatives were); ``p``, ``pdot`` (T, n, 3)
+    proximal points and their velocities (ICS); ``omega_above``, ``pdot_above`` (T, 3) of the
+    segment above the chain (or ``None``); ``time`` (T,) s. ``missing``: segment → frames where
+    its wrench is NaN; ``notes``: what was done and found; ``settings``: the choices made.
+
+    ``entry`` and ``inputs``: the batch the dynamics were evaluated on
+    (``gidsym.evaluate(chain, entry=entry, **inputs)`` gives ``F``, ``M`` again): ``p``, ``q``,
+    ``omega``, ``alpha``, ``acom`` for ``"motion"`` (the toolbox order), ``p``, ``pddot``, ``q``,
+    ``qdot``, ``qddot`` for ``"quaternion"``, then ``gravity`` and ``cop_L``, ``grf_L``,
+    ``grm_L`` per load. ``acom_com`` (T, n, 3, 3): ``∂acom/∂c^s`` for the motion entry (the
+    centre-of-mass acceleration is an input there, computed from the centre of mass), else
+    ``None``; :meth:`propagate` uses it.
+
+    ``R_above`` (T, 3, 3), ``p_above`` (T, 3) and ``w`` (T, n + 1, 3): the attitude and
+    proximal point of the segment above and the natural-coordinate ``w`` axes the outputs use
+    (the top joint's proximal frame, the JCS ``e1``, the top joint's power) when they differ
+    from the trial's: with ``"filter-then-differentiate"`` they are filtered like ``R`` and
+    ``p`` (the quaternion of ``R_above`` and each ``w`` filtered and renormalised), so the
+    JCS never mixes filtered and raw attitudes. ``None`` (the toolbox order, which uses the
+    poses as given): the trial's own.
+    """
+
+    trial: Trial
+    chain: Chain
+    F: np.ndarray
+    M: np.ndarray
+    q: np.ndarray
+    R: np.ndarray
+    omega: np.ndarray
+    p: np.ndarray
+    pdot: np.ndarray
+    omega_above: np.ndarray | None
+    pdot_above: np.ndarray | None
+    time: np.ndarray
+    missing: Dict[str, np.ndarray] = field(default_factory=dict)
+    notes: List[str] = field(default_factory=list)
+    settings: Dict[str, Any] = field(default_factory=dict)
+    entry: str = "quaternion"
+    inputs: Dict[str, np.ndarray] = field(default_factory=dict)
+    acom_com: np.ndarray | None = None
+    R_above: np.ndarray | None = None
+    p_above: np.ndarray | None = None
+    w: np.ndarray | None = None
+
+    def joint_wrench(self, frame: str = "jcs", projection: str = "non-orthogonal") -> Dict[str, np.ndarray]:
+        """Joint forces and moments in ``frame`` (``"ics"``, ``"proximal"``, ``"distal"``,
+        ``"jcs"``): ``{"F", "M"}`` (T, n, 3), JCS components in the order (e1, e2, e3)
+        (see :func:`gidsym.lab.outputs.joint_wrench`)."""
+        from . import outputs
+
+        return outputs.joint_wrench(self, frame=frame, projection=projection)  # type: ignore[no-any-return]
+
+    def power(self) -> np.ndarray:
+        """Joint powers (see :func:`gidsym.lab.outputs.joint_power`)."""
+        from . import outputs
+
+        return outputs.joint_power(self)  # type: ignore[no-any-return]
+
+    def normalised(self, quantity: str = "M", frame: str = "jcs", projection: str = "non-orthogonal",
+                   cycle: Any = None, points: int = 101, by: str | None = None) -> np.ndarray:
+        """A quantity over one gait cycle, resampled to ``points`` instants from 0 to 100 %.
+
+        ``quantity``: ``"M"``, ``"F"`` ((points, n, 3), components in ``frame``, as
+        :meth:`joint_wrench`) or ``"power"`` ((points, n), :meth:`power`); ``cycle``: ``None``
+        (the first complete cycle of the trial's events, of its side), an index into
+        :func:`gidsym.lab.outputs.gait_cycles` of the events, a :class:`gidsym.lab.outputs.Cycle` or a
+        ``(start, end)`` pair in s; ``by``: ``None`` (SI units) or a normalisation of
+        :func:`gidsym.lab.outputs.normalise` (``"mass"``: per kg of body mass, ``"weight"``,
+        ``"weight-height"``). See :func:`gidsym.lab.outputs.cycle_curves`."""
+        from . import outputs
+
+        return outputs.cycle_curves(self, quantity, frame, projection, cycle, points, by)  # type: ignore[no-any-return]
+
+    def propagate(self, std: Mapping[str, Any] | None = None, cov: object = None,
+                  params: Sequence[str] | None = None, backend: str = "casadi",
+                  threads: int = 1) -> Dict[str, Any]:
+        """First-order uncertainty of ``F``, ``M`` (:func:`gidsym.propagate` on :attr:`inputs`,
+        same ``std``, ``cov``, ``params`` names, e.g. ``{"mass": "10%", "com": 0.02}``).
+
+        With the motion entry the centre-of-mass acceleration ``acom`` is an input computed
+        from the centre of mass: each ``seg.com.k`` parameter then carries its effect on
+        ``seg.acom`` (:attr:`acom_com`, the ``derived`` argument of :func:`gidsym.propagate`),
+        so the result is the derivative of the whole processing, not of the model alone.
+        Returns :func:`gidsym.propagate`'s dict (``F_std``, ``M_std``, ``F_cov``, ``M_cov``...)."""
+        from ..derivatives.uncertainty import propagate
+
+        if not self.inputs:
+            raise DataError("this Result holds no batch inputs (Result.inputs): it was not made by "
+                            "gidsym.process; call gidsym.propagate with the arrays instead")
+        derived = None
+        if self.acom_com is not None:
+            derived = {f"{seg}.com.{'xyz'[k]}": {f"{seg}.acom.{'xyz'[j]}": self.acom_com[:, i, j, k] for j in range(3)}
+                       for i, seg in enumerate(self.chain.names) for k in range(3)}
+        return propagate(self.chain, std, cov, params, backend, entry=self.entry, threads=threads,
+                         derived=derived, **self.inputs)
+
+
+def segment_lengths(trial: Trial) -> Dict[str, float]:
+    """Lengths (m) of the trial's segments: the trial's own ``lengths``, else for every
+    non-terminal segment the median distance between its proximal point and the next distal
+    one (``p_i − p_{i−1}``)."""
+    out: Dict[str, float] = {}
+    for i in range(1, trial.n):
+        with np.errstate(invalid="ignore"):
+            d = np.linalg.norm(trial.p[:, i] - trial.p[:, i - 1], axis=1)
+        if np.isfinite(d).any():
+            out[trial.segments[i]] = float(np.nanmedian(d))
+    out.update(trial.lengths or {})
+    return out
+
+
+def scaled_preset(trial: Trial, name: str | None = None) -> Chain:
+    """The preset ``name`` (``"lower_limb"`` or ``"upper_limb"``; default: the one whose
+    segments are the trial's) scaled by the trial's body mass and measured segment lengths
+    (:func:`segment_lengths`), for the trial's side (mirrored for the left)."""
+    maker = PRESET_FOR.get(tuple(trial.segments))
+    segments_of = {f.__name__: "/".join(k) for k, f in PRESET_FOR.items()}
+    if name is not None and (maker is None or maker.__name__ != name):
+        fits = f"; they fit the {maker.__name__!r} preset" if maker is not None else "; they fit no preset"
+        what = (f"is for the segments {segments_of[name]}" if name in segments_of else
+                f"is not a preset a trial can be scaled to (those are {', '.join(map(repr, segments_of))})")
+        raise DataError(f"trial {trial.name!r}: preset {name!r} was asked for, which {what}, but the trial has "
+                        f"the segments {'/'.join(trial.segments)}{fits}: ask for that one or give a chain "
+                        "(chain=, or a chain file)")
+    if maker is None:
+        raise DataError(f"trial {trial.name!r}: segments {'/'.join(trial.segments)} match no preset "
+                        f"({', '.join(f'{k}: {v}' for k, v in segments_of.items())}): "
+                        "give a chain (chain=, or a chain file)")
+    if trial.body_mass is None:
+        raise DataError(f"trial {trial.name!r}: no body mass in the trial to scale the "
+                        f"{maker.__name__} preset: set trial.body_mass or give a chain")
+    lengths = {k: v for k, v in segment_lengths(trial).items() if k in trial.segments}
+    return maker(body_mass=trial.body_mass, lengths=lengths, side=trial.side or "right")
+
+
+def chain_for(trial: Trial, chain: Chain | None = None) -> Chain:
+    """The chain a trial is processed with (module docstring, step 1), its loads the trial's."""
+    base = chain if chain is not None else trial.chain
+    if base is None:
+        base = scaled_preset(trial)
+    if tuple(base.names) != tuple(trial.segments):
+        raise DataError(f"chain {base.name!r} has segments {base.names}, trial {trial.name!r} has "
+                        f"{trial.segments}: they must match in order (terminal segment first)")
+    if not base.is_serial or any(p != (i + 1 if i + 1 < base.n else -1) for i, p in enumerate(base.parent_index)):
+        raise DataError(f"chain {base.name!r}: process() needs a serial chain listed terminal segment first")
+    loads = {s: tuple(k for k, ld in trial.loads.items() if ld.segment == s) for s in trial.segments}
+    segs = [replace(s, loads=loads[s.name]) for s in base.segments]
+    return Chain(segs, name=base.name)
+
+
+def process(
+    trial: Trial,
+    chain: Chain | None = None,
+    derivatives: str = "differentiate-then-filter",
+    cutoff_hz: float | None = 6.0,
+    order: int = 4,
+    backend: str = "numpy",
+    differentiator: str = "central",
+    spline_lam: float | None = None,
+) -> Result:
+    """Joint forces and moments of a trial (module docstring).
+
+    ``derivatives``: ``"differentiate-then-filter"`` (Dumas toolbox: gradient of q twice, ω,
+    α, centre-of-mass acceleration formed, then filtered) or ``"filter-then-differentiate"``;
+    ``cutoff_hz``, ``order``: the zero-lag Butterworth (``None``: unfiltered);
+    ``differentiator``: ``"central"`` (MATLAB gradient) or ``"spline"`` (smoothing spline,
+    ``spline_lam`` or GCV); ``backend``: ``"numpy"``, ``"casadi"`` or ``"c"``.
+    """
+    if derivatives not in DERIVATIVES:
+        raise DataError(f"derivatives {derivatives!r}: expected one of {DERIVATIVES}")
+    trial.validate()
+    chain = chain_for(trial, chain)
+    notes: List[str] = []
+    missing_in = trial.missing()
+    for s, frames in missing_in.items():
+        notes.append(f"segment {s!r}: pose missing at {len(frames)} frame(s) ({frame_ranges(frames)}): NaN there")
+    notes += _missing_frame_notes(trial)
+    diff = Differentiator(trial.rate, cutoff_hz, order, differentiator, spline_lam, notes)
+    q = quaternions(trial.R, f"trial {trial.name!r} R", trial.segments)
+    loads = load_inputs(trial)
+    for name, ld in trial.loads.items():
+        bad = ~np.all(np.isfinite(np.concatenate([ld.cop, ld.grf, ld.grm], axis=1)), axis=1)
+        if bad.any():
+            notes.append(f"load {name!r}: unknown at {int(bad.sum())} frame(s) ({frame_ranges(np.flatnonzero(bad))}): NaN there")
+    acom_com = None
+    com = chain.bsp_arrays()["com"]
+    if derivatives == "differentiate-then-filter":
+        if np.isnan(com).any():
+            raise DataError(f"chain {chain.name!r}: 'com' is free; differentiate-then-filter needs the "
+                            "centre of mass to form its acceleration: give the chain its values")
+        kin = differentiate_then_filter(diff, trial.p, q, com, trial.segments)
+        inputs = dict(p=trial.p, q=q, omega=kin["omega"], alpha=kin["alpha"], acom=kin["acom"])
+        entry = "motion"
+        p_used, q_used, omega, pdot, acom_com = trial.p, q, kin["omega"], kin["pdot"], kin["acom_com"]
+    else:
+        kin = filter_then_differentiate(diff, trial.p, q, trial.segments)
+        inputs = dict(p=kin["p"], pddot=kin["pddot"], q=kin["q"], qdot=kin["qdot"], qddot=kin["qddot"])
+        entry = "quaternion"
+        p_used, q_used, omega, pdot = kin["p"], kin["q"], kin["omega"], kin["pdot"]
+    inputs.update(gravity=trial.gravity, **loads)
+    out = evaluate(chain, backend, entry=entry, **inputs)
+    omega_above = pdot_above = R_above = p_above = w_used = None
+    if trial.R_above is not None and trial.p_above is not None:
+        qa = quaternions(trial.R_above[:, None], f"trial {trial.name!r} R_above", ("above",))
+        pa = trial.p_above[:, None]
+        if derivatives == "differentiate-then-filter":
+            ka = differentiate_then_filter(diff, pa, qa, np.zeros((1, 3)), ("above",))
+        else:
+            ka = filter_then_differentiate(diff, pa, qa, ("above",))
+            R_above, p_above = matrix_from_quaternion(ka["q"][:, 0]), ka["p"][:, 0]
+        omega_above, pdot_above = ka["omega"][:, 0], ka["pdot"][:, 0]
+    if derivatives == "filter-then-differentiate" and trial.w is not None:
+        w_used = filtered_directions(diff, trial.w, tuple(trial.segments) + ("above",))
+    R_used = trial.R if derivatives == "differentiate-then-filter" else matrix_from_quaternion(q_used)
+    nan = ~np.all(np.isfinite(np.concatenate([out["F"], out["M"]], axis=2)), axis=2)
+    missing = {s: np.flatnonzero(nan[:, i]) for i, s in enumerate(trial.segments) if nan[:, i].any()}
+    for s, frames in missing.items():
+        notes.append(f"joint wrench of {s!r}: NaN at {len(frames)} frame(s) ({frame_ranges(frames)})")
+    for msg in notes:
+        log.info("%s: %s", trial.name, msg)
+    settings = dict(derivatives=derivatives, cutoff_hz=cutoff_hz, order=order, backend=backend,
+                    differentiator=differentiator, spline_lam=spline_lam)
+    return Result(trial=trial, chain=chain, F=out["F"], M=out["M"], q=q_used, R=R_used, omega=omega,
+                  p=p_used, pdot=pdot, omega_above=omega_above, pdot_above=pdot_above, time=trial.time,
+                  missing=missing, notes=list(trial.notes) + notes, settings=settings, entry=entry,
+                  inputs=inputs, acom_com=acom_com, R_above=R_above, p_above=p_above, w=w_used)
+
+
+def filtered_directions(diff: Differentiator, w: np.ndarray, names: Sequence[str]) -> np.ndarray:
+    """Unit axes ``w`` (T, m, 3) ICS filtered as the poses are (run by run, the components
+    low-passed, then renormalised); ``names`` (m,) name them in the notes."""
+    out = np.full(w.shape, np.nan)
+    for i, s in enumerate(names):
+        f = diff.filter(w[:, i], f"segment {s!r} w axis")
+        with np.errstate(invalid="ignore"):
+            out[:, i] = f / np.linalg.norm(f, axis=1, keepdims=True)
+    return out
+
+
+def _missing_frame_notes(trial: Trial) -> List[str]:
+    """Notes on the missing frames of what the outputs use besides the chain's poses: the
+    segment above (``R_above``, ``p_above``: the last joint's proximal frame, JCS and power)
+    and the natural-coordinate ``w`` axes (the JCS flexion axes)."""
+    out: List[str] = []
+    top = trial.joint_names[-1] if trial.joint_names else f"{trial.segments[-1]}'s proximal joint"
+    for name, arr, axes in (("R_above", trial.R_above, (1, 2)), ("p_above", trial.p_above, (1,))):
+        if arr is None:
+            continue
+        bad = np.flatnonzero(~np.all(np.isfinite(arr), axis=axes))
+        if bad.size:
+            out.append(f"segment above the chain: {name} missing at {bad.size} frame(s) ({frame_ranges(bad)}): "
+                       f"the {top} joint's proximal-frame/JCS components and power are NaN there")
+    if trial.w is not None:
+        names = list(trial.segments) + ["above"]
+        for i, s in enumerate(names):
+            bad = np.flatnonzero(~np.all(np.isfinite(trial.w[:, i]), axis=1))
+            if bad.size:
+                out.append(f"segment {s!r}: w axis missing at {bad.size} frame(s) ({frame_ranges(bad)}): "
+                           "JCS components using it are NaN there")
+    return out
+
+
+def load_inputs(trial: Trial) -> Dict[str, np.ndarray]:
+    """The trial's loads as batch inputs of :func:`gidsym.evaluate`: ``cop_L``, ``grf_L``,
+    ``grm_L`` (T, 3) ICS for each load ``L``."""
+    out: Dict[str, np.ndarray] = {}
+    for name, ld in trial.loads.items():
+        out[f"cop_{name}"], out[f"grf_{name}"], out[f"grm_{name}"] = ld.cop, ld.grf, ld.grm
+    return out

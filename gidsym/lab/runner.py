@@ -1,0 +1,305 @@
+"""``gidsym run``: find the trials, read, process and write each one, in parallel if asked.
+
+A trial is a ``.c3d`` file (read by ``gidsym.read_c3d``) or a folder of Dumas's toolbox
+(``Segment.mat`` + ``Joint.mat``, read by ``gidsym.read_dumas_mat``); a folder holding such files
+or folders is a set of trials. Each trial is processed by ``gidsym.process`` with the options
+given, then :func:`gidsym.lab.files.write_outputs` writes ``STEM.csv``, ``STEM.sto``,
+``STEM_notes.txt`` (every note, NaN frames per joint), ``STEM_moments.png`` and
+``STEM_power.png`` into the output folder, ``STEM`` being the file's
+stem and the side (``walk_right``) or the folder's name (:func:`trial_stem`; two trials of one
+stem are refused before anything is written). A trial that fails is reported with its reason and the others go
+on; nothing of a failed trial is left half written.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Dict, List, Optional, TextIO, Tuple
+
+from ..errors import GidsymError
+
+#: The file that marks a folder of Dumas's toolbox.
+DUMAS_MARK = "Segment.mat"
+#: Words that make a note of the reading or processing worth printing with the trial's summary
+#: (missing data, unknown or ignored loads); every note is in ``STEM_notes.txt``.
+WARN_WORDS = ("NaN", "missing", "unknown", "ignored", "not applied", "cannot")
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    """What ``gidsym run`` does with each trial (picklable: sent to worker processes).
+
+    ``uncertainty``: ``(name, std)`` pairs of :func:`gidsym.propagate` (``("mass", "10%")``,
+    ``("com", "0.02")``): propagated to every joint force and moment (CSV/.sto ``_std``
+    columns, a ± 1 SD band on the moment plot); empty: none."""
+
+    out: str
+    chain_file: Optional[str] = None
+    preset: Optional[str] = None
+    frame: str = "jcs"
+    projection: str = "non-orthogonal"
+    derivatives: Optional[str] = None
+    cutoff_hz: Optional[float] = None
+    backend: Optional[str] = None
+    side: Optional[str] = None
+    plots: bool = True
+    uncertainty: Tuple[Tuple[str, str], ...] = ()
+
+
+def parse_uncertainty(specs: List[str]) -> Tuple[Tuple[str, str], ...]:
+    """``["mass=10%,com=0.02", "inertia=20%"]`` → ``(("mass", "10%"), ("com", "0.02"),
+    ("inertia", "20%"))``: ``NAME=STD`` items, comma-separated, names as :func:`gidsym.propagate`
+    takes them, ``STD`` a number in the input's unit or a percentage. A malformed item raises
+    :class:`GidsymError`; the names are checked against each trial's chain."""
+    out: List[Tuple[str, str]] = []
+    for spec in specs:
+        for item in filter(None, (x.strip() for x in spec.split(","))):
+            name, eq, value = item.partition("=")
+            name, value = name.strip(), value.strip()
+            ok = bool(eq and name and value)
+            if ok and not value.endswith("%"):
+                try:
+                    float(value)
+                except ValueError:
+                    ok = False
+            if not ok:
+                raise GidsymError(f"--uncertainty {item!r}: expected NAME=STD, e.g. mass=10% or com=0.02 "
+                                  "(names as gidsym.propagate takes them: mass, com, inertia, bsp, foot.mass, cop...)")
+            out.append((name, value))
+    return tuple(out)
+
+
+def _std_value(value: str) -> Any:
+    return value if value.endswith("%") else float(value)
+
+
+@dataclass
+class TrialReport:
+    """The outcome of one trial: files written, or the error."""
+
+    path: str
+    stem: str
+    files: List[str] = field(default_factory=list)
+    error: Optional[str] = None
+    seconds: float = 0.0
+    summary: List[str] = field(default_factory=list)
+    warnings: List[str] = field(default_factory=list)
+
+
+def is_dumas_folder(path: Path) -> bool:
+    return path.is_dir() and (path / DUMAS_MARK).is_file()
+
+
+def find_trials(path: Path) -> List[Path]:
+    """The trials at ``path``: itself if it is a ``.c3d`` file or a Dumas folder (a ``.mat`` file
+    stands for its folder), else the ``.c3d`` files and Dumas folders directly inside it."""
+    if not path.exists():
+        raise GidsymError(f"trial {str(path)!r} does not exist")
+    if path.is_file():
+        if path.suffix.lower() == ".c3d":
+            return [path]
+        if path.suffix.lower() == ".mat" and is_dumas_folder(path.parent):
+            return [path.parent]
+        raise GidsymError(f"trial {str(path)!r}: expected a .c3d file or a folder of Dumas's toolbox "
+                          f"(with {DUMAS_MARK}), or a folder of such trials")
+    if is_dumas_folder(path):
+        return [path]
+    found = sorted(p for p in path.iterdir() if (p.is_file() and p.suffix.lower() == ".c3d") or is_dumas_folder(p))
+    if not found:
+        raise GidsymError(f"folder {str(path)!r} holds no trial: no .c3d file and no folder with {DUMAS_MARK}")
+    return found
+
+
+def trial_stem(path: Path, side: Optional[str] = None) -> str:
+    """The output stem of a trial: ``NAME_SIDE`` for a C3D file (``walk_right``: one file gives
+    a trial per leg), the folder's name for a Dumas folder (it has one side)."""
+    if path.suffix.lower() == ".c3d":
+        return f"{path.stem}_{side or 'right'}"
+    return path.name
+
+
+def trial_stems(paths: List[Path], side: Optional[str] = None) -> List[str]:
+    """:func:`trial_stem` of every trial; two trials whose outputs would overwrite each other
+    (the same stem, case ignored: ``walk.c3d`` and ``walk.C3D``, or a folder ``walk_right``)
+    raise :class:`GidsymError` naming both, before anything is written."""
+    stems = [trial_stem(p, side) for p in paths]
+    seen: Dict[str, Path] = {}
+    for p, s in zip(paths, stems):
+        if s.casefold() in seen:
+            raise GidsymError(f"trials {str(seen[s.casefold()])!r} and {str(p)!r} would both write the outputs "
+                              f"{s}.*: rename one, or run them into different output folders")
+        seen[s.casefold()] = p
+    return stems
+
+
+def read_trial(path: Path, side: Optional[str] = None) -> Any:
+    """Read one trial: ``gidsym.read_c3d`` for a ``.c3d`` file (the ``side`` leg, default the
+    right), ``gidsym.read_dumas_mat`` for a Dumas toolbox folder."""
+    import gidsym
+
+    if path.suffix.lower() == ".c3d":
+        return gidsym.read_c3d(str(path), side=side or "right")
+    return gidsym.read_dumas_mat(str(path))
+
+
+def user_chain(opts: RunOptions) -> Any:
+    """The chain file's chain (loaded once, here: a bad file fails before any trial), else None."""
+    from ..model.chain import Chain
+
+    if opts.chain_file and opts.preset:
+        raise GidsymError("give either a chain file or --preset, not both")
+    return Chain.load(opts.chain_file) if opts.chain_file else None
+
+
+def trial_chain(trial: Any, opts: RunOptions, chain: Any = None) -> Any:
+    """The chain a trial is processed with: ``chain`` (the chain file's), else ``--preset``
+    scaled to the trial (:func:`gidsym.lab.process.scaled_preset`: body mass, segment
+    lengths, side), else the trial's own BSPs (a Dumas folder has them)."""
+    from .process import scaled_preset
+
+    if chain is not None:
+        return chain
+    if opts.preset:
+        return scaled_preset(trial, opts.preset)
+    if getattr(trial, "chain", None) is None:
+        raise GidsymError("this trial carries no body segment parameters: give a chain file or --preset")
+    return trial.chain
+
+
+def process_trial(trial: Any, opts: RunOptions, chain: Any = None) -> Any:
+    """``gidsym.process(trial, chain, ...)`` with the options given on the command line (the
+    options not given keep ``gidsym.process``'s defaults)."""
+    import gidsym
+
+    kw = {k: v for k, v in (("derivatives", opts.derivatives), ("cutoff_hz", opts.cutoff_hz),
+                            ("backend", opts.backend)) if v is not None}
+    return gidsym.process(trial, chain=trial_chain(trial, opts, chain), **kw)
+
+
+def run_trial(path: str, opts: RunOptions, stem: Optional[str] = None) -> TrialReport:
+    """Read, process and write one trial (outputs ``stem``, default :func:`trial_stem`); errors
+    are caught and reported, never raised."""
+    from . import files as export
+    from . import outputs
+
+    p = Path(path)
+    rep = TrialReport(path=path, stem=stem or trial_stem(p, opts.side))
+    t0 = time.perf_counter()
+    try:
+        trial = read_trial(p, opts.side)
+        result = process_trial(trial, opts, user_chain(opts))
+        unc = None
+        if opts.uncertainty:
+            unc = result.propagate(std={k: _std_value(v) for k, v in opts.uncertainty})
+        files = export.write_outputs(result, opts.out, stem=rep.stem, frame=opts.frame, projection=opts.projection,
+                                     uncertainty=unc, plots=opts.plots, side=opts.side)
+        rep.files = [str(f) for f in files]
+        cyc = outputs.result_cycle(result, opts.side)
+        rep.summary.append(f"{len(result.time)} frames; " + (
+            f"{cyc.describe()} {cyc.start:.3f}-{cyc.end:.3f} s" if cyc else "no complete gait cycle in the events"))
+        if unc is not None:
+            rep.summary.append(f"uncertainty of {len(unc['params'])} inputs propagated")
+        labels, data = export.table(result, opts.frame, opts.projection)
+        rep.warnings = export.nan_summary(result, labels, data, opts.frame, opts.side)
+        rep.warnings += [n for n in result.notes if any(w in n for w in WARN_WORDS)
+                         and not n.startswith("joint wrench of")]  # the per-joint lines above say it
+    except GidsymError as e:
+        rep.error = str(e)
+    except Exception as e:  # bad data must not crash a batch: name the error and go on
+        rep.error = f"{type(e).__name__}: {e}"
+    rep.seconds = time.perf_counter() - t0
+    return rep
+
+
+class Progress:
+    """A plain-text progress bar on ``stream`` (stderr): redrawn in place on a terminal, one line
+    per step otherwise."""
+
+    def __init__(self, total: int, stream: TextIO | None = None, width: int = 30) -> None:
+        self.total, self.done, self.width = total, 0, width
+        self.stream = stream or sys.stderr
+        self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
+
+    def step(self, label: str) -> None:
+        self.done += 1
+        fill = int(self.width * self.done / max(self.total, 1))
+        bar = f"[{'#' * fill}{'.' * (self.width - fill)}] {self.done}/{self.total} {label}"
+        if self.tty:
+            self.stream.write("\r\x1b[K" + bar + ("\n" if self.done == self.total else ""))
+        else:
+            self.stream.write(bar + "\n")
+        self.stream.flush()
+
+
+def run_many(paths: List[Path], opts: RunOptions, jobs: int = 1,
+             progress: Optional[Progress] = None) -> List[TrialReport]:
+    """Run every trial, in ``jobs`` worker processes when ``jobs > 1``; reports in input order."""
+    reports: Dict[str, TrialReport] = {}
+    stems = dict(zip(map(str, paths), trial_stems(paths, opts.side)))
+    if jobs <= 1 or len(paths) <= 1:
+        for p in paths:
+            rep = run_trial(str(p), opts, stems[str(p)])
+            reports[str(p)] = rep
+            if progress:
+                progress.step(f"{rep.stem} {'failed' if rep.error else 'done'}")
+    else:
+        lost: List[str] = []  # trials whose worker pool broke (a worker died): re-run one by one
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            futs = {pool.submit(run_trial, str(p), opts, stems[str(p)]): str(p) for p in paths}
+            for f in as_completed(futs):
+                try:
+                    rep = f.result()
+                except BrokenProcessPool:
+                    lost.append(futs[f])
+                    continue
+                reports[futs[f]] = rep
+                if progress:
+                    progress.step(f"{rep.stem} {'failed' if rep.error else 'done'}")
+        for path in sorted(lost, key=list(map(str, paths)).index):
+            rep = _run_isolated(path, opts, stems[path])
+            reports[path] = rep
+            if progress:
+                progress.step(f"{rep.stem} {'failed' if rep.error else 'done'}")
+    return [reports[str(p)] for p in paths]
+
+
+def _run_isolated(path: str, opts: RunOptions, stem: str) -> TrialReport:
+    """:func:`run_trial` in a worker process of its own: a trial whose worker dies (a crash in
+    a reader or a compiled library, out of memory) is reported as that trial's error."""
+    with ProcessPoolExecutor(max_workers=1) as pool:
+        try:
+            return pool.submit(run_trial, path, opts, stem).result()
+        except BrokenProcessPool as e:
+            return TrialReport(path=path, stem=stem, error=f"the worker process died while processing this trial "
+                                                           f"(BrokenProcessPool: {e}); no output written")
+
+
+def _with_path(path: str, message: str) -> str:
+    """``message`` led by the trial's path, unless it already starts with it (the readers name
+    the file they fail on: ``walk.c3d: not a C3D file``, ``trial/Segment.mat: ...``)."""
+    p = str(Path(path))
+    if message.startswith((p + ":", p + os.sep, path + ":")):
+        return message
+    return f"{path}: {message}"
+
+
+def summarise(reports: List[TrialReport]) -> Tuple[List[str], List[str]]:
+    """(stdout lines, stderr lines) of a run."""
+    out, err = [], []
+    for r in reports:
+        if r.error:
+            err.append(f"gidsym: error: {_with_path(r.path, r.error)}")
+        else:
+            out.append(f"{r.stem}: {'; '.join(r.summary)}; wrote {', '.join(Path(f).name for f in r.files)} "
+                       f"({r.seconds:.1f} s)")
+            out += [f"  {r.stem}: {w}" for w in r.warnings]
+    ok = sum(r.error is None for r in reports)
+    if len(reports) > 1:
+        out.append(f"{ok} of {len(reports)} trials processed")
+    return out, err

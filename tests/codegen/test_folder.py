@@ -1,0 +1,244 @@
+"""The standalone folder: strict C99 build with make (and CMake), the example program's output
+against the Python solver, sanitizers, no CasADi dependency, no static mutable memory,
+deterministic emission."""
+
+import re
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+import gidsym
+from gidsym.reference.cases import random_tree, rel_err
+from gidsym.codegen import emit as c_emit
+from gidsym.core.signature import Signature
+
+STRICT = "-std=c99 -Wall -Wextra -Werror -pedantic -Wmissing-prototypes -O2"
+SANITIZE = "-std=c99 -Wall -Wextra -Werror -pedantic -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+
+
+def _chains():
+    return {"lower_limb": gidsym.lower_limb(), "tree": random_tree(np.random.default_rng(11))}
+
+
+@pytest.fixture(scope="module")
+def folders(tmp_path_factory):
+    out = {}
+    for key, chain in _chains().items():
+        d = tmp_path_factory.mktemp(key)
+        c_emit.emit(chain, d)
+        out[key] = (chain, d)
+    return out
+
+
+def _make(folder, cflags, ldflags=""):
+    if shutil.which("make") is None:
+        pytest.fail("make is needed to test the emitted Makefile (apt-get install make)")
+    res = subprocess.run(["make", "-B", f"CFLAGS={cflags}", f"LDFLAGS={ldflags}", "example"], cwd=folder,
+                         capture_output=True, text=True)
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert "warning" not in (res.stdout + res.stderr).lower()
+
+
+def _run_example(folder, exe="./example"):
+    res = subprocess.run([exe, "example_input.csv"], cwd=folder, capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    assert res.stderr == ""
+    return res.stdout
+
+
+def _read_csv_inputs(chain, folder):
+    """The example input, mapped back to the batch interface by its column names."""
+    lines = [ln for ln in (folder / "example_input.csv").read_text().splitlines() if not ln.startswith("#")]
+    names = lines[0].split(",")
+    table = np.array([[float(x) for x in ln.split(",")] for ln in lines[1:]])
+    col = {nm: table[:, j] for j, nm in enumerate(names)}
+    T = table.shape[0]
+    arrays = {}
+    for s in Signature(chain).inputs:
+        if s.per_frame:
+            comps = s.component_names(chain)
+            arrays[s.name] = np.stack([col[c] for c in comps], axis=1).reshape((T, chain.n, s.rows) if s.per_segment else (T, 3))
+    arrays["gravity"] = np.array([col["gravity.x"][0], col["gravity.y"][0], col["gravity.z"][0]])
+    return arrays
+
+
+def _parse_output(chain, text):
+    lines = text.strip().splitlines()
+    assert lines[0] == "frame,segment,F.x,F.y,F.z,M.x,M.y,M.z"
+    rows = [ln.split(",") for ln in lines[1:]]
+    T = len(rows) // chain.n
+    F = np.empty((T, chain.n, 3))
+    M = np.empty((T, chain.n, 3))
+    for r in rows:
+        t, i = int(r[0]), chain.names.index(r[1])
+        F[t, i] = [float(x) for x in r[2:5]]
+        M[t, i] = [float(x) for x in r[5:8]]
+    return F, M
+
+
+@pytest.mark.parametrize("key", ["lower_limb", "tree"])
+def test_strict_build_and_example_matches_python(key, folders):
+    chain, folder = folders[key]
+    _make(folder, STRICT)
+    F, M = _parse_output(chain, _run_example(folder))
+    inputs = _read_csv_inputs(chain, folder)
+    ref = gidsym.compile(chain)(**inputs)
+    assert F.shape == ref["F"].shape == (c_emit.EXAMPLE_FRAMES, chain.n, 3)
+    assert rel_err(F, ref["F"]) <= 1e-14 and rel_err(M, ref["M"]) <= 1e-14
+    num = gidsym.evaluate(chain, "numpy", **inputs)
+    assert rel_err(M, num["M"]) <= 1e-12
+
+
+def test_example_unloaded_frames_like_python(folders):
+    """A swing frame (cop NaN, grf = grm = 0: a force plate below its threshold) is finite in
+    the C driver as in Python; a NaN cop with a force stays NaN in its frame only."""
+    chain, folder = folders["lower_limb"]
+    _make(folder, STRICT)
+    lines = (folder / "example_input.csv").read_text().splitlines()
+    header = [ln for ln in lines if not ln.startswith("#")][0].split(",")
+    data = [ln.split(",") for ln in lines if not ln.startswith("#")][1:]
+    for c in ("x", "y", "z"):
+        data[1][header.index(f"ground.cop.{c}")] = "nan"  # frame 1: swing
+        data[1][header.index(f"ground.grf.{c}")] = "0"
+        data[1][header.index(f"ground.grm.{c}")] = "-0"
+    data[2][header.index("ground.cop.y")] = "nan"  # frame 2: a force without a cop: missing data
+    (folder / "swing.csv").write_text("\n".join([",".join(header)] + [",".join(r) for r in data]) + "\n")
+    res = subprocess.run(["./example", "swing.csv"], cwd=folder, capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    F, M = _parse_output(chain, res.stdout)
+    arrays = _read_csv_inputs(chain, folder)
+    for nm in ("cop", "grf", "grm"):
+        arrays[f"{nm}_ground"][1] = 0.0
+    arrays["cop_ground"][1] = [0.3, -0.2, 0.1]  # any finite point: a zero load has no effect
+    num = gidsym.evaluate(chain, "numpy", **arrays)
+    ok = [0, 1, 3]
+    assert np.all(np.isfinite(M[ok])) and np.all(np.isnan(M[2]).any(axis=-1))
+    assert rel_err(F[ok], num["F"][ok]) <= 1e-12 and rel_err(M[ok], num["M"][ok]) <= 1e-12
+    arrays["cop_ground"][1] = np.nan
+    arrays["cop_ground"][2, 1] = np.nan
+    solver = gidsym.compile(chain)(**arrays)  # the Solver on the same frames
+    assert np.array_equal(solver["M"], M, equal_nan=True) and np.array_equal(solver["F"], F, equal_nan=True)
+
+
+def test_exported_symbols_are_declared_in_the_header(folders):
+    """Every global symbol of the objects is declared in NAME.h (CasADi's helpers are static)."""
+    if shutil.which("nm") is None:
+        pytest.skip("nm (binutils) is not installed")
+    chain, folder = folders["lower_limb"]
+    _make(folder, STRICT)
+    header = (folder / "lower_limb.h").read_text()
+    for obj in ("lower_limb.o", "lower_limb_batch.o"):
+        res = subprocess.run(["nm", "-g", "--defined-only", obj], cwd=folder, capture_output=True, text=True)
+        assert res.returncode == 0, res.stderr
+        symbols = [ln.split()[-1] for ln in res.stdout.splitlines() if ln.strip()]
+        assert symbols and all(re.search(rf"\b{s}\b", header) for s in symbols), (obj, symbols)
+        assert not any(s.endswith("__sq") for s in symbols)
+
+
+def test_sanitizers(folders):
+    chain, folder = folders["lower_limb"]
+    _make(folder, SANITIZE, "-fsanitize=address,undefined")
+    F, M = _parse_output(chain, _run_example(folder))
+    ref = gidsym.compile(chain)(**_read_csv_inputs(chain, folder))
+    assert rel_err(M, ref["M"]) <= 1e-14
+
+
+def test_cmake_build(folders, tmp_path):
+    if shutil.which("cmake") is None:
+        pytest.skip("cmake is not installed: the CMakeLists.txt is not exercised")
+    chain, folder = folders["lower_limb"]
+    build = tmp_path / "build"
+    for cmd in (["cmake", "-S", str(folder), "-B", str(build), "-DCMAKE_C_FLAGS=-Wall -Wextra -Werror -pedantic"],
+                ["cmake", "--build", str(build)]):
+        res = subprocess.run(cmd, capture_output=True, text=True)
+        assert res.returncode == 0, res.stdout + res.stderr
+    F, M = _parse_output(chain, _run_example(folder, str(build / "lower_limb_example")))
+    assert rel_err(M, gidsym.compile(chain)(**_read_csv_inputs(chain, folder))["M"]) <= 1e-14
+
+
+def test_standalone_and_reentrant(folders):
+    """Only the C standard library and math.h; no static data but constants."""
+    chain, folder = folders["tree"]
+    allowed = {"<math.h>", "<stdio.h>", "<stdlib.h>", "<string.h>", f'"{chain.name}.h"'}
+    for path in folder.iterdir():
+        if path.suffix not in (".c", ".h"):
+            continue
+        text = path.read_text()
+        includes = set(re.findall(r"#include\s+(\S+)", text))
+        assert includes <= allowed, (path.name, includes - allowed)
+        assert "casadi/" not in text
+        for line in text.splitlines():
+            if line.startswith("static") and path.name != "example.c":
+                assert line.startswith("static const") or "(" in line, (path.name, line)
+        for line in text.splitlines():  # file-scope variables are const
+            m = re.match(r"^(?!static|extern|typedef|#|/\*| \*|\s|}|enum)\w", line)
+            if m and path.suffix == ".c" and "(" not in line:
+                assert line.startswith("const "), (path.name, line)
+
+
+def test_every_file_says_it_is_generated(folders):
+    chain, folder = folders["lower_limb"]
+    for path in sorted(folder.iterdir()):
+        if path.is_file() and path.name in c_emit.folder_sources(chain):
+            head = "\n".join(path.read_text().splitlines()[:3])
+            assert "GENERATED FILE: DO NOT EDIT" in head, path.name
+            assert chain.content_hash() in head, path.name
+            if path.name != "example_input.csv":
+                assert re.search(r"gidsym/codegen/templates/\S+\.j2", head), path.name
+
+
+def test_emission_is_deterministic_and_documents_slots():
+    chain = gidsym.upper_limb()
+    a, b = c_emit.folder_sources(chain), c_emit.folder_sources(chain)
+    assert a == b
+    assert "CasADi 3." not in a["upper_limb.c"]  # the version banner is normalised
+    header = a["upper_limb.h"]
+    for s in Signature(chain).inputs + Signature(chain, scs=True).outputs:
+        row = re.search(rf"^ \*\s+\d+\s+{s.name}\s+(\S+)\s+(\d+)\s+(per frame|constant)\s+(\S+)\s+(\S+)\s", header, re.M)
+        assert row, s.name
+        assert row.group(1) == f"{s.rows}x{s.cols(chain.n)}" and int(row.group(2)) == s.size(chain.n)
+        assert row.group(4) == s.frame and row.group(5) == s.unit
+
+
+def test_names_that_would_break_the_c_code_are_refused():
+    """A chain named like a C library function (sqrt, exit) would redefine it; one named
+    'example' would overwrite example.c: one clear ChainError naming the field, before any gcc."""
+    seg = gidsym.Segment("a", mass=2.0, com=(0, -0.1, 0), inertia=np.eye(3) * 0.01)
+    for bad in ("sqrt", "exit", "printf", "example", "w"):
+        chain = gidsym.Chain([seg], name=bad)
+        with pytest.raises(gidsym.ChainError, match=rf"chain name \(the chain file's 'name' field.*\) '{bad}' .*choose another"):
+            c_emit.folder_sources(chain)
+        with pytest.raises(gidsym.ChainError, match=rf"chain name .*'{bad}'"):
+            gidsym.compile(chain)
+        assert "ok_name.h" in c_emit.folder_sources(chain, name="ok_name")  # another C prefix works
+    with pytest.raises(gidsym.ChainError, match=r"C name \(name= / --name\) 'example' is a name of the generated code"):
+        c_emit.folder_sources(gidsym.lower_limb(), name="example")
+    with pytest.raises(gidsym.ChainError, match=r"C name \(name= / --name\) 'casadi_f' starts with a prefix reserved"):
+        c_emit.folder_sources(gidsym.lower_limb(), name="casadi_f")
+
+
+def test_banner_hash_is_the_canonical_chain_hash(tmp_path):
+    """The banner's hash is of chain.to_toml(), said so: not the sha256 of the file read."""
+    import hashlib
+
+    chain = gidsym.lower_limb()
+    path = tmp_path / "leg.toml"
+    path.write_text("# my lab's leg\n" + chain.to_toml())
+    loaded = gidsym.Chain.load(path)
+    canonical = hashlib.sha256(loaded.to_toml().encode()).hexdigest()
+    head = c_emit.folder_sources(loaded)["lower_limb.h"].splitlines()[1]
+    assert f"canonical chain sha256 {canonical}" in head
+    assert hashlib.sha256(path.read_bytes()).hexdigest() not in head and "chain file sha256" not in head
+
+
+def test_example_of_a_chain_with_free_bsps_says_so(tmp_path):
+    """The example has no values for free BSPs (NAN defaults): it says so instead of printing NaN."""
+    chain = gidsym.Chain([gidsym.Segment("a", mass="free", com=(0, -0.1, 0), inertia=np.eye(3) * 0.01),
+                          gidsym.Segment("b", mass=2.0, com="free", inertia="free")], name="freeleg")
+    c_emit.emit(chain, tmp_path)
+    _make(tmp_path, STRICT)
+    res = subprocess.run(["./example", "example_input.csv"], cwd=tmp_path, capture_output=True, text=True)
+    assert res.returncode == 2 and res.stdout == ""
+    assert "declares free body segment parameters (a.mass, b.com, b.inertia)" in res.stderr

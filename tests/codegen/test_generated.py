@@ -1,0 +1,46 @@
+"""generated/: the committed standalone folders of the presets are what the code emits now.
+
+Regenerates each preset into a temporary folder and fails with a diff when the committed
+files are stale; ``pytest --update-golden`` rewrites them (and removes files no longer
+emitted)."""
+
+import difflib
+from pathlib import Path
+
+import pytest
+
+import gidsym
+from gidsym.codegen import emit as c_emit
+
+GENERATED = Path(__file__).resolve().parents[2] / "generated"
+PRESETS = ("lower_limb", "upper_limb", "full_body")
+
+
+def _files(folder: Path):
+    return {p.name: p.read_text() for p in sorted(folder.iterdir()) if p.is_file()} if folder.is_dir() else {}
+
+
+@pytest.mark.parametrize("preset", PRESETS)
+def test_generated_folder_is_up_to_date(preset, request, tmp_path):
+    chain = gidsym.preset(preset)
+    c_emit.emit(chain, tmp_path)
+    fresh = _files(tmp_path)
+    folder = GENERATED / preset
+    if request.config.getoption("--update-golden"):
+        for name in set(_files(folder)) - set(fresh):
+            (folder / name).unlink()
+        c_emit.emit(chain, folder)
+        return
+    committed = _files(folder)
+    problems = []
+    for name in sorted(set(fresh) | set(committed)):
+        if name not in committed:
+            problems.append(f"{folder / name}: missing (emitted now)")
+        elif name not in fresh:
+            problems.append(f"{folder / name}: no longer emitted")
+        elif committed[name] != fresh[name]:
+            diff = difflib.unified_diff(committed[name].splitlines(), fresh[name].splitlines(),
+                                        f"committed/{preset}/{name}", f"emitted/{preset}/{name}", lineterm="", n=2)
+            problems.append("\n".join(list(diff)[:60]))
+    assert not problems, ("generated/ is stale: run `python -m pytest tests/test_generated.py --update-golden` "
+                          "and commit the result\n" + "\n".join(problems))

@@ -1,0 +1,114 @@
+"""SIMD over frames (gidsym.codegen.simd): per-segment kernels over vectors of frames
+(the default build: 2 frames per vector with SSE2; march="native": 8 with AVX-512), bitwise
+identical to the whole-chain code (simd=False), whatever the number of threads, block tails
+and NaN frames."""
+
+import platform
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import gidsym
+from gidsym.reference.cases import batch_inputs, random_chain, random_tree, rel_err, smooth_motion
+from gidsym.codegen import simd as c_lanes
+
+
+def _cpuinfo():
+    try:
+        return Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return ""
+
+
+@pytest.fixture(scope="module")
+def pairs():
+    rng = np.random.default_rng(21)
+    chains = {"chain4": random_chain(4, rng), "tree": random_tree(rng)}
+    return {k: (c, gidsym.compile(c, simd=False), gidsym.compile(c), gidsym.compile(c, march="native"))
+            for k, c in chains.items()}
+
+
+@pytest.mark.parametrize("key", ["chain4", "tree"])
+def test_lanes_bitwise_equal_to_whole_chain(key, pairs):
+    chain, scalar, default, lanes = pairs[key]
+    assert scalar.lanes == 1
+    if platform.machine() in ("x86_64", "AMD64"):  # SSE2 is the x86-64 baseline: 2 frames a vector
+        assert default.lanes == 2
+        flags = set(re.findall(r"^flags\s*:(.*)$", _cpuinfo(), re.M)[0].split()) if _cpuinfo() else set()
+        if flags:  # -march=native: the widest vectors this CPU has
+            assert lanes.lanes == (8 if "avx512f" in flags else 4 if "avx" in flags else 2), flags & {"avx", "avx512f"}
+    else:
+        assert default.lanes in (1, 2) and lanes.lanes in (1, 2, 4, 8)
+    T = 3 * 1024 + 61  # three threads, and a tail after the vector blocks
+    inp = batch_inputs(smooth_motion(chain, T, np.random.default_rng(22)))
+    inp["q"][7, 2] = np.nan  # a NaN frame inside a vector block
+    ref = scalar(scs=True, **inp)
+    num = gidsym.evaluate(chain, "numpy", scs=True, **inp)
+    for threads in (1, 2, 3):
+        for solver in (default, lanes):
+            out = solver(scs=True, threads=threads, **inp)
+            assert solver.library.last_threads == threads
+            for k in ref:
+                assert np.array_equal(out[k], ref[k], equal_nan=True), (k, threads, solver.lanes)
+    good = np.setdiff1d(np.arange(T), [7])
+    assert np.all(np.isnan(out["M"][7, 2])) and np.all(np.isfinite(out["M"][good]))
+    assert rel_err(out["M"][good], num["M"][good]) <= 1e-12
+    plain = lanes(**inp)
+    assert np.array_equal(plain["F"], ref["F"], equal_nan=True)
+
+
+def test_short_batches_and_offsets(pairs):
+    chain, scalar, default, lanes = pairs["chain4"]
+    inp = batch_inputs(smooth_motion(chain, 3077, np.random.default_rng(23)))
+    for T in (1, 2, 3, 7, 8, 9, 17, 2049, 3077):
+        sub = {k: (v[:T] if k != "gravity" else v) for k, v in inp.items()}
+        for threads in (1, 2, 3):
+            assert np.array_equal(lanes(threads=threads, **sub)["M"], scalar(**sub)["M"])
+            assert np.array_equal(default(threads=threads, **sub)["M"], scalar(**sub)["M"])
+
+
+def test_kernels_are_printed_from_the_model():
+    fns = c_lanes.step_functions("quaternion", "lean")
+    assert [str(x) for x in fns["step"].name_in()] == ["p", "pddot", "q", "qdot", "qddot", "mass", "com",
+                                                        "inertia", "gravity", "Fd", "Md"]
+    code = c_lanes.lane_code(fns["step"], "k")
+    assert code.count("r[") == 6 and "static void k(" in code
+    motion = c_lanes.step_functions("motion", "lean")["step"]
+    assert "omega" in motion.name_in()
+    import casadi as ca
+
+    x = ca.SX.sym("x")
+    with pytest.raises(NotImplementedError, match="not printed over lanes"):
+        c_lanes.lane_code(ca.Function("g", [x], [ca.sin(x)]), "g")
+
+
+def test_motion_entry_lanes(pairs):
+    chain = pairs["tree"][0]
+    rng = np.random.default_rng(24)
+    case = batch_inputs(smooth_motion(chain, 20, rng))
+    inp = {k: v for k, v in case.items() if k not in ("pddot", "qdot", "qddot")}
+    inp.update(omega=rng.normal(size=(20, chain.n, 3)), alpha=rng.normal(size=(20, chain.n, 3)),
+               acom=rng.normal(size=(20, chain.n, 3)))
+    a = gidsym.compile(chain, entry="motion", march="native")(scs=True, threads=2, **inp)
+    b = gidsym.evaluate(chain, "numpy", entry="motion", scs=True, **inp)
+    c = gidsym.compile(chain, entry="motion", simd=False)(scs=True, **inp)
+    for k in a:
+        assert rel_err(a[k], b[k]) <= 1e-12
+        assert np.array_equal(a[k], c[k])
+
+
+def test_native_build_rounds_like_the_default_on_every_frame():
+    """march="native" (8-frame vectors on AVX-512) and simd=False (the whole-chain code) give
+    the same bits on every frame, the tail frames of the vector path included. This case hit a
+    1-ulp difference in F_scs when gcc's SLP vectoriser fused operations of the scalar
+    whole-chain code under -march (c_build adds -fno-tree-slp-vectorize there)."""
+    from gidsym.reference.cases import batch_inputs, random_chain, smooth_motion
+
+    chain = random_chain(1, np.random.default_rng(301))
+    inp = batch_inputs(smooth_motion(chain, 2071, np.random.default_rng(5)))
+    native = gidsym.compile(chain, march="native")(scs=True, **inp)
+    scalar = gidsym.compile(chain, simd=False)(scs=True, **inp)
+    for k in ("F", "M", "F_scs", "M_scs"):
+        assert np.array_equal(native[k], scalar[k]), k
