@@ -39,6 +39,20 @@ class Batch:
     inertia6: np.ndarray
     gravity: np.ndarray
 
+    def slot(self, name: str) -> np.ndarray:
+        """The array of input slot ``name``: a per-frame slot (T, cols, rows); the constant
+        slots ``mass`` (n,), ``com`` (n, 3), ``inertia`` (n, 6, xx yy zz xy xz yz), ``gravity`` (3,)."""
+        if name in self.frames:
+            return self.frames[name]
+        constants = {"mass": self.mass, "com": self.com, "inertia": self.inertia6, "gravity": self.gravity}
+        if name not in constants:
+            raise KeyError(f"slot {name!r}: not an input of {self.signature.chain.name!r}")
+        return constants[name]
+
+    def slot_arrays(self) -> Dict[str, np.ndarray]:
+        """Every input slot, in the signature's order, as :meth:`slot` gives it."""
+        return {s.name: self.slot(s.name) for s in self.signature.inputs}
+
 
 def _as_float(name: str, value: object) -> np.ndarray:
     if isinstance(value, np.ma.MaskedArray):

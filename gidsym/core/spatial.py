@@ -16,6 +16,8 @@ from __future__ import annotations
 
 from typing import Any, Tuple
 
+import numpy as np
+
 Scalar = Any
 Vec3 = Tuple[Scalar, Scalar, Scalar]
 Quat = Tuple[Scalar, Scalar, Scalar, Scalar]
@@ -24,6 +26,9 @@ Sym6 = Tuple[Scalar, Scalar, Scalar, Scalar, Scalar, Scalar]
 
 #: Order of the six independent elements of a symmetric tensor (tensor elements, xy = I[0, 1]).
 SYM6_ORDER = ("xx", "yy", "zz", "xy", "xz", "yz")
+
+#: The (row, column) of each element of :data:`SYM6_ORDER` in the 3×3 tensor.
+SYM6_INDEX = ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))
 
 
 def add(a: Vec3, b: Vec3) -> Vec3:
@@ -153,3 +158,37 @@ def transpose(A: Mat3) -> Mat3:
 def transport_moment(M_a: Vec3, F: Vec3, point_a: Vec3, point_b: Vec3) -> Vec3:
     """Move a moment from point A to point B: ``M_B = M_A + (A − B) × F``."""
     return add(M_a, cross(sub(point_a, point_b), F))
+
+
+def parallel_axis(I: Sym6, k: Scalar, v: Vec3) -> Sym6:
+    """``I + k (|v|² E − v vᵀ)`` on ``(xx, yy, zz, xy, xz, yz)`` tuples (any scalar type).
+
+    With ``(I, m, c)`` it moves a central inertia to the point ``−c`` from the centre of mass
+    (the proximal point ``P``: ``I_P``); with ``(I_P, −1/m, m c)`` it moves it back.
+    """
+    x, y, z = v
+    return (
+        I[0] + k * (y * y + z * z),
+        I[1] + k * (x * x + z * z),
+        I[2] + k * (x * x + y * y),
+        I[3] - k * (x * y),
+        I[4] - k * (x * z),
+        I[5] - k * (y * z),
+    )
+
+
+# -- 3×3 ↔ six-element tensors, on numpy arrays ---------------------------------------------------
+def sym6_from_matrix(I: np.ndarray) -> np.ndarray:
+    """``(..., 3, 3)`` → ``(..., 6)`` in :data:`SYM6_ORDER` (the upper triangle; symmetry is the
+    caller's check)."""
+    I = np.asarray(I)
+    return np.stack([I[..., r, c] for r, c in SYM6_INDEX], axis=-1)
+
+
+def matrix_from_sym6(I6: np.ndarray) -> np.ndarray:
+    """``(..., 6)`` in :data:`SYM6_ORDER` → the symmetric ``(..., 3, 3)``."""
+    I6 = np.asarray(I6)
+    out = np.empty(I6.shape[:-1] + (3, 3), dtype=I6.dtype)
+    for a, (r, c) in enumerate(SYM6_INDEX):
+        out[..., r, c] = out[..., c, r] = I6[..., a]
+    return out
