@@ -10,11 +10,12 @@ from .compiled.solver import Solver, compile
 from .backends.casadi_model import CASADI_VERSION, SymbolicModel, count_operations, load_function, save_function
 from .derivatives.jacobians import bsp_to_pi, jacobian, jacobian_function, pi_to_bsp, regressor, regressor_function
 from .model.bsp import full_body, lower_limb, preset, upper_limb
-from .derivatives.uncertainty import plot_band, plot_bands, propagate
+from .derivatives.uncertainty import propagate
 from .errors import ChainError, CompilerError, DataError, GidsymError, InputError
 from .model.chain import FREE, Chain, Segment
 from .lab import Load, Result, Trial, read_c3d, read_dumas_mat
 from .lab import process
+from .lab.plots import plot_band, plot_bands
 
 __version__ = "0.1.0"
 

@@ -43,8 +43,10 @@ import numpy as np
 
 from ..errors import DataError
 from .events import stance_mask
-from . import forceplate as fp
+from .forceplate import (DEFAULT_THRESHOLD_N, Foot, Plate, PlateData, assign_feet, grounded, on_plate, plate_channels,
+                         process_plate)
 from .frames import frame_from_axis_points, lower_limb_from_markers
+from .notes import Note, info, warning
 from .trial import Load, Trial
 
 _LENGTH = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
@@ -139,7 +141,7 @@ class C3DFile:
         return {k: sorted(v) for k, v in out.items()}
 
     # -- plates --------------------------------------------------------------------------------------
-    def plates(self) -> List[fp.Plate]:
+    def plates(self) -> List[Plate]:
         used = int(np.ravel(self.param("FORCE_PLATFORM", "USED", [0]))[0])
         if used == 0:
             return []
@@ -161,11 +163,11 @@ class C3DFile:
                     raise DataError(f"{self.path}: force plate {k + 1} is type 4 but FORCE_PLATFORM:CAL_MATRIX "
                                     f"holds no 6 × 6 matrix for it (shape {calm.shape})")
                 C = calm[:, :, k]
-            out.append(fp.Plate(k + 1, int(types[k]), corners[:, :, k].T * self.scale,
+            out.append(Plate(k + 1, int(types[k]), corners[:, :, k].T * self.scale,
                                 origin[:, k] * self.scale, C, moment_scale=self.scale))
         return out
 
-    def plate_data(self, threshold_n: float) -> List[fp.PlateData]:
+    def plate_data(self, threshold_n: float) -> List[PlateData]:
         plates = self.plates()
         if not plates:
             return []
@@ -177,8 +179,8 @@ class C3DFile:
         out = []
         for pl in plates:
             nums = chan[:, pl.index - 1] if chan.ndim == 2 and chan.shape[1] >= pl.index else []
-            ch = fp.plate_channels(pl.index, nums, self.analogs, labels, units, self.scale, pl.type)
-            out.append(fp.process_plate(pl, ch, self.analog_rate, self.rate, self.T, threshold_n))
+            ch = plate_channels(pl.index, nums, self.analogs, labels, units, self.scale, pl.type)
+            out.append(process_plate(pl, ch, self.analog_rate, self.rate, self.T, threshold_n))
         return out
 
 
@@ -187,9 +189,9 @@ class C3DFile:
 STANCE_SLACK = 2
 
 
-def _over_plate(plate: fp.Plate, foot: fp.Foot, up: np.ndarray, rate: float, stance: np.ndarray | None) -> np.ndarray:
+def _over_plate(plate: Plate, foot: Foot, up: np.ndarray, rate: float, stance: np.ndarray | None) -> np.ndarray:
     """(T,) the foot's heel or toe standing on the plate (:func:`gidsym.lab.forceplate.on_plate`)."""
-    return fp.on_plate(plate, foot.heel, up, rate, stance) | fp.on_plate(plate, foot.toe, up, rate, stance)
+    return on_plate(plate, foot.heel, up, rate, stance) | on_plate(plate, foot.toe, up, rate, stance)
 
 
 def _dilate(mask: np.ndarray, k: int) -> np.ndarray:
@@ -257,18 +259,18 @@ def _leg_markers(f: C3DFile, s: str, side: str) -> Dict[str, np.ndarray]:
             "p_pelvis": (m["RASI"] + m["LASI"]) / 2}
 
 
-def _foot(f: C3DFile, s: str, side: str, leg: Dict[str, np.ndarray]) -> fp.Foot:
+def _foot(f: C3DFile, s: str, side: str, leg: Dict[str, np.ndarray]) -> Foot:
     """A foot for the plate assignment: the HEE and TOE markers (else the ankle joint centre and
     0.2 m ahead of it along the foot's X axis), stance from the events when the file has them."""
     ankle = leg["p_foot"]
     heel = f.points.get(f"{s}HEE", ankle)
     toe = f.points.get(f"{s}TOE", ankle + 0.2 * leg["R_foot"][:, :, 0])
     stance = stance_mask(f.events(), side, f.t0 + np.arange(f.T) / f.rate, margin=0)
-    return fp.Foot(heel, toe, stance)
+    return Foot(heel, toe, stance)
 
 
 def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-points",
-             threshold_n: float = fp.DEFAULT_THRESHOLD_N, contact_radius: float = 0.15,
+             threshold_n: float = DEFAULT_THRESHOLD_N, contact_radius: float = 0.15,
              gravity: np.ndarray | None = None, require_plates: bool = True) -> Trial:
     """One leg (``side``) of a C3D gait trial as a :class:`Trial` (module docstring):
     foot, shank, thigh with the pelvis above, loads ``plate1``… on the foot (the plates this
@@ -282,7 +284,7 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     if frames not in FRAMES:
         raise DataError(f"frames {frames!r}: expected one of {FRAMES}")
     f = C3DFile(path)
-    notes: List[str] = []
+    notes: List[Note] = []
     legs = {}
     for sd, s in SIDES.items():
         try:
@@ -290,14 +292,14 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
         except DataError:
             if sd == side:
                 raise
-            notes.append(f"{sd} leg: no frames ({frames}); its foot is not a candidate for the plates")
+            notes.append(info(f"{sd} leg: no frames ({frames}); its foot is not a candidate for the plates"))
     leg = legs[side]
     data = f.plate_data(threshold_n)
     if not data:
         if require_plates:
             raise DataError(f"{f.path}: no force plates (FORCE_PLATFORM:USED = 0 or absent): joint moments "
                             "need the ground reaction; read_c3d(..., require_plates=False) reads the kinematics only")
-        notes.append("no force plates in the file: the trial has no external loads")
+        notes.append(info("no force plates in the file: the trial has no external loads"))
     if gravity is None:
         if data:
             up = -np.mean([d.plate.frame[:, 2] for d in data], axis=0)
@@ -307,7 +309,7 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
         else:
             up_axis = np.array([0.0, 0.0, 1.0])
         gravity = -9.81 * up_axis + 0.0  # + 0.0: no −0.0 components in the note
-        notes.append(f"gravity {gravity.tolist()} m/s² (vertical {'from the plate normals' if data else 'assumed Z'})")
+        notes.append(info(f"gravity {gravity.tolist()} m/s² (vertical {'from the plate normals' if data else 'assumed Z'})"))
     g = np.asarray(gravity, float)
     up = -g / np.linalg.norm(g)
     loads: Dict[str, Load] = {}
@@ -317,9 +319,9 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     for d in data:
         notes += d.notes
         if not d.contact.any():
-            notes.append(f"{d.name}: never loaded above {threshold_n:g} N: ignored")
+            notes.append(warning(f"{d.name}: never loaded above {threshold_n:g} N: ignored"))
             continue
-        a = fp.assign_feet(d, feet, up, f.rate, contact_radius)
+        a = assign_feet(d, feet, up, f.rate, contact_radius)
         notes += a.notes
         mine = a.frames.get(side, np.zeros(f.T, bool))
         # frames where the plate's wrench is missing (NaN analog samples) and this foot is over it
@@ -342,29 +344,29 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     if stance is None:  # no events of this side: the foot on the floor by its heel/toe height and speed
         level = float(np.mean([d.plate.centre @ up for d in data])) if data else float(
             np.nanpercentile(np.concatenate([ft.heel @ up, ft.toe @ up]), 2)) - 0.04
-        low = fp.grounded(ft.heel, up, level, f.rate) | fp.grounded(ft.toe, up, level, f.rate)
+        low = grounded(ft.heel, up, level, f.rate) | grounded(ft.toe, up, level, f.rate)
         stance = _dilate(low, STANCE_SLACK)
         how = (f"no {side} events: judged from the heel/toe markers below 0.08 m "
                f"{'over the plates' if data else 'above the lowest foot marker'} and slower than 0.5 m/s")
     over = np.zeros(f.T, bool)  # over a plate that measures (a frame below its threshold: a zero load, known)
     for d in data:
         if d.contact.any():
-            over |= fp.on_plate(d.plate, ft.heel, up, f.rate, stance) | fp.on_plate(d.plate, ft.toe, up, f.rate, stance)
+            over |= on_plate(d.plate, ft.heel, up, f.rate, stance) | on_plate(d.plate, ft.toe, up, f.rate, stance)
     off = stance & ~covered & ~over
     if off.any():
         grf = np.zeros((f.T, 3))
         grf[off] = np.nan
         loads["unmeasured"] = Load(cop=np.where(off[:, None], np.nan, np.zeros((f.T, 3))), grf=grf, grm=grf.copy(),
                                    segment="foot")
-        notes.append(f"{side} foot in stance ({how}) without a plate under it at {int(off.sum())} "
-                     "frame(s): its ground reaction is unknown there (load 'unmeasured', NaN)")
+        notes.append(warning(f"{side} foot in stance ({how}) without a plate under it at {int(off.sum())} "
+                             "frame(s): its ground reaction is unknown there (load 'unmeasured', NaN)"))
     active = {n: np.any(np.nan_to_num(ld.grf) != 0, axis=1) for n, ld in loads.items() if n != "unmeasured"}
     names = list(active)
     for i, a in enumerate(names):
         for b in names[i + 1:]:
             k = int((active[a] & active[b]).sum())
             if k:
-                notes.append(f"{side} foot on two plates at once ({a} and {b}, {k} frame(s)): both loads applied")
+                notes.append(info(f"{side} foot on two plates at once ({a} and {b}, {k} frame(s)): both loads applied"))
     lengths: Dict[str, float] = {}
     s = SIDES[side]
     if f"{s}TOE" in f.points:

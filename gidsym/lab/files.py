@@ -25,8 +25,11 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from . import outputs
 from .._fs import write_files
+from .arrays import frame_ranges
+from .outputs import axis_labels, cycle_frames, joint_names, joint_power, joint_wrench, joint_wrench_std, result_cycle
+from .plots import moments_png, power_png
+from .process import Result
 
 Array = np.ndarray
 
@@ -35,21 +38,19 @@ def _fmt(x: float) -> str:
     return "NaN" if not np.isfinite(x) else format(float(x), ".10g")
 
 
-def table(result: Any, frame: str = "jcs", projection: str = "non-orthogonal",
+def table(result: Result, frame: str = "jcs", projection: str = "non-orthogonal",
           std: Optional[Dict[str, Array]] = None) -> Tuple[List[str], Array]:
     """Column labels and the (T, 1 + 7 n) array of the output tables (module docstring);
     with ``std`` (``{"F", "M"}`` (T, n, 3), the standard deviations of the components in
     ``frame``: :func:`gidsym.lab.outputs.joint_wrench_std`) each joint also gets ``J_F_a_std``,
     ``J_M_a_std`` after ``J_power`` (T, 1 + 13 n)."""
-    from .plots import axis_labels
-
-    w = outputs.joint_wrench(result, frame, projection)
-    P = outputs.joint_power(result)
+    w = joint_wrench(result, frame, projection)
+    P = joint_power(result)
     t = np.asarray(result.time, dtype=float)
     axes = axis_labels(frame)
     labels = ["time"]
     cols = [t[:, None]]
-    for i, j in enumerate(outputs.joint_names(result)):
+    for i, j in enumerate(joint_names(result)):
         labels += [f"{j}_F_{a}" for a in axes] + [f"{j}_M_{a}" for a in axes] + [f"{j}_power"]
         cols += [w["F"][:, i], w["M"][:, i], P[:, i : i + 1]]
         if std is not None:
@@ -71,17 +72,15 @@ def nan_frames(labels: Sequence[str], data: Array) -> Dict[str, Array]:
     return out
 
 
-def nan_summary(result: Any, labels: Sequence[str], data: Array, frame: str,
+def nan_summary(result: Result, labels: Sequence[str], data: Array, frame: str,
                 side: Optional[str] = None) -> List[str]:
     """One line per joint with NaN rows in the table (components in ``frame``): how many
     frames, which, and how many of them fall within the gait cycle of the plots."""
-    from .kinematics import frame_ranges
-
     bad = nan_frames(labels, data)
     if not bad:
         return []
-    cyc = outputs.result_cycle(result, side)
-    sel = outputs.cycle_frames(result, cyc) if cyc is not None else None
+    cyc = result_cycle(result, side)
+    sel = cycle_frames(result, cyc) if cyc is not None else None
     T = len(data)
     lines = []
     for j, rows in bad.items():
@@ -90,13 +89,12 @@ def nan_summary(result: Any, labels: Sequence[str], data: Array, frame: str,
     return lines
 
 
-def notes_text(result: Any, nan_lines: Sequence[str]) -> str:
+def notes_text(result: Result, nan_lines: Sequence[str]) -> str:
     """``STEM_notes.txt``: the processing settings, then the NaN rows per joint of the tables,
-    then every note of the reading and processing (``result.notes``), one per line."""
-    settings = getattr(result, "settings", {}) or {}
-    lines = ["# gidsym run notes", "settings: " + ", ".join(f"{k}={v}" for k, v in settings.items())]
+    then the text of every note of the reading and processing (``result.notes``), one per line."""
+    lines = ["# gidsym run notes", "settings: " + ", ".join(f"{k}={v}" for k, v in result.settings.items())]
     lines += ["# NaN in the tables"] + (list(nan_lines) or ["none"])
-    lines += ["# notes of the reading and processing"] + (list(getattr(result, "notes", []) or []) or ["none"])
+    lines += ["# notes of the reading and processing"] + ([n.text for n in result.notes] or ["none"])
     return "\n".join(lines) + "\n"
 
 
@@ -133,7 +131,7 @@ def read_sto(path: Union[str, Path]) -> Tuple[Dict[str, str], List[str], Array]:
     return header, labels, data
 
 
-def render(result: Any, stem: str, frame: str = "jcs", projection: str = "non-orthogonal",
+def render(result: Result, stem: str, frame: str = "jcs", projection: str = "non-orthogonal",
            uncertainty: Optional[Mapping[str, Any]] = None, plots: bool = True,
            side: Optional[str] = None) -> Dict[str, bytes]:
     """Every output file of ``result`` as name → bytes, nothing written: ``STEM.csv``,
@@ -143,24 +141,22 @@ def render(result: Any, stem: str, frame: str = "jcs", projection: str = "non-or
     and ``STEM_power.png``. ``uncertainty``: the output of ``result.propagate(...)``
     (:func:`gidsym.propagate`): the tables get the standard deviation columns and the moment
     plot a ± 1 SD band, all in ``frame``."""
-    std = None if uncertainty is None else outputs.joint_wrench_std(result, uncertainty, frame, projection)
+    std = None if uncertainty is None else joint_wrench_std(result, uncertainty, frame, projection)
     labels, data = table(result, frame, projection, std)
     files = {f"{stem}.csv": csv_text(labels, data).encode(), f"{stem}.sto": sto_text(labels, data).encode(),
              f"{stem}_notes.txt": notes_text(result, nan_summary(result, labels, data, frame, side)).encode()}
     if plots:
-        from . import plots as pl
-
-        cyc = outputs.result_cycle(result, side)
-        files[f"{stem}_moments.png"] = pl.moments_png(result, frame, projection,
-                                                      std_M=None if std is None else std["M"], cycle=cyc)
-        files[f"{stem}_power.png"] = pl.power_png(result, cycle=cyc)
+        cyc = result_cycle(result, side)
+        files[f"{stem}_moments.png"] = moments_png(result, frame, projection,
+                                                   std_M=None if std is None else std["M"], cycle=cyc)
+        files[f"{stem}_power.png"] = power_png(result, cycle=cyc)
     return files
 
 
-def write_outputs(result: Any, out_dir: Union[str, Path], stem: Optional[str] = None, frame: str = "jcs",
+def write_outputs(result: Result, out_dir: Union[str, Path], stem: Optional[str] = None, frame: str = "jcs",
                   projection: str = "non-orthogonal", uncertainty: Optional[Mapping[str, Any]] = None,
                   plots: bool = True, side: Optional[str] = None) -> List[Path]:
     """Render (:func:`render`) then write (:func:`write_files`) every output of ``result``;
     ``stem`` defaults to the trial's name. Returns the paths written."""
-    stem = stem or str(getattr(getattr(result, "trial", None), "name", "") or "trial")
+    stem = stem or result.trial.name or "trial"
     return write_files(out_dir, render(result, stem, frame, projection, uncertainty, plots, side))

@@ -44,6 +44,8 @@ from typing import Dict, List, Sequence, Tuple
 import numpy as np
 
 from ..errors import DataError
+from .arrays import finite_runs
+from .notes import Note, info, warning
 
 PLATE_TYPES = (1, 2, 3, 4)
 CHANNELS = {1: 6, 2: 6, 3: 8, 4: 6}
@@ -157,15 +159,13 @@ def resample(x: np.ndarray, rate_from: float, rate_to: float, what: str = "resam
                         "denominator ≤ 1000; resample the data before")
     if ratio == 1:
         return x.copy()
-    from scipy import signal  # lazy: scipy.signal costs ~0.5 s to import
+    from scipy import signal  # lazy: scipy.signal is slow to import (benchmarks/RESULTS.md)
 
     up, down = ratio.numerator, ratio.denominator
     rs = lambda v: signal.resample_poly(v, up, down, axis=0, padtype="line", window=("kaiser", KAISER_BETA))  # noqa: E731
     ok = np.all(np.isfinite(x.reshape(len(x), -1)), axis=1)
     if ok.all():
         return rs(x)
-    from .kinematics import finite_runs
-
     n_out = -(-len(x) * up // down)
     out = np.full((n_out,) + x.shape[1:], np.nan)
     for a, b in finite_runs(ok):
@@ -191,7 +191,7 @@ class PlateData:
     cop: np.ndarray
     free: np.ndarray
     contact: np.ndarray
-    notes: List[str] = field(default_factory=list)
+    notes: List[Note] = field(default_factory=list)
 
     @property
     def name(self) -> str:
@@ -204,11 +204,12 @@ def process_plate(plate: Plate, channels: np.ndarray, analog_rate: float, rate: 
     frames (the plate wrench resampled first, then the CoP; lab frame)."""
     F, M = plate_wrench(plate, channels)
     nan = ~np.all(np.isfinite(np.asarray(channels, float)), axis=0)
-    notes = []
+    notes: List[Note] = []
     if nan.any():
         bad = ~np.all(np.isfinite(np.asarray(channels, float)), axis=1)
-        notes.append(f"force plate {plate.index}: {int(bad.sum())} analog sample(s) missing (NaN) in its channel(s) "
-                     f"{[int(j) + 1 for j in np.flatnonzero(nan)]} (of {len(nan)}): its wrench is NaN over those times")
+        notes.append(warning(f"force plate {plate.index}: {int(bad.sum())} analog sample(s) missing (NaN) in its "
+                             f"channel(s) {[int(j) + 1 for j in np.flatnonzero(nan)]} (of {len(nan)}): its wrench "
+                             "is NaN over those times"))
     FM = resample(np.concatenate([F, M], axis=1), analog_rate, rate, f"force plate {plate.index}")
     if FM.shape[0] < frames:
         raise DataError(f"force plate {plate.index}: {channels.shape[0]} samples at {analog_rate:g} Hz "
@@ -227,8 +228,8 @@ def orient_reaction(d: PlateData) -> PlateData:
     up = -d.plate.frame[:, 2]
     if d.contact.any() and np.median(d.F[d.contact] @ up) < 0:
         d.F, d.M, d.free = -d.F, -d.M, -d.free
-        d.notes.append(f"{d.name}: vertical force points into the floor: the channels hold the action ON "
-                       "the plate; negated to the ground reaction")
+        d.notes.append(info(f"{d.name}: vertical force points into the floor: the channels hold the action ON "
+                            "the plate; negated to the ground reaction"))
     return d
 
 
@@ -242,7 +243,7 @@ class Assignment:
     frames: Dict[str, np.ndarray]
     ambiguous: np.ndarray
     unassigned: np.ndarray
-    notes: List[str]
+    notes: List[Note]
 
 
 def foot_distance(cop: np.ndarray, heel: np.ndarray, toe: np.ndarray, up: np.ndarray) -> np.ndarray:
@@ -302,8 +303,6 @@ def assign_feet(data: PlateData, feet: Dict[str, Foot], up: np.ndarray, rate: fl
     exactly one → that foot; several → ambiguous (the wrench of two feet cannot be split:
     NaN for them); none → the foot whose heel–toe segment is nearest the CoP horizontally, if
     within ``radius`` m, else unassigned. Each contact interval is summarised in ``notes``."""
-    from .kinematics import finite_runs
-
     T = len(data.contact)
     names = list(feet)
     frames = {f: np.zeros(T, bool) for f in names}
@@ -312,7 +311,7 @@ def assign_feet(data: PlateData, feet: Dict[str, Foot], up: np.ndarray, rate: fl
     stand = {f: on_plate(data.plate, ft.heel, up, rate, ft.stance) | on_plate(data.plate, ft.toe, up, rate, ft.stance)
              for f, ft in feet.items()}
     dist = {f: foot_distance(data.cop, ft.heel, ft.toe, up) for f, ft in feet.items()}
-    notes: List[str] = []
+    notes: List[Note] = []
     for a, b in finite_runs(data.contact):
         for k in range(a, b):
             on = [f for f in names if stand[f][k]]
@@ -332,13 +331,14 @@ def assign_feet(data: PlateData, feet: Dict[str, Foot], up: np.ndarray, rate: fl
         span = f"{data.name} contact frames {a}–{b - 1}"
         parts = [f"{f} {int((frames[f][a:b] & ~amb[a:b]).sum())}" for f in names if frames[f][a:b].any()]
         msg = f"{span}: " + (", ".join(parts) + " frame(s)" if parts else "no foot")
+        left_out = bool(amb[a:b].any() or none[a:b].any())  # frames whose load is NaN or not applied
         if amb[a:b].any():
             both = " and ".join(f for f in names if (frames[f][a:b] & amb[a:b]).any())
             msg += (f"; {int(amb[a:b].sum())} frame(s) with {both} both on the plate: the load cannot be "
                     "split, NaN there")
         if none[a:b].any():
             msg += f"; {int(none[a:b].sum())} frame(s) with no foot within {radius:g} m of the CoP: load not applied"
-        notes.append(msg)
+        notes.append(warning(msg) if left_out else info(msg))
     return Assignment(frames, amb, none, notes)
 
 
@@ -357,8 +357,9 @@ def plate_channels(plate_index: int, channel_numbers: Sequence[int], analogs: np
     out = np.empty((analogs.shape[1], k))
     for j, c in enumerate(nums):
         unit = (units[c - 1] if c - 1 < len(units) else "").strip()
+        label = labels[c - 1] if c - 1 < len(labels) else "?"
         out[:, j] = analogs[c - 1] * _unit_scale(unit, _channel_kind(ptype, j), position_scale,
-                                                 f"force plate {plate_index} channel {c} ({labels[c - 1] if c - 1 < len(labels) else '?'})")
+                                                 f"force plate {plate_index} channel {c} ({label})")
     return out
 
 

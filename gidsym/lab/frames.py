@@ -10,12 +10,13 @@ is NaN.
 
 from __future__ import annotations
 
-from typing import Dict, Tuple
+from typing import Dict, List, Tuple
 
 import numpy as np
 
 from ..errors import DataError
-from .outputs import unit as _unit_tiny
+from .arrays import unit as _unit
+from .notes import Note, info
 
 #: Inputs closer to degenerate than this (|a × b| / (|a| |b|), or a vector norm in m) are NaN.
 DEGENERATE = 1e-9
@@ -24,8 +25,8 @@ ROTATION_TOL = 1e-6
 
 
 def unit(v: np.ndarray) -> np.ndarray:
-    """``v / |v|`` (:func:`gidsym.lab.outputs.unit`), NaN where ``|v| ≤`` :data:`DEGENERATE`."""
-    return _unit_tiny(v, DEGENERATE)
+    """``v / |v|`` (:func:`gidsym.lab.arrays.unit`), NaN where ``|v| ≤`` :data:`DEGENERATE`."""
+    return _unit(v, DEGENERATE)
 
 
 def frame_from_xy(x: np.ndarray, y: np.ndarray) -> np.ndarray:
@@ -74,7 +75,7 @@ ORTHONORMAL_TOL = 1e-12
 
 
 def orthonormalise(R: np.ndarray, what: str, segments: Tuple[str, ...] = ("",),
-                   tol: float = ORTHONORMAL_TOL) -> Tuple[np.ndarray, list]:
+                   tol: float = ORTHONORMAL_TOL) -> Tuple[np.ndarray, List[Note]]:
     """``R`` (T, k, 3, 3) with every finite frame whose ``|RᵀR − E| > tol`` replaced by the
     nearest rotation (polar factor ``U Vᵀ`` of its SVD; the frames passed
     :func:`check_rotations`, so ``det > 0``), and the notes saying so (one per segment)."""
@@ -86,11 +87,12 @@ def orthonormalise(R: np.ndarray, what: str, segments: Tuple[str, ...] = ("",),
     R = np.array(R, dtype=float, copy=True)
     U, _, Vt = np.linalg.svd(R[fix])
     R[fix] = U @ Vt
-    notes = []
+    notes: List[Note] = []
     for i in np.flatnonzero(fix.any(axis=0)):
         seg = f" segment {segments[i]!r}" if segments[i] else ""
-        notes.append(f"{what}{seg}: {int(fix[:, i].sum())} frame(s) with |RᵀR − E| up to {np.max(err[fix[:, i], i]):.2g} "
-                     f"(accepted ≤ {ROTATION_TOL:g}) replaced by the nearest rotation (SVD)")
+        notes.append(info(f"{what}{seg}: {int(fix[:, i].sum())} frame(s) with |RᵀR − E| up to "
+                          f"{np.max(err[fix[:, i], i]):.2g} (accepted ≤ {ROTATION_TOL:g}) replaced by the nearest "
+                          "rotation (SVD)"))
     return R, notes
 
 

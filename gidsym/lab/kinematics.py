@@ -38,6 +38,8 @@ import numpy as np
 from ..core import dynamics
 from ..core import spatial as sp
 from ..errors import DataError
+from .arrays import finite_runs
+from .notes import Note, warning
 
 #: Largest accepted residual max |R(q) − R| after the quaternion extraction.
 RESIDUAL_TOL = 1e-9
@@ -98,14 +100,14 @@ def quaternion_continuity(q: np.ndarray) -> np.ndarray:
 def matrix_from_quaternion(q: np.ndarray) -> np.ndarray:
     """``R(q)`` (..., 3, 3) of Eq. 24 (the model's own kernel, :func:`gidsym.core.spatial.attitude_matrix`)."""
     q = np.asarray(q, dtype=float)
-    R = sp.attitude_matrix(tuple(q[..., k] for k in range(4)))
+    R = sp.attitude_matrix(_q_tuple(q))
     return np.stack([np.stack(row, axis=-1) for row in R], axis=-2)
 
 
 def quaternion_product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """``a ⊗ b`` (..., 4) of quaternion arrays (..., 4), broadcast (:func:`gidsym.core.spatial.quat_mul`)."""
     a, b = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(b, dtype=float))
-    return np.stack(sp.quat_mul(tuple(a[..., k] for k in range(4)), tuple(b[..., k] for k in range(4))), axis=-1)
+    return np.stack(sp.quat_mul(_q_tuple(a), _q_tuple(b)), axis=-1)
 
 
 def quaternions(R: np.ndarray, what: str = "R", names: Tuple[str, ...] | None = None) -> np.ndarray:
@@ -124,26 +126,8 @@ def quaternions(R: np.ndarray, what: str = "R", names: Tuple[str, ...] | None = 
 
 
 # -- runs of finite frames --------------------------------------------------------------------------
-def finite_runs(mask: np.ndarray) -> List[Tuple[int, int]]:
-    """``[(start, stop), ...]`` half-open runs where ``mask`` (T,) is True."""
-    m = np.concatenate([[False], np.asarray(mask, bool), [False]])
-    d = np.diff(m.astype(int))
-    return [(int(a), int(b)) for a, b in zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1))]
-
-
-def frame_ranges(frames: np.ndarray, most: int = 6) -> str:
-    """Frame indices as runs: ``[3, 4, 5, 9]`` → ``"3–5, 9"`` (at most ``most`` runs shown)."""
-    frames = np.asarray(frames, int)
-    if frames.size == 0:
-        return "none"
-    mask = np.zeros(int(frames.max()) + 1, bool)
-    mask[frames] = True
-    parts = [f"{a}" if b - a == 1 else f"{a}–{b - 1}" for a, b in finite_runs(mask)]
-    return ", ".join(parts[:most]) + (f", … ({len(parts)} ranges)" if len(parts) > most else "")
-
-
 def by_runs(fn: Callable[[np.ndarray], np.ndarray], x: np.ndarray, min_len: int = 1,
-            notes: List[str] | None = None, what: str = "signal") -> np.ndarray:
+            notes: List[Note] | None = None, what: str = "signal") -> np.ndarray:
     """Apply ``fn`` to each run of frames where all of ``x[t]`` is finite (axis 0); frames of
     runs shorter than ``min_len`` (and missing frames) are NaN in the output, and noted."""
     x = np.asarray(x, dtype=float)
@@ -152,8 +136,8 @@ def by_runs(fn: Callable[[np.ndarray], np.ndarray], x: np.ndarray, min_len: int 
     for a, b in finite_runs(finite):
         if b - a < min_len:
             if notes is not None:
-                notes.append(f"{what}: frames {a}–{b - 1} ({b - a} frame(s) between gaps) "
-                             f"too short to process (needs ≥ {min_len}): set to NaN")
+                notes.append(warning(f"{what}: frames {a}–{b - 1} ({b - a} frame(s) between gaps) "
+                                     f"too short to process (needs ≥ {min_len}): set to NaN"))
             continue
         y = fn(x[a:b])
         if out is None:
@@ -196,7 +180,7 @@ def butter_coefficients(rate: float, cutoff_hz: float, order: int = 4) -> Tuple[
         raise DataError(f"cut-off {cutoff_hz!r} Hz: expected 0 < fc < half the sampling rate ({rate / 2:g} Hz)")
     if int(order) != order or order < 1:
         raise DataError(f"filter order {order!r}: expected a positive integer")
-    from scipy import signal  # lazy: scipy.signal costs ~0.5 s to import
+    from scipy import signal  # lazy: scipy.signal is slow to import (benchmarks/RESULTS.md)
 
     b, a = signal.butter(int(order), cutoff_hz / (rate / 2))
     return b, a
@@ -229,7 +213,7 @@ class Differentiator:
     order: int = 4
     method: str = "central"
     lam: float | None = None
-    notes: List[str] = field(default_factory=list)
+    notes: List[Note] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         if self.method not in DIFFERENTIATORS:
@@ -267,11 +251,17 @@ class Differentiator:
 
 
 # -- the two orders ------------------------------------------------------------------------------------
-def _q_tuple(q: np.ndarray) -> Tuple[np.ndarray, ...]:
-    return tuple(q[..., k] for k in range(4))
+def _q_tuple(q: np.ndarray) -> Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The four components (scalar first) of quaternions (..., 4)."""
+    return q[..., 0], q[..., 1], q[..., 2], q[..., 3]
 
 
-def _stack(v: Tuple) -> np.ndarray:  # type: ignore[type-arg]
+def _v_tuple(v: np.ndarray) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The three components of vectors (..., 3)."""
+    return v[..., 0], v[..., 1], v[..., 2]
+
+
+def _stack(v: Tuple[np.ndarray, ...]) -> np.ndarray:
     return np.stack(np.broadcast_arrays(*v), axis=-1)
 
 
@@ -302,7 +292,9 @@ def differentiate_then_filter(diff: Differentiator, p: np.ndarray, q: np.ndarray
     T, n = p.shape[:2]
     out = {k: np.full((T, n, 3), np.nan) for k in ("omega", "alpha", "acom", "pdot")}
     out["acom_com"] = np.full((T, n, 3, 3), np.nan)
-    zero3 = (np.zeros(T),) * 3
+    zero = np.zeros(T)
+    zero3 = (zero, zero, zero)
+    no_inertia = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     for i in range(n):
         what = f"segment {names[i]!r}"
         ok = np.all(np.isfinite(p[:, i]), axis=1) & np.all(np.isfinite(q[:, i]), axis=1)
@@ -315,17 +307,16 @@ def differentiate_then_filter(diff: Differentiator, p: np.ndarray, q: np.ndarray
         omega = angular_velocity(qi, qdot)
         alpha = angular_acceleration(qi, qdot, qddot)  # Eq. 23 in full, as the toolbox
         # Eq. 21 through the model's own paper-form kernel (inertia irrelevant here)
-        c = tuple(float(v) for v in com[i])
-        terms = dynamics.inertial_terms_paper(tuple(pddot[:, k] for k in range(3)), Q, Qd, Qdd, c,
-                                              (0.0,) * 6)
+        c = (float(com[i, 0]), float(com[i, 1]), float(com[i, 2]))
+        terms = dynamics.inertial_terms_paper(_v_tuple(pddot), Q, Qd, Qdd, c, no_inertia)
         acom = _stack(terms.acom)
         out["omega"][:, i] = diff.filter(omega, f"{what} angular velocity")
         out["alpha"][:, i] = diff.filter(alpha, f"{what} angular acceleration")
         out["acom"][:, i] = diff.filter(acom, f"{what} centre-of-mass acceleration")
         out["pdot"][:, i] = diff.filter(pdot, f"{what} velocity")
         for k in range(3):
-            e_k = tuple(float(j == k) for j in range(3))
-            rel = dynamics.inertial_terms_paper(zero3, Q, Qd, Qdd, e_k, (0.0,) * 6).acom
+            e_k = (float(k == 0), float(k == 1), float(k == 2))
+            rel = dynamics.inertial_terms_paper(zero3, Q, Qd, Qdd, e_k, no_inertia).acom
             out["acom_com"][:, i, :, k] = diff.filter(_stack(rel), what, note=False)
     return out
 

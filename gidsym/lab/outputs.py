@@ -6,9 +6,9 @@ by body mass or body weight × height; joint power; time normalisation to 0–10
 cycle found from the foot-strike events.
 
 Array-level functions come first (numpy, frames on the first axis, vectors on the last, no
-other gidsym module needed), then the Result-level wrappers used by
-``gidsym.process(...).joint_wrench()``, ``.power()`` and by the CLI. The wrappers read any
-object with the attributes of ``gidsym.lab.process.Result`` (duck typing).
+other gidsym module needed), then the Result-level functions used by
+``gidsym.process(...).joint_wrench()``, ``.power()`` and by the CLI, on a
+:class:`gidsym.lab.process.Result`.
 
 **Which wrench, which sign.** ``F_i``, ``M_i`` is the wrench exerted BY the proximal segment
 (the parent, ``i + 1`` in a serial chain) ON the distal segment ``i``, at the joint point
@@ -27,19 +27,22 @@ degenerate (``e1`` parallel to ``e3``: the floating axis is undefined); nothing 
 
 from __future__ import annotations
 
-from typing import Any, Dict, List, Mapping, Optional, Tuple
+from typing import TYPE_CHECKING, Any, Dict, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
 from ..errors import InputError
+from .arrays import unit
 from .events import Cycle, event_kind, foot_strikes, gait_cycles  # noqa: F401  (re-exported: gidsym.lab.outputs.gait_cycles)
+from .trial import SEQUENCES, default_sequence  # noqa: F401  (re-exported: gidsym.lab.outputs.default_sequence)
+
+if TYPE_CHECKING:  # the Result-level functions take the Result whose methods call them
+    from .process import Result
 
 Array = np.ndarray
 
 FRAMES = ("jcs", "ics", "proximal", "distal")
 PROJECTIONS = ("non-orthogonal", "orthogonal")
-#: JCS sequences of docs/method.md §7: ``"zyx"`` at the ankle and the wrist, ``"zxy"`` elsewhere.
-SEQUENCES = ("zyx", "zxy")
 NORMALISATIONS = ("mass", "weight", "weight-height")
 
 #: |e1 × e3| (unit axes) below which the floating axis is undefined and the frame is NaN.
@@ -65,15 +68,6 @@ def _mat3(name: str, R: object) -> Array:
 
 def _dot(a: Array, b: Array) -> Array:
     return np.einsum("...k,...k->...", a, b)
-
-
-def unit(v: Array, tiny: float = 0.0) -> Array:
-    """``v / |v|`` along the last axis; NaN (no warning) where ``|v| <= tiny`` or ``v`` is NaN."""
-    v = np.asarray(v, dtype=float)
-    n = np.linalg.norm(v, axis=-1, keepdims=True)
-    ok = n > tiny
-    with np.errstate(invalid="ignore", divide="ignore"):
-        return np.where(ok, v / np.where(ok, n, 1.0), np.nan)
 
 
 def to_frame(v: Array, R: Array) -> Array:
@@ -185,7 +179,7 @@ def joint_power_terms(F: Array, M: Array, omega_distal: Array, omega_proximal: A
     return rot, _dot(F, v_rel)
 
 
-def normalise(x: Array, body_mass: float, by: str = "mass", height: Optional[float] = None,
+def normalise(x: Array, body_mass: Optional[float], by: str = "mass", height: Optional[float] = None,
               gravity: float = 9.81) -> Array:
     """``x`` divided by body mass (``by="mass"``: N/kg, N·m/kg, W/kg), body weight
     (``"weight"``: ``x / (m g)``) or body weight × height (``"weight-height"``:
@@ -241,132 +235,119 @@ def time_normalise(x: Array, time: Array, start: float, end: float, points: int 
     return out.reshape((len(ts),) + x.shape[1:])
 
 
+def axis_labels(frame: str) -> Tuple[str, str, str]:
+    """Component names of a frame: ``e1 e2 e3`` (JCS), ``X Y Z`` (ICS), ``x y z`` (SCS)."""
+    return {"jcs": ("e1", "e2", "e3"), "ics": ("X", "Y", "Z")}.get(frame, ("x", "y", "z"))
+
+
 # --------------------------------------------------------------------------------------------
 # Result level
 # --------------------------------------------------------------------------------------------
-def _n_T(result: Any) -> Tuple[int, int]:
+#: What a cycle argument may be: ``None`` (the first complete cycle of the events), an index
+#: into the complete cycles, a :class:`Cycle`, or a ``(start, end)`` pair in s.
+CycleSpec = Union[None, int, Cycle, Tuple[float, float]]
+
+
+def _wrench_shape(result: Result) -> Tuple[int, int]:
+    """``(T, n)`` of ``result.F`` (T, n, 3), checked."""
     F = np.asarray(result.F)
     if F.ndim != 3 or F.shape[2] != 3:
         raise InputError(f"result.F: expected (T, n, 3), got {F.shape}")
     return F.shape[0], F.shape[1]
 
 
-def _parents(result: Any, n: int) -> List[int]:
+def _parents(result: Result, n: int) -> Tuple[int, ...]:
     """Index of each segment's proximal neighbour (−1: the segment above the chain)."""
-    chain = getattr(result, "chain", None)
-    parent = getattr(chain, "parent_index", None)
-    if parent is not None and len(parent) == n:
-        return [int(j) for j in parent]
-    return [i + 1 if i + 1 < n else -1 for i in range(n)]
+    parents = result.parents
+    if len(parents) != n:
+        raise InputError(f"result.chain has {len(parents)} segments, result.F {n}")
+    return parents
 
 
-def _segment_names(result: Any, n: int) -> Tuple[str, ...]:
-    chain = getattr(result, "chain", None)
-    names = getattr(chain, "names", None) or getattr(getattr(result, "trial", None), "segments", None)
-    if names is not None and len(names) == n:
-        return tuple(str(s) for s in names)
-    return tuple(f"segment{i}" for i in range(n))
-
-
-def joint_names(result: Any) -> Tuple[str, ...]:
+def joint_names(result: Result) -> Tuple[str, ...]:
     """One name per joint, in chain order (joint i is the proximal joint of segment i):
-    ``result.trial.joint_names`` when given, else ``"<segment>_<parent>"``."""
-    _, n = _n_T(result)
-    names = getattr(getattr(result, "trial", None), "joint_names", None)
-    if names is not None:
-        names = tuple(str(s) for s in names)
-        if len(names) != n:
-            raise InputError(f"trial.joint_names has {len(names)} names for {n} segments: "
-                             "expected one joint per segment, in chain order")
-        return names
-    seg = _segment_names(result, n)
-    par = _parents(result, n)
-    return tuple(f"{seg[i]}_{seg[j] if j >= 0 else 'above'}" for i, j in enumerate(par))
+    ``result.trial.joint_names`` (by default ``"<segment>_<parent>"``,
+    :func:`gidsym.lab.trial.default_joint_names`)."""
+    _, n = _wrench_shape(result)
+    names = tuple(str(s) for s in result.trial.joint_names)
+    if len(names) != n:
+        raise InputError(f"trial.joint_names has {len(names)} names for {n} segments: "
+                         "expected one joint per segment, in chain order")
+    return names
 
 
-def default_sequence(joint: str) -> str:
-    """``"zyx"`` for a joint whose name contains "ankle" or "wrist", ``"zxy"`` otherwise."""
-    j = joint.lower()
-    return "zyx" if ("ankle" in j or "wrist" in j) else "zxy"
-
-
-def joint_sequences(result: Any) -> Tuple[str, ...]:
-    """The JCS sequence of each joint: ``result.trial.joint_sequences`` (a mapping joint name →
-    sequence, or a sequence aligned with the joints) when given, else :func:`default_sequence`."""
+def joint_sequences(result: Result) -> Tuple[str, ...]:
+    """The JCS sequence of each joint: ``result.trial.joint_sequences`` (aligned with the
+    joints; by default :func:`default_sequence` of each joint's name)."""
     names = joint_names(result)
-    seqs = getattr(getattr(result, "trial", None), "joint_sequences", None)
-    if seqs is None:
-        return tuple(default_sequence(j) for j in names)
-    if isinstance(seqs, Mapping):
-        out = tuple(str(seqs.get(j, default_sequence(j))) for j in names)
-    else:
-        out = tuple(str(s) for s in seqs)
-        if len(out) != len(names):
-            raise InputError(f"trial.joint_sequences has {len(out)} entries for joints {names}")
+    out = tuple(str(s) for s in result.trial.joint_sequences)
+    if len(out) != len(names):
+        raise InputError(f"trial.joint_sequences has {len(out)} entries for joints {names}")
     for j, s in zip(names, out):
         if s not in SEQUENCES:
             raise InputError(f"joint {j!r}: JCS sequence {s!r}, expected one of {SEQUENCES}")
     return out
 
 
-def _R(result: Any, T: int, n: int) -> Array:
+def _attitudes(result: Result, T: int, n: int) -> Array:
+    """``result.R`` (T, n, 3, 3) SCS → ICS, checked."""
     R = _mat3("result.R", result.R)
     if R.shape != (T, n, 3, 3):
         raise InputError(f"result.R: expected (T, n, 3, 3) = {(T, n, 3, 3)}, got {R.shape}")
     return R
 
 
-def _above(result: Any, name: str, shape: Tuple[int, ...]) -> Optional[Array]:
-    """``result.<name>`` or, failing that, ``result.trial.<name>`` (None if neither)."""
-    v = getattr(result, name, None)
-    if v is None:
-        v = getattr(getattr(result, "trial", None), name, None)
-    if v is None:
-        return None
-    a = np.asarray(v, dtype=float)
+def _shaped(name: str, value: Array, shape: Tuple[int, ...]) -> Array:
+    """``value`` as a float array of ``shape``, checked."""
+    a = np.asarray(value, dtype=float)
     if a.shape != shape:
         raise InputError(f"{name}: expected shape {shape}, got {a.shape}")
     return a
 
 
-def _proximal_R(result: Any, R: Array, parents: List[int], frame: str) -> Array:
+def _optional(name: str, value: Optional[Array], shape: Tuple[int, ...]) -> Optional[Array]:
+    """:func:`_shaped`, None staying None (data the trial may not have)."""
+    return None if value is None else _shaped(name, value, shape)
+
+
+def _proximal_attitudes(result: Result, R: Array, parents: Sequence[int], frame: str) -> Array:
+    """(T, n, 3, 3): the attitude of each joint's proximal segment (the parent's ``R``, the
+    segment above's for the top joint)."""
     T = R.shape[0]
-    Rp = np.empty_like(R)
+    R_proximal = np.empty_like(R)
     R_above = None
     for i, j in enumerate(parents):
         if j >= 0:
-            Rp[:, i] = R[:, j]
+            R_proximal[:, i] = R[:, j]
             continue
         if R_above is None:
-            R_above = _above(result, "R_above", (T, 3, 3))
+            R_above = _optional("R_above", result.attitude_above, (T, 3, 3))
         if R_above is None:
-            seg = _segment_names(result, len(parents))[i]
+            seg = result.segments[i]
             raise InputError(
                 f"frame {frame!r}: joint {joint_names(result)[i]!r}, between segment {seg!r} (the "
                 "top of the chain) and the segment above it, needs the attitude of that segment "
                 "(trial.R_above, e.g. the pelvis for the hip), and the trial has none: add that "
                 "segment to the trial or ask for frame 'ics' or 'distal'")
-        Rp[:, i] = R_above
-    return Rp
+        R_proximal[:, i] = R_above
+    return R_proximal
 
 
-def joint_axes(result: Any) -> Tuple[Array, Array, Array]:
+def joint_axes(result: Result) -> Tuple[Array, Array, Array]:
     """JCS axes ``(e1, e2, e3)``, each (T, n, 3) ICS, of every joint (see :func:`jcs_axes`).
 
-    Joint i joins segment i (distal) and its parent (proximal; ``result.R_above`` — or
-    ``result.trial.R_above`` — for the top of the chain). ``e1`` is the proximal segment's
-    ``w`` when ``result.w`` or, failing that, ``result.trial.w`` (T, n + 1, 3; index n is the
-    segment above) is given (``result.w``: the axes filtered as ``result.R`` was, see
-    :class:`gidsym.lab.process.Result`).
+    Joint i joins segment i (distal) and its parent (proximal; the segment above,
+    ``result.attitude_above``, for the top of the chain). ``e1`` is the proximal segment's
+    ``w`` when ``result.w_axes`` (T, n + 1, 3; index n is the segment above) is given (the
+    axes filtered as ``result.R`` was, else the trial's, see :class:`gidsym.lab.process.Result`).
     """
-    T, n = _n_T(result)
-    R = _R(result, T, n)
+    T, n = _wrench_shape(result)
+    R = _attitudes(result, T, n)
     parents = _parents(result, n)
-    Rp = _proximal_R(result, R, parents, "jcs")
-    w, where = getattr(result, "w", None), "result.w"
-    if w is None:
-        w, where = getattr(getattr(result, "trial", None), "w", None), "trial.w"
+    R_proximal = _proximal_attitudes(result, R, parents, "jcs")
+    w = result.w_axes
     if w is not None:
+        where = "result.w" if result.w is not None else "trial.w"
         w = np.asarray(w, dtype=float)
         if w.shape != (T, n + 1, 3):
             raise InputError(f"{where}: expected (T, n + 1, 3) = {(T, n + 1, 3)} (the segments, then "
@@ -374,13 +355,13 @@ def joint_axes(result: Any) -> Tuple[Array, Array, Array]:
     seqs = joint_sequences(result)
     e = [np.empty((T, n, 3)) for _ in range(3)]
     for i, j in enumerate(parents):
-        wp = None if w is None else w[:, j if j >= 0 else n]
-        for k, ek in enumerate(jcs_axes(Rp[:, i], R[:, i], seqs[i], wp)):
+        w_proximal = None if w is None else w[:, j if j >= 0 else n]
+        for k, ek in enumerate(jcs_axes(R_proximal[:, i], R[:, i], seqs[i], w_proximal)):
             e[k][:, i] = ek
     return e[0], e[1], e[2]
 
 
-def frame_matrices(result: Any, frame: str = "jcs", projection: str = "non-orthogonal") -> Array:
+def frame_matrices(result: Result, frame: str = "jcs", projection: str = "non-orthogonal") -> Array:
     """The (T, n, 3, 3) matrices ``A`` giving each joint's components ``A v`` of an ICS vector
     in ``frame`` (identity for ``"ics"``, ``Rᵀ`` of the distal or proximal segment, the JCS
     :func:`projection_matrix`)."""
@@ -388,18 +369,18 @@ def frame_matrices(result: Any, frame: str = "jcs", projection: str = "non-ortho
         raise InputError(f"frame {frame!r}: expected one of {FRAMES}")
     if projection not in PROJECTIONS:
         raise InputError(f"projection {projection!r}: expected one of {PROJECTIONS}")
-    T, n = _n_T(result)
+    T, n = _wrench_shape(result)
     if frame == "ics":
         return np.broadcast_to(np.eye(3), (T, n, 3, 3)).copy()
-    R = _R(result, T, n)
+    R = _attitudes(result, T, n)
     if frame == "distal":
         return np.swapaxes(R, -1, -2).copy()
     if frame == "proximal":
-        return np.swapaxes(_proximal_R(result, R, _parents(result, n), frame), -1, -2).copy()
+        return np.swapaxes(_proximal_attitudes(result, R, _parents(result, n), frame), -1, -2).copy()
     return projection_matrix(*joint_axes(result), projection=projection)
 
 
-def joint_wrench(result: Any, frame: str = "jcs", projection: str = "non-orthogonal") -> Dict[str, Array]:
+def joint_wrench(result: Result, frame: str = "jcs", projection: str = "non-orthogonal") -> Dict[str, Array]:
     """Joint forces ``F`` (N) and moments ``M`` (N·m), (T, n, 3), in ``frame``.
 
     ``frame``: ``"ics"`` (as computed), ``"distal"`` (segment i's own SCS, ``R_iᵀ``),
@@ -416,7 +397,7 @@ def joint_wrench(result: Any, frame: str = "jcs", projection: str = "non-orthogo
     return {"F": np.einsum("tnkj,tnj->tnk", A, F), "M": np.einsum("tnkj,tnj->tnk", A, M)}
 
 
-def joint_wrench_std(result: Any, uncertainty: Mapping[str, Any], frame: str = "jcs",
+def joint_wrench_std(result: Result, uncertainty: Mapping[str, Any], frame: str = "jcs",
                      projection: str = "non-orthogonal") -> Dict[str, Array]:
     """Per-frame standard deviations ``F``, ``M`` (T, n, 3) of the components of
     :func:`joint_wrench` in ``frame``, from ``uncertainty``: the output of
@@ -434,64 +415,62 @@ def joint_wrench_std(result: Any, uncertainty: Mapping[str, Any], frame: str = "
     return out
 
 
-def joint_power(result: Any) -> Array:
+def joint_power(result: Result) -> Array:
     """Joint power (T, n), W, of every joint (:func:`joint_power_terms`, both terms).
 
     Uses ``result.M``, ``result.F``, ``result.omega``, ``result.p``, ``result.pdot`` (ICS) and, for
-    the top joint, ``result.omega_above``, ``result.pdot_above`` and ``p_above`` (result or
-    trial). The top joint's power is NaN when any of those three is missing (the motion of
-    the segment above is unknown). > 0: the joint generates energy, < 0: it absorbs it.
+    the top joint, ``result.omega_above``, ``result.pdot_above`` and ``result.origin_above``.
+    The top joint's power is NaN when any of those three is missing (the motion of the segment
+    above is unknown). > 0: the joint generates energy, < 0: it absorbs it.
     """
-    T, n = _n_T(result)
+    T, n = _wrench_shape(result)
     F, M = np.asarray(result.F, dtype=float), np.asarray(result.M, dtype=float)
-    shp = (T, n, 3)
-    arrs = {}
-    for k in ("omega", "p", "pdot"):
-        a = np.asarray(getattr(result, k), dtype=float)
-        if a.shape != shp:
-            raise InputError(f"result.{k}: expected (T, n, 3) = {shp}, got {a.shape}")
-        arrs[k] = a
-    om, p, pd = arrs["omega"], arrs["p"], arrs["pdot"]
-    parents = _parents(result, n)
-    above = [_above(result, k, (T, 3)) for k in ("omega_above", "pdot_above", "p_above")]
+    shape = (T, n, 3)
+    omega = _shaped("result.omega", result.omega, shape)
+    p = _shaped("result.p", result.p, shape)
+    pdot = _shaped("result.pdot", result.pdot, shape)
+    above = (_optional("omega_above", result.omega_above, (T, 3)), _optional("pdot_above", result.pdot_above, (T, 3)),
+             _optional("p_above", result.origin_above, (T, 3)))
     P = np.full((T, n), np.nan)
-    for i, j in enumerate(parents):
+    for i, j in enumerate(_parents(result, n)):
         if j >= 0:
-            op, pdp, pp = om[:, j], pd[:, j], p[:, j]
-        elif any(a is None for a in above):
-            continue
+            omega_prox, pdot_prox, p_prox = omega[:, j], pdot[:, j], p[:, j]
         else:
-            op, pdp, pp = above  # type: ignore[misc]
-        rot, tr = joint_power_terms(F[:, i], M[:, i], om[:, i], op, pd[:, i], pdp, p[:, i], pp)
+            omega_above, pdot_above, p_above = above
+            if omega_above is None or pdot_above is None or p_above is None:
+                continue
+            omega_prox, pdot_prox, p_prox = omega_above, pdot_above, p_above
+        rot, tr = joint_power_terms(F[:, i], M[:, i], omega[:, i], omega_prox, pdot[:, i], pdot_prox, p[:, i], p_prox)
         P[:, i] = rot + tr
     return P
 
 
-def body_mass(result: Any) -> Optional[float]:
+def body_mass(result: Result) -> Optional[float]:
     """``result.trial.body_mass`` if finite and > 0, else None."""
-    m = getattr(getattr(result, "trial", None), "body_mass", None)
-    try:
-        m = float(m)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
+    m = result.trial.body_mass
+    if m is None:
         return None
+    m = float(m)
     return m if np.isfinite(m) and m > 0 else None
 
 
-def result_cycle(result: Any, side: Optional[str] = None, index: int = 0) -> Optional[Cycle]:
+def _half_frame(time: Array) -> float:
+    return 0.5 * float(np.min(np.diff(time))) if time.size > 1 else 0.0
+
+
+def result_cycle(result: Result, side: Optional[str] = None, index: int = 0) -> Optional[Cycle]:
     """The ``index``-th complete gait cycle of ``result.trial.events`` lying within the
     recorded times (of ``side``, or of ``result.trial.side`` when it has one, else of any
     side); None if there is none."""
     time = np.asarray(result.time, dtype=float)
-    trial = getattr(result, "trial", None)
-    side = side or getattr(trial, "side", None)
-    events = getattr(trial, "events", None) or {}
-    half = 0.5 * float(np.min(np.diff(time))) if time.size > 1 else 0.0
-    ok = [c for c in gait_cycles(events, side)
+    side = side or result.trial.side
+    half = _half_frame(time)
+    ok = [c for c in gait_cycles(result.trial.events or {}, side)
           if c.start >= time[0] - half and c.end <= time[-1] + half]
     return ok[index] if len(ok) > index else None
 
 
-def cycle_window(result: Any, cycle: Any = None, strict: bool = False) -> Tuple[float, float, Optional[Cycle]]:
+def cycle_window(result: Result, cycle: CycleSpec = None, strict: bool = False) -> Tuple[float, float, Optional[Cycle]]:
     """``(start, end, cycle)`` (s) of the gait cycle to normalise ``result`` to.
 
     ``cycle``: ``None`` (the first complete cycle of the events, :func:`result_cycle`; the
@@ -505,7 +484,7 @@ def cycle_window(result: Any, cycle: Any = None, strict: bool = False) -> Tuple[
         if c is not None:
             return c.start, c.end, c
         if strict or cycle is not None:
-            events = getattr(getattr(result, "trial", None), "events", None) or {}
+            events = result.trial.events or {}
             raise InputError(f"no complete gait cycle{'' if cycle is None else f' #{int(cycle)}'} within the "
                              f"recorded times [{t[0]:.3f}, {t[-1]:.3f}] s in the events {sorted(events)}: "
                              "give cycle=(start, end) in s")
@@ -517,17 +496,17 @@ def cycle_window(result: Any, cycle: Any = None, strict: bool = False) -> Tuple[
     return a, b, None
 
 
-def cycle_frames(result: Any, cycle: Any = None) -> Array:
+def cycle_frames(result: Result, cycle: CycleSpec = None) -> Array:
     """(T,) True at the frames of ``result`` within the cycle of :func:`cycle_window` (the
     whole trial when the events hold no complete cycle)."""
     a, b, _ = cycle_window(result, cycle)
     t = np.asarray(result.time, dtype=float)
-    half = 0.5 * float(np.min(np.diff(t))) if t.size > 1 else 0.0
+    half = _half_frame(t)
     return (t >= a - 1e-9 * half) & (t <= b + 1e-9 * half)
 
 
-def cycle_curves(result: Any, quantity: str = "M", frame: str = "jcs", projection: str = "non-orthogonal",
-                 cycle: Any = None, points: int = 101, by: Optional[str] = None) -> Array:
+def cycle_curves(result: Result, quantity: str = "M", frame: str = "jcs", projection: str = "non-orthogonal",
+                 cycle: CycleSpec = None, points: int = 101, by: Optional[str] = None) -> Array:
     """``quantity`` over one gait cycle at ``points`` instants from 0 to 100 %: ``"M"``, ``"F"``
     ((points, n, 3), components in ``frame``, :func:`joint_wrench`) or ``"power"``
     ((points, n), :func:`joint_power`); ``cycle`` as :func:`cycle_window` (strict: a cycle
@@ -540,8 +519,6 @@ def cycle_curves(result: Any, quantity: str = "M", frame: str = "jcs", projectio
     else:
         raise InputError(f"quantity {quantity!r}: expected 'F', 'M' or 'power'")
     if by is not None:
-        trial = getattr(result, "trial", None)
-        x = normalise(x, getattr(trial, "body_mass", None), by, getattr(trial, "height", None))
+        x = normalise(x, result.trial.body_mass, by, result.trial.height)
     a, b, _ = cycle_window(result, cycle, strict=True)
     return time_normalise(x, result.time, a, b, points)
-

@@ -1,19 +1,24 @@
-"""PNG pictures of joint moment (and power) curves, time-normalised to a gait cycle.
+"""Pictures: PNG joint moment (and power) curves time-normalised to a gait cycle, and the
+uncertainty bands of :func:`gidsym.propagate` (:func:`plot_band`, :func:`plot_bands`).
 
 matplotlib is used through its object API with the Agg canvas (``Figure`` +
 ``FigureCanvasAgg``): no display is needed and the global backend of the caller's
-matplotlib (pyplot) is left untouched. Every function returns the PNG bytes; the caller
+matplotlib (pyplot) is left untouched; it is imported inside the functions (importing it is
+slow, and ``import gidsym`` does not need it). The PNG functions return the bytes; the caller
 writes them (atomically, see :mod:`gidsym.lab.files`).
 """
 
 from __future__ import annotations
 
 import io
-from typing import Any, Optional, Sequence
+from typing import Any, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from . import outputs
+from .events import Cycle
+from .outputs import (CycleSpec, axis_labels, body_mass, cycle_window, joint_names, joint_power, joint_sequences,
+                      joint_wrench, normalise, time_normalise)
+from .process import Result
 
 Array = np.ndarray
 
@@ -66,11 +71,6 @@ def png_bytes(fig: Any) -> bytes:
     return buf.getvalue()
 
 
-def axis_labels(frame: str) -> tuple:
-    """Component names of a frame: ``e1 e2 e3`` (JCS), ``X Y Z`` (ICS), ``x y z`` (SCS)."""
-    return {"jcs": ("e1", "e2", "e3"), "ics": ("X", "Y", "Z")}.get(frame, ("x", "y", "z"))
-
-
 #: What each JCS axis carries at the joints gidsym's readers name (docs/method.md §7; Wu et al. 2002):
 #: the ankle (``zyx``: e3 the foot's X axis), the knee and hip (``zxy``: e3 the distal Y axis).
 JCS_AXIS_NAMES = {
@@ -82,27 +82,28 @@ JCS_AXIS_NAMES = {
 JCS_AXES = {"zyx": ("proximal Z", "floating", "distal X"), "zxy": ("proximal Z", "floating", "distal Y")}
 
 
-def _panel_titles(result: Any, frame: str) -> list:
+def _panel_titles(result: Result, frame: str) -> List[List[str]]:
     """One title per (joint, axis): ``"knee e1: flexion–extension"`` in the JCS."""
-    joints = outputs.joint_names(result)
+    joints = joint_names(result)
     axes = axis_labels(frame)
     if frame != "jcs":
         where = {"ics": "ICS", "proximal": "proximal SCS", "distal": "distal SCS"}[frame]
         return [[f"{j} {a} ({where})" for a in axes] for j in joints]
-    seqs = outputs.joint_sequences(result)
+    seqs = joint_sequences(result)
     return [[f"{j} {a}: {nm}" for a, nm in zip(axes, JCS_AXIS_NAMES.get(j.lower(), JCS_AXES[s]))]
             for j, s in zip(joints, seqs)]
 
 
-def _per_kg(result: Any, *arrays: Optional[Array]) -> tuple:
-    """The arrays per kg of body mass when the trial has one: ``(arrays..., "/kg" or "")``."""
-    m = outputs.body_mass(result)
+def _per_kg(result: Result, *arrays: Optional[Array]) -> Tuple[List[Optional[Array]], str]:
+    """The arrays per kg of body mass when the trial has one, and the unit's suffix
+    (``"/kg"`` or ``""``)."""
+    m = body_mass(result)
     if m is None:
-        return (*arrays, "")
-    return (*(None if a is None else outputs.normalise(a, m) for a in arrays), "/kg")
+        return list(arrays), ""
+    return [None if a is None else normalise(a, m) for a in arrays], "/kg"
 
 
-def _xlabel(cycle: Optional[outputs.Cycle]) -> str:
+def _xlabel(cycle: Optional[Cycle]) -> str:
     if cycle is None:
         return "% of the trial (no complete gait cycle in its events)"
     if cycle.describe().endswith("gait cycle"):
@@ -110,38 +111,111 @@ def _xlabel(cycle: Optional[outputs.Cycle]) -> str:
     return f"% cycle ({cycle.event} to the next)"
 
 
-def moments_png(result: Any, frame: str = "jcs", projection: str = "non-orthogonal",
-                std_M: Optional[Array] = None, cycle: Any = None, points: int = 101) -> bytes:
+def moments_png(result: Result, frame: str = "jcs", projection: str = "non-orthogonal",
+                std_M: Optional[Array] = None, cycle: CycleSpec = None, points: int = 101) -> bytes:
     """Joint moment curves per joint and axis of ``result`` in ``frame``, per kg of body mass
     when the trial has one, time-normalised to ``cycle`` (see
     :func:`gidsym.lab.outputs.cycle_window`: default the first complete gait cycle, else the whole
     trial); a ± 1 SD band from ``std_M`` (T, n, 3): the standard deviations of the components
     in ``frame`` (:func:`gidsym.lab.outputs.joint_wrench_std`)."""
-    M = outputs.joint_wrench(result, frame, projection)["M"]
-    if std_M is not None and np.shape(std_M) != M.shape:
-        raise ValueError(f"std_M {np.shape(std_M)}: expected the shape of the moments {M.shape}")
-    M, std, per = _per_kg(result, M, std_M)
-    a, b, cyc = outputs.cycle_window(result, cycle)
-    Mc = outputs.time_normalise(M, result.time, a, b, points)
-    sc = None if std is None else outputs.time_normalise(std, result.time, a, b, points)
+    M_si = joint_wrench(result, frame, projection)["M"]
+    if std_M is not None and np.shape(std_M) != M_si.shape:
+        raise ValueError(f"std_M {np.shape(std_M)}: expected the shape of the moments {M_si.shape}")
+    (M, std), per = _per_kg(result, M_si, std_M)
+    assert M is not None  # given, so normalised
+    a, b, cyc = cycle_window(result, cycle)
+    Mc = time_normalise(M, result.time, a, b, points)
+    sc = None if std is None else time_normalise(std, result.time, a, b, points)
     what = f"JCS, {projection} projection" if frame == "jcs" else {"ics": "ICS", "proximal": "proximal SCS",
                                                                    "distal": "distal SCS"}[frame]
-    name = getattr(getattr(result, "trial", None), "name", "") or ""
+    name = result.trial.name
     band = ", band ± 1 SD" if std is not None else ""
-    fig = curves_figure(Mc, outputs.joint_names(result), axis_labels(frame), sc, ylabel=f"moment (N·m{per})",
+    fig = curves_figure(Mc, joint_names(result), axis_labels(frame), sc, ylabel=f"moment (N·m{per})",
                         xlabel=_xlabel(cyc), title=f"{name}: net joint moments, {what}{band} "
                         "(on the distal segment by the proximal one)", titles=_panel_titles(result, frame))
     return png_bytes(fig)
 
 
-def power_png(result: Any, cycle: Any = None, points: int = 101) -> bytes:
+def power_png(result: Result, cycle: CycleSpec = None, points: int = 101) -> bytes:
     """Joint power curves (W/kg when the trial has a body mass), one panel per joint,
     time-normalised as :func:`moments_png`."""
-    P, per = _per_kg(result, outputs.joint_power(result))
-    a, b, cyc = outputs.cycle_window(result, cycle)
-    Pc = outputs.time_normalise(P, result.time, a, b, points)
-    joints = outputs.joint_names(result)
-    name = getattr(getattr(result, "trial", None), "name", "") or ""
+    (P,), per = _per_kg(result, joint_power(result))
+    assert P is not None  # given, so normalised
+    a, b, cyc = cycle_window(result, cycle)
+    Pc = time_normalise(P, result.time, a, b, points)
+    joints = joint_names(result)
+    name = result.trial.name
     fig = curves_figure(Pc[:, None, :], [""], joints, ylabel=f"power (W{per})", xlabel=_xlabel(cyc),
                         title=f"{name}: joint power (> 0: generation, < 0: absorption)")
     return png_bytes(fig)
+
+
+# -- uncertainty bands ---------------------------------------------------------------------------
+_UNITS = {"F": "N", "M": "N·m"}
+
+
+def plot_band(
+    result: Mapping[str, Any],
+    segment: str,
+    axis: Union[str, int] = "z",
+    quantity: str = "M",
+    *,
+    k: float = 1.0,
+    time: Optional[Array] = None,
+    ax: Any = None,
+    label: Optional[str] = None,
+    color: Optional[str] = None,
+) -> Any:
+    """Draw the mean curve of one wrench component and its band ``mean ± k·std``.
+
+    ``result``: the output of :func:`propagate`; ``segment``: the segment whose proximal wrench
+    is drawn (the joint proximal to it: ``"foot"`` → the ankle); ``axis``: ``"x"``, ``"y"``,
+    ``"z"`` (ICS) or 0-2; ``quantity``: ``"F"`` or ``"M"``; ``time``: (T,) abscissa (default the
+    frame index); ``ax``: a matplotlib Axes (default a new Figure's, no pyplot state).
+    Returns the Axes (``matplotlib.axes.Axes``).
+    """
+    if quantity not in _UNITS:
+        raise ValueError(f"quantity {quantity!r}: expected 'F' or 'M'")
+    a = "xyz".index(axis) if isinstance(axis, str) and axis in ("x", "y", "z") else axis
+    if not isinstance(a, int) or not 0 <= a <= 2:
+        raise ValueError(f"axis {axis!r}: expected 'x', 'y', 'z' or 0, 1, 2")
+    segments = list(result["segments"])
+    if segment not in segments:
+        raise ValueError(f"segment {segment!r}: expected one of {', '.join(segments)}")
+    i = segments.index(segment)
+    mean = np.asarray(result[quantity])[:, i, a]
+    sd = np.asarray(result[f"{quantity}_std"])[:, i, a]
+    t = np.arange(mean.shape[0]) if time is None else np.asarray(time, dtype=float)
+    if ax is None:
+        from matplotlib.figure import Figure
+
+        ax = Figure().add_subplot()
+    name = label or f"{segment} {quantity}_{'xyz'[a]}"
+    (line,) = ax.plot(t, mean, color=color, label=name)
+    ax.fill_between(t, mean - k * sd, mean + k * sd, color=line.get_color(), alpha=0.25,
+                    linewidth=0, label=f"± {k:g} SD")
+    ax.set_ylabel(f"{quantity}_{'xyz'[a]} ({_UNITS[quantity]}, ICS)")
+    ax.set_xlabel("frame" if time is None else "time (s)")
+    return ax
+
+
+def plot_bands(
+    result: Mapping[str, Any],
+    quantity: str = "M",
+    segments: Optional[Sequence[str]] = None,
+    *,
+    k: float = 1.0,
+    time: Optional[Array] = None,
+) -> Any:
+    """A grid of :func:`plot_band`: one row per segment, one column per ICS axis. Returns the
+    ``matplotlib.figure.Figure``."""
+    from matplotlib.figure import Figure
+
+    segs = list(segments or result["segments"])
+    fig = Figure(figsize=(10, 2.2 * len(segs)), layout="constrained")
+    axes = fig.subplots(len(segs), 3, squeeze=False, sharex=True)
+    for r, seg in enumerate(segs):
+        for a in range(3):
+            plot_band(result, seg, a, quantity, k=k, time=time, ax=axes[r, a])
+            axes[r, a].set_title(f"{seg}: {quantity}_{'xyz'[a]}", fontsize=9)
+    return fig

@@ -20,15 +20,20 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass, field, replace
-from typing import Any, Dict, List, Mapping, Sequence
+from typing import Any, Dict, List, Mapping, Sequence, Tuple
 
 import numpy as np
 
 from ..api import evaluate
-from ..model.bsp import lower_limb, upper_limb
+from ..derivatives.uncertainty import propagate
 from ..errors import DataError
+from ..model.bsp import lower_limb, upper_limb
 from ..model.chain import Chain
-from .kinematics import DERIVATIVES, Differentiator, differentiate_then_filter, filter_then_differentiate, frame_ranges, matrix_from_quaternion, quaternions
+from .arrays import frame_ranges
+from .kinematics import (DERIVATIVES, Differentiator, differentiate_then_filter, filter_then_differentiate,
+                         matrix_from_quaternion, quaternions)
+from .notes import WRENCH_NAN, Note, warning
+from .outputs import CycleSpec, cycle_curves, joint_power, joint_wrench
 from .trial import Trial
 
 log = logging.getLogger("gidsym")
@@ -46,7 +51,8 @@ class Result:
     velocities (rad/s, ICS, filtered as the derivatives were); ``p``, ``pdot`` (T, n, 3)
     proximal points and their velocities (ICS); ``omega_above``, ``pdot_above`` (T, 3) of the
     segment above the chain (or ``None``); ``time`` (T,) s. ``missing``: segment → frames where
-    its wrench is NaN; ``notes``: what was done and found; ``settings``: the choices made.
+    its wrench is NaN; ``notes``: what was done and found (:class:`gidsym.lab.notes.Note`, each
+    with its level: the reader's, then the processing's); ``settings``: the choices made.
 
     ``entry`` and ``inputs``: the batch the dynamics were evaluated on
     (``gidsym.evaluate(chain, entry=entry, **inputs)`` gives ``F``, ``M`` again): ``p``, ``q``,
@@ -62,7 +68,11 @@ class Result:
     from the trial's: with ``"filter-then-differentiate"`` they are filtered like ``R`` and
     ``p`` (the quaternion of ``R_above`` and each ``w`` filtered and renormalised), so the
     JCS never mixes filtered and raw attitudes. ``None`` (the toolbox order, which uses the
-    poses as given): the trial's own.
+    poses as given): the trial's own. :attr:`attitude_above`, :attr:`origin_above` and
+    :attr:`w_axes` give the ones the outputs use, whichever holds them.
+
+    Built by :func:`process` (and :func:`gidsym.lab.synthetic.gait_result`); every function
+    of :mod:`gidsym.lab.outputs` takes one.
     """
 
     trial: Trial
@@ -78,7 +88,7 @@ class Result:
     pdot_above: np.ndarray | None
     time: np.ndarray
     missing: Dict[str, np.ndarray] = field(default_factory=dict)
-    notes: List[str] = field(default_factory=list)
+    notes: List[Note] = field(default_factory=list)
     settings: Dict[str, Any] = field(default_factory=dict)
     entry: str = "quaternion"
     inputs: Dict[str, np.ndarray] = field(default_factory=dict)
@@ -87,22 +97,58 @@ class Result:
     p_above: np.ndarray | None = None
     w: np.ndarray | None = None
 
+    # -- what the outputs read -------------------------------------------------------------------
+    @property
+    def T(self) -> int:
+        """Number of frames."""
+        return int(self.F.shape[0])
+
+    @property
+    def n(self) -> int:
+        """Number of segments (and of joints: joint i is the proximal joint of segment i)."""
+        return int(self.F.shape[1])
+
+    @property
+    def segments(self) -> Tuple[str, ...]:
+        """The segment names (n,), chain order (terminal segment first)."""
+        return tuple(self.chain.names)
+
+    @property
+    def parents(self) -> Tuple[int, ...]:
+        """(n,) index of each segment's proximal neighbour (−1: the segment above the chain)."""
+        return tuple(int(j) for j in self.chain.parent_index)
+
+    @property
+    def attitude_above(self) -> np.ndarray | None:
+        """(T, 3, 3) SCS → ICS of the segment above the chain as the outputs use it:
+        :attr:`R_above` (filtered) else the trial's; ``None`` when the trial has none."""
+        return self.R_above if self.R_above is not None else self.trial.R_above
+
+    @property
+    def origin_above(self) -> np.ndarray | None:
+        """(T, 3) ICS, the proximal point of the segment above as the outputs use it:
+        :attr:`p_above` (filtered) else the trial's; ``None`` when the trial has none."""
+        return self.p_above if self.p_above is not None else self.trial.p_above
+
+    @property
+    def w_axes(self) -> np.ndarray | None:
+        """(T, n + 1, 3) ICS, the natural-coordinate ``w`` axes the JCS takes as ``e1`` (index n:
+        the segment above): :attr:`w` (filtered) else the trial's; ``None`` when it has none."""
+        return self.w if self.w is not None else self.trial.w
+
+    # -- outputs ----------------------------------------------------------------------------------
     def joint_wrench(self, frame: str = "jcs", projection: str = "non-orthogonal") -> Dict[str, np.ndarray]:
         """Joint forces and moments in ``frame`` (``"ics"``, ``"proximal"``, ``"distal"``,
         ``"jcs"``): ``{"F", "M"}`` (T, n, 3), JCS components in the order (e1, e2, e3)
         (see :func:`gidsym.lab.outputs.joint_wrench`)."""
-        from . import outputs
-
-        return outputs.joint_wrench(self, frame=frame, projection=projection)  # type: ignore[no-any-return]
+        return joint_wrench(self, frame=frame, projection=projection)
 
     def power(self) -> np.ndarray:
-        """Joint powers (see :func:`gidsym.lab.outputs.joint_power`)."""
-        from . import outputs
-
-        return outputs.joint_power(self)  # type: ignore[no-any-return]
+        """Joint powers (T, n), W (see :func:`gidsym.lab.outputs.joint_power`)."""
+        return joint_power(self)
 
     def normalised(self, quantity: str = "M", frame: str = "jcs", projection: str = "non-orthogonal",
-                   cycle: Any = None, points: int = 101, by: str | None = None) -> np.ndarray:
+                   cycle: CycleSpec = None, points: int = 101, by: str | None = None) -> np.ndarray:
         """A quantity over one gait cycle, resampled to ``points`` instants from 0 to 100 %.
 
         ``quantity``: ``"M"``, ``"F"`` ((points, n, 3), components in ``frame``, as
@@ -112,9 +158,7 @@ class Result:
         ``(start, end)`` pair in s; ``by``: ``None`` (SI units) or a normalisation of
         :func:`gidsym.lab.outputs.normalise` (``"mass"``: per kg of body mass, ``"weight"``,
         ``"weight-height"``). See :func:`gidsym.lab.outputs.cycle_curves`."""
-        from . import outputs
-
-        return outputs.cycle_curves(self, quantity, frame, projection, cycle, points, by)  # type: ignore[no-any-return]
+        return cycle_curves(self, quantity, frame, projection, cycle, points, by)
 
     def propagate(self, std: Mapping[str, Any] | None = None, cov: object = None,
                   params: Sequence[str] | None = None, backend: str = "casadi",
@@ -127,8 +171,6 @@ class Result:
         ``seg.acom`` (:attr:`acom_com`, the ``derived`` argument of :func:`gidsym.propagate`),
         so the result is the derivative of the whole processing, not of the model alone.
         Returns :func:`gidsym.propagate`'s dict (``F_std``, ``M_std``, ``F_cov``, ``M_cov``...)."""
-        from ..derivatives.uncertainty import propagate
-
         if not self.inputs:
             raise DataError("this Result holds no batch inputs (Result.inputs): it was not made by "
                             "gidsym.process; call gidsym.propagate with the arrays instead")
@@ -215,10 +257,10 @@ def process(
         raise DataError(f"derivatives {derivatives!r}: expected one of {DERIVATIVES}")
     trial.validate()
     chain = chain_for(trial, chain)
-    notes: List[str] = []
+    notes: List[Note] = []
     missing_in = trial.missing()
     for s, frames in missing_in.items():
-        notes.append(f"segment {s!r}: pose missing at {len(frames)} frame(s) ({frame_ranges(frames)}): NaN there")
+        notes.append(warning(f"segment {s!r}: pose missing at {len(frames)} frame(s) ({frame_ranges(frames)}): NaN there"))
     notes += _missing_frame_notes(trial)
     diff = Differentiator(trial.rate, cutoff_hz, order, differentiator, spline_lam, notes)
     q = quaternions(trial.R, f"trial {trial.name!r} R", trial.segments)
@@ -226,7 +268,8 @@ def process(
     for name, ld in trial.loads.items():
         bad = ~np.all(np.isfinite(np.concatenate([ld.cop, ld.grf, ld.grm], axis=1)), axis=1)
         if bad.any():
-            notes.append(f"load {name!r}: unknown at {int(bad.sum())} frame(s) ({frame_ranges(np.flatnonzero(bad))}): NaN there")
+            notes.append(warning(f"load {name!r}: unknown at {int(bad.sum())} frame(s) "
+                                 f"({frame_ranges(np.flatnonzero(bad))}): NaN there"))
     acom_com = None
     com = chain.bsp_arrays()["com"]
     if derivatives == "differentiate-then-filter":
@@ -260,9 +303,10 @@ def process(
     nan = ~np.all(np.isfinite(np.concatenate([out["F"], out["M"]], axis=2)), axis=2)
     missing = {s: np.flatnonzero(nan[:, i]) for i, s in enumerate(trial.segments) if nan[:, i].any()}
     for s, frames in missing.items():
-        notes.append(f"joint wrench of {s!r}: NaN at {len(frames)} frame(s) ({frame_ranges(frames)})")
-    for msg in notes:
-        log.info("%s: %s", trial.name, msg)
+        notes.append(warning(f"joint wrench of {s!r}: NaN at {len(frames)} frame(s) ({frame_ranges(frames)})",
+                             topic=WRENCH_NAN))
+    for note in notes:
+        log.info("%s: %s", trial.name, note.text)
     settings = dict(derivatives=derivatives, cutoff_hz=cutoff_hz, order=order, backend=backend,
                     differentiator=differentiator, spline_lam=spline_lam)
     return Result(trial=trial, chain=chain, F=out["F"], M=out["M"], q=q_used, R=R_used, omega=omega,
@@ -282,26 +326,26 @@ def filtered_directions(diff: Differentiator, w: np.ndarray, names: Sequence[str
     return out
 
 
-def _missing_frame_notes(trial: Trial) -> List[str]:
+def _missing_frame_notes(trial: Trial) -> List[Note]:
     """Notes on the missing frames of what the outputs use besides the chain's poses: the
     segment above (``R_above``, ``p_above``: the last joint's proximal frame, JCS and power)
     and the natural-coordinate ``w`` axes (the JCS flexion axes)."""
-    out: List[str] = []
+    out: List[Note] = []
     top = trial.joint_names[-1] if trial.joint_names else f"{trial.segments[-1]}'s proximal joint"
     for name, arr, axes in (("R_above", trial.R_above, (1, 2)), ("p_above", trial.p_above, (1,))):
         if arr is None:
             continue
         bad = np.flatnonzero(~np.all(np.isfinite(arr), axis=axes))
         if bad.size:
-            out.append(f"segment above the chain: {name} missing at {bad.size} frame(s) ({frame_ranges(bad)}): "
-                       f"the {top} joint's proximal-frame/JCS components and power are NaN there")
+            out.append(warning(f"segment above the chain: {name} missing at {bad.size} frame(s) ({frame_ranges(bad)}): "
+                               f"the {top} joint's proximal-frame/JCS components and power are NaN there"))
     if trial.w is not None:
         names = list(trial.segments) + ["above"]
         for i, s in enumerate(names):
             bad = np.flatnonzero(~np.all(np.isfinite(trial.w[:, i]), axis=1))
             if bad.size:
-                out.append(f"segment {s!r}: w axis missing at {bad.size} frame(s) ({frame_ranges(bad)}): "
-                           "JCS components using it are NaN there")
+                out.append(warning(f"segment {s!r}: w axis missing at {bad.size} frame(s) ({frame_ranges(bad)}): "
+                                   "JCS components using it are NaN there"))
     return out
 
 

@@ -20,15 +20,20 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Dict, List, Optional, TextIO, Tuple
+from typing import Any, Dict, List, Optional, TextIO, Tuple, Union
 
 from ..errors import GidsymError
+from ..model.chain import Chain
+from .c3d import read_c3d
+from .files import nan_summary, table, write_outputs
+from .notes import WRENCH_NAN
+from .outputs import result_cycle
+from .process import Result, process, scaled_preset
+from .toolbox import read_dumas_mat
+from .trial import Trial
 
 #: The file that marks a folder of Dumas's toolbox.
 DUMAS_MARK = "Segment.mat"
-#: Words that make a note of the reading or processing worth printing with the trial's summary
-#: (missing data, unknown or ignored loads); every note is in ``STEM_notes.txt``.
-WARN_WORDS = ("NaN", "missing", "unknown", "ignored", "not applied", "cannot")
 
 
 @dataclass(frozen=True)
@@ -75,7 +80,7 @@ def parse_uncertainty(specs: List[str]) -> Tuple[Tuple[str, str], ...]:
     return tuple(out)
 
 
-def _std_value(value: str) -> Any:
+def _std_value(value: str) -> Union[float, str]:
     return value if value.endswith("%") else float(value)
 
 
@@ -89,6 +94,9 @@ class TrialReport:
     error: Optional[str] = None
     seconds: float = 0.0
     summary: List[str] = field(default_factory=list)
+    #: printed with the summary: the NaN rows per joint of the tables, then the text of each
+    #: warning note of the reading and processing (the notes on NaN joint wrenches aside, which
+    #: the table lines restate); every note is in ``STEM_notes.txt``.
     warnings: List[str] = field(default_factory=list)
 
 
@@ -138,56 +146,45 @@ def trial_stems(paths: List[Path], side: Optional[str] = None) -> List[str]:
     return stems
 
 
-def read_trial(path: Path, side: Optional[str] = None) -> Any:
+def read_trial(path: Path, side: Optional[str] = None) -> Trial:
     """Read one trial: ``gidsym.read_c3d`` for a ``.c3d`` file (the ``side`` leg, default the
     right), ``gidsym.read_dumas_mat`` for a Dumas toolbox folder."""
-    import gidsym
-
     if path.suffix.lower() == ".c3d":
-        return gidsym.read_c3d(str(path), side=side or "right")
-    return gidsym.read_dumas_mat(str(path))
+        return read_c3d(str(path), side=side or "right")
+    return read_dumas_mat(str(path))
 
 
-def user_chain(opts: RunOptions) -> Any:
+def user_chain(opts: RunOptions) -> Optional[Chain]:
     """The chain file's chain (loaded once, here: a bad file fails before any trial), else None."""
-    from ..model.chain import Chain
-
     if opts.chain_file and opts.preset:
         raise GidsymError("give either a chain file or --preset, not both")
     return Chain.load(opts.chain_file) if opts.chain_file else None
 
 
-def trial_chain(trial: Any, opts: RunOptions, chain: Any = None) -> Any:
+def trial_chain(trial: Trial, opts: RunOptions, chain: Optional[Chain] = None) -> Chain:
     """The chain a trial is processed with: ``chain`` (the chain file's), else ``--preset``
     scaled to the trial (:func:`gidsym.lab.process.scaled_preset`: body mass, segment
     lengths, side), else the trial's own BSPs (a Dumas folder has them)."""
-    from .process import scaled_preset
-
     if chain is not None:
         return chain
     if opts.preset:
         return scaled_preset(trial, opts.preset)
-    if getattr(trial, "chain", None) is None:
+    if trial.chain is None:
         raise GidsymError("this trial carries no body segment parameters: give a chain file or --preset")
     return trial.chain
 
 
-def process_trial(trial: Any, opts: RunOptions, chain: Any = None) -> Any:
+def process_trial(trial: Trial, opts: RunOptions, chain: Optional[Chain] = None) -> Result:
     """``gidsym.process(trial, chain, ...)`` with the options given on the command line (the
     options not given keep ``gidsym.process``'s defaults)."""
-    import gidsym
-
-    kw = {k: v for k, v in (("derivatives", opts.derivatives), ("cutoff_hz", opts.cutoff_hz),
-                            ("backend", opts.backend)) if v is not None}
-    return gidsym.process(trial, chain=trial_chain(trial, opts, chain), **kw)
+    kw: Dict[str, Any] = {k: v for k, v in (("derivatives", opts.derivatives), ("cutoff_hz", opts.cutoff_hz),
+                                            ("backend", opts.backend)) if v is not None}
+    return process(trial, chain=trial_chain(trial, opts, chain), **kw)
 
 
 def run_trial(path: str, opts: RunOptions, stem: Optional[str] = None) -> TrialReport:
     """Read, process and write one trial (outputs ``stem``, default :func:`trial_stem`); errors
     are caught and reported, never raised."""
-    from . import files as export
-    from . import outputs
-
     p = Path(path)
     rep = TrialReport(path=path, stem=stem or trial_stem(p, opts.side))
     t0 = time.perf_counter()
@@ -197,18 +194,18 @@ def run_trial(path: str, opts: RunOptions, stem: Optional[str] = None) -> TrialR
         unc = None
         if opts.uncertainty:
             unc = result.propagate(std={k: _std_value(v) for k, v in opts.uncertainty})
-        files = export.write_outputs(result, opts.out, stem=rep.stem, frame=opts.frame, projection=opts.projection,
+        files = write_outputs(result, opts.out, stem=rep.stem, frame=opts.frame, projection=opts.projection,
                                      uncertainty=unc, plots=opts.plots, side=opts.side)
         rep.files = [str(f) for f in files]
-        cyc = outputs.result_cycle(result, opts.side)
+        cyc = result_cycle(result, opts.side)
         rep.summary.append(f"{len(result.time)} frames; " + (
             f"{cyc.describe()} {cyc.start:.3f}-{cyc.end:.3f} s" if cyc else "no complete gait cycle in the events"))
         if unc is not None:
             rep.summary.append(f"uncertainty of {len(unc['params'])} inputs propagated")
-        labels, data = export.table(result, opts.frame, opts.projection)
-        rep.warnings = export.nan_summary(result, labels, data, opts.frame, opts.side)
-        rep.warnings += [n for n in result.notes if any(w in n for w in WARN_WORDS)
-                         and not n.startswith("joint wrench of")]  # the per-joint lines above say it
+        labels, data = table(result, opts.frame, opts.projection)
+        rep.warnings = nan_summary(result, labels, data, opts.frame, opts.side)
+        rep.warnings += [n.text for n in result.notes
+                         if n.level == "warning" and n.topic != WRENCH_NAN]  # the per-joint lines above say it
     except GidsymError as e:
         rep.error = str(e)
     except Exception as e:  # bad data must not crash a batch: name the error and go on

@@ -28,6 +28,7 @@ from ..reference.conventional import rotation_xyz_derivatives
 from ..model.chain import Chain
 from .kinematics import angular_velocity, matrix_from_quaternion, quaternion_product
 from .process import Result, chain_for, load_inputs
+from .notes import info
 from .trial import GRAVITY_Y_UP, Load, Trial
 
 
@@ -72,7 +73,9 @@ def gait_trial(frames: int = 101, rate_hz: float = 100.0, body_mass: float = 75.
         phase = np.mod(t / period, 1.0)
     names = ("foot", "shank", "thigh")
     th = {k: _fourier(t, period, *_ANGLES[k]) for k in names}
-    q = np.zeros((frames, 3, 4)); qd = np.zeros_like(q); qdd = np.zeros_like(q)
+    q = np.zeros((frames, 3, 4))
+    qd = np.zeros_like(q)
+    qdd = np.zeros_like(q)
     for i, k in enumerate(names):
         a, ad, add = th[k]
         c, s = np.cos(a / 2), np.sin(a / 2)
@@ -82,7 +85,9 @@ def gait_trial(frames: int = 101, rate_hz: float = 100.0, body_mass: float = 75.
         qdd[:, i, 3] = -s * ad**2 / 4 + c * add / 2
     speed = 1.3
     hip_y, hip_yd, hip_ydd = _fourier(t, period / 2, 0.92, [(0.02, 0.0)])
-    p = np.zeros((frames, 3, 3)); pd = np.zeros_like(p); pdd = np.zeros_like(p)
+    p = np.zeros((frames, 3, 3))
+    pd = np.zeros_like(p)
+    pdd = np.zeros_like(p)
     p[:, 2] = np.stack([speed * t, hip_y, np.full_like(t, 0.09)], axis=1)
     pd[:, 2] = np.stack([np.full_like(t, speed), hip_yd, np.zeros_like(t)], axis=1)
     pdd[:, 2] = np.stack([np.zeros_like(t), hip_ydd, np.zeros_like(t)], axis=1)
@@ -170,7 +175,7 @@ def _gait(rate_hz: float = 100.0, body_mass: float = 75.0, height: float = 1.75,
         body_mass=float(body_mass), height=float(height), chain=lower_limb(body_mass=body_mass, lengths=lengths),
         events={k: v for k, v in events.items() if v}, joint_names=("ankle", "knee", "hip"),
         joint_sequences=("zyx", "zxy", "zxy"), t0=t0, side="right",
-        notes=[f"synthetic gait: {cycles} cycle(s) of {period_s:g} s, {margin_s:g} s recorded before and after"])
+        notes=[info(f"synthetic gait: {cycles} cycle(s) of {period_s:g} s, {margin_s:g} s recorded before and after")])
     return trial, motion
 
 
@@ -206,6 +211,6 @@ def gait_result(backend: str = "numpy", chain: Chain | None = None, **gait_args:
     return Result(trial=trial, chain=chain, F=out["F"], M=out["M"], q=x["q"], R=trial.R,
                   omega=angular_velocity(x["q"], x["qdot"]), p=x["p"], pdot=x["pdot"],
                   omega_above=x["omega_above"], pdot_above=x["pdot_above"], time=trial.time,
-                  notes=list(trial.notes) + ["exact (analytic) derivatives"],
+                  notes=list(trial.notes) + [info("exact (analytic) derivatives")],
                   settings=dict(derivatives="exact", backend=backend),
                   entry="quaternion", inputs=inputs)

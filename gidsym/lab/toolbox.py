@@ -30,6 +30,7 @@ import numpy as np
 from ..errors import DataError
 from ..model.chain import Chain, Segment
 from .frames import frame_from_natural
+from .notes import info
 from .trial import GRAVITY_Y_UP, Load, Trial
 
 LIMBS = {
@@ -144,8 +145,8 @@ def read_dumas_mat(folder: Union[str, Path], rate: float = 100.0, limb: str | No
     if on.size and on[-1] + 1 < T:
         events[off] = [float(on[-1] + 1) / rate]
     readme_mass, readme_height = _subject(folder)
-    notes = [f"{folder.name}: {T} frames at {rate:g} Hz (rate given, not stored in the files); BSPs from "
-             "Segment.mat; SCS from natural coordinates (X = u, Y ⟂ rP − rD, Z = X × Y)"]
+    notes = [info(f"{folder.name}: {T} frames at {rate:g} Hz (rate given, not stored in the files); BSPs from "
+                  "Segment.mat; SCS from natural coordinates (X = u, Y ⟂ rP − rD, Z = X × Y)")]
     return Trial(
         name=folder.name, rate=float(rate), segments=names, p=p, R=R, R_above=R_above,
         p_above=q[4][:, 3:6].copy(), w=w, loads={spec["load"]: load}, gravity=GRAVITY_Y_UP.copy(),

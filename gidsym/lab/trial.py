@@ -15,16 +15,30 @@ the foot), the moment about the point of application ``cop``.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Dict, List, Tuple
+from typing import Dict, List, Sequence, Tuple
 
 import numpy as np
 
 from ..errors import DataError
 from ..model.chain import Chain
 from .frames import check_rotations, orthonormalise
+from .notes import Note, info
 
-
+#: JCS sequences of docs/method.md §7: ``"zyx"`` at the ankle and the wrist, ``"zxy"`` elsewhere.
 SEQUENCES = ("zyx", "zxy")
+
+
+def default_sequence(joint: str) -> str:
+    """``"zyx"`` for a joint whose name contains "ankle" or "wrist", ``"zxy"`` otherwise."""
+    j = joint.lower()
+    return "zyx" if ("ankle" in j or "wrist" in j) else "zxy"
+
+
+def default_joint_names(segments: Sequence[str]) -> Tuple[str, ...]:
+    """``"<segment>_<parent>"`` for each segment of a serial chain listed terminal segment
+    first (the parent of segment i is i + 1; the top one's is ``"above"``)."""
+    segs = tuple(segments)
+    return tuple(f"{s}_{segs[i + 1] if i + 1 < len(segs) else 'above'}" for i, s in enumerate(segs))
 
 #: Gravity in a Y-up laboratory (ISB), m/s².
 GRAVITY_Y_UP = np.array([0.0, -9.81, 0.0])
@@ -60,12 +74,14 @@ class Trial:
     (else ``None``: :func:`gidsym.process` scales a preset); ``events``: label → times (s, on
     the clock of ``time``, e.g. ``"Right Foot Strike"``); ``joint_names`` (n,), the joint at the
     proximal end of each segment; ``joint_sequences`` (n,): ``"zyx"`` (ankle, wrist) or
-    ``"zxy"`` (knee, hip, elbow, shoulder), docs/method.md §7.
+    ``"zxy"`` (knee, hip, elbow, shoulder), docs/method.md §7; left empty, they default to
+    :func:`default_joint_names` and :func:`default_sequence` of each joint.
 
     Optional: ``t0`` time of the first frame (s); ``side`` (``"right"``/``"left"``, mirrors the
     preset BSPs); ``lengths``: segment lengths measured in the trial (m, by preset kind, used
     to scale the preset BSPs); ``notes``: what the reader found and did (gaps, plates ignored,
-    ambiguous contacts...).
+    ambiguous contacts...): :class:`gidsym.lab.notes.Note` items (a plain string is taken as an
+    ``"info"`` note).
     """
 
     name: str
@@ -82,17 +98,17 @@ class Trial:
     height: float | None = None
     chain: Chain | None = None
     events: Dict[str, List[float]] = field(default_factory=dict)
-    joint_names: Tuple[str, ...]
-    joint_sequences: Tuple[str, ...]
+    joint_names: Tuple[str, ...] = ()
+    joint_sequences: Tuple[str, ...] = ()
     t0: float = 0.0
     side: str | None = None
     lengths: Dict[str, float] | None = None
-    notes: List[str] = field(default_factory=list)
+    notes: List[Note] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         self.segments = tuple(self.segments)
-        self.joint_names = tuple(self.joint_names)
-        self.joint_sequences = tuple(self.joint_sequences)
+        self.joint_names = tuple(self.joint_names) or default_joint_names(self.segments)
+        self.joint_sequences = tuple(self.joint_sequences) or tuple(default_sequence(j) for j in self.joint_names)
         self.validate()
 
     # -- derived ------------------------------------------------------------------------------
@@ -193,7 +209,8 @@ class Trial:
         if self.chain is not None and tuple(self.chain.names) != self.segments:
             raise DataError(f"{where}: its chain has segments {self.chain.names}, the trial "
                             f"{self.segments}: they must match in order")
-        self.notes = list(self.notes) + fixed  # once: the matrices are rotations now
+        notes = [n if isinstance(n, Note) else info(str(n)) for n in self.notes]
+        self.notes = notes + fixed  # once: the matrices are rotations now
 
 
 def _array(where: str, name: str, value: object) -> np.ndarray:

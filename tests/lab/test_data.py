@@ -192,13 +192,13 @@ def test_walk_reader(walk):
     assert (r.T, r.rate, r.t0) == (221, 100.0, 1.52)
     assert abs(r.body_mass - 73.4) < 1e-5 and abs(r.height - 1.639) < 1e-9
     assert np.array_equal(r.gravity, [0, 0, -9.81])
-    assert "gravity [0.0, 0.0, -9.81] m/s² (vertical from the plate normals)" in r.notes  # no −0.0
+    assert "gravity [0.0, 0.0, -9.81] m/s² (vertical from the plate normals)" in [n.text for n in r.notes]  # no −0.0
     assert sorted(r.events) == ["Left Foot Off", "Left Foot Strike", "Right Foot Off", "Right Foot Strike"]
     assert np.allclose(r.events["Right Foot Strike"], [1.6605, 2.74], atol=1e-6)
     assert sorted(r.loads) == ["plate1", "plate4"] and sorted(walk["left"].loads) == ["plate1", "plate2", "unmeasured"]
-    assert any("plate3: never loaded" in n for n in r.notes)
-    assert any("right and left both on the plate" in n for n in r.notes)
-    assert any("left foot in stance" in n for n in walk["left"].notes)
+    assert any("plate3: never loaded" in n.text for n in r.notes)
+    assert any("right and left both on the plate" in n.text for n in r.notes)
+    assert any("left foot in stance" in n.text for n in walk["left"].notes)
     # ISB axes: Z to the right, Y up, X in the walking direction (+Y of the lab) for both legs
     for t in walk.values():
         right = t.p_above + t.R_above[:, :, 2]  # (pelvis Z)
@@ -390,7 +390,7 @@ def test_c3d_without_force_plates(tmp_path):
     with pytest.raises(DataError, match="no force plates"):
         gidsym.read_c3d(p)
     t = gidsym.read_c3d(p, require_plates=False)
-    assert any("no force plates" in n for n in t.notes)
+    assert any("no force plates" in n.text for n in t.notes)
     # the events still say when the foot is on the ground: its unknown reaction is NaN there,
     # every stance frame of the events (right foot strike to foot off) and at most 2 more each side
     assert list(t.loads) == ["unmeasured"]
@@ -427,7 +427,7 @@ def test_no_events_foot_on_the_floor_off_the_plates(tmp_path):
 
     t = gidsym.read_c3d(_rewrite(tmp_path, "noevents.c3d", no_events), side="left")
     assert not t.events
-    assert any("no left events: judged from the heel/toe markers" in n for n in t.notes)
+    assert any("no left events: judged from the heel/toe markers" in n.text for n in t.notes)
     res = gidsym.process(t, **TOOLBOX)
     assert np.all(np.isnan(res.M[:20]))  # heel down until frame 13, toe until 23 (measured)
     assert np.all(np.isfinite(res.M[40:60]))  # swing
@@ -452,7 +452,7 @@ def test_c3d_missing_points_and_marker_gaps(tmp_path):
     t = gidsym.read_c3d(_rewrite(tmp_path, "gap.c3d", gap))
     assert list(t.missing()) == ["shank"] and t.missing()["shank"].tolist() == list(range(30, 36))
     res = gidsym.process(t, **TOOLBOX)
-    assert sum("'shank': pose missing at 6 frame(s) (30–35)" in n for n in res.notes) == 1  # reported once
+    assert sum("'shank': pose missing at 6 frame(s) (30–35)" in n.text for n in res.notes) == 1  # reported once
     assert np.all(np.isnan(res.M[30:36, 1:])) and np.all(np.isfinite(res.M[30:36, 0]))
     assert np.all(np.isfinite(res.M[45:60]))
 
@@ -509,7 +509,7 @@ def test_gaps_above_the_chain_and_in_w_are_reported(lower):
     w[10:15, 3] = np.nan  # the pelvis's w: the hip's flexion axis
     t = dataclasses.replace(lower, w=w)
     res = gidsym.process(t, **TOOLBOX)
-    assert "segment 'above': w axis missing at 5 frame(s) (10–14): JCS components using it are NaN there" in res.notes
+    assert "segment 'above': w axis missing at 5 frame(s) (10–14): JCS components using it are NaN there" in [n.text for n in res.notes]
     assert np.all(np.isfinite(res.M)) and not res.missing
     jcs = res.joint_wrench("jcs")["M"]
     assert np.isnan(jcs[10:15, 2]).any(axis=1).all() and np.all(np.isfinite(jcs[:, :2]))
@@ -528,7 +528,7 @@ def test_nan_analog_samples_make_only_their_frames_nan(tmp_path, walk):
         c["data"]["analogs"] = an
 
     t = gidsym.read_c3d(_rewrite(tmp_path, "analog_nan.c3d", gap))
-    assert any("force plate 4: 10 analog sample(s) missing (NaN)" in n for n in t.notes)
+    assert any("force plate 4: 10 analog sample(s) missing (NaN)" in n.text for n in t.notes)
     ref = walk["right"]
     bad = np.isnan(t.loads["plate4"].grf).any(axis=1)
     assert np.flatnonzero(bad).tolist() == [50]

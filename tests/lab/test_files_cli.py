@@ -216,7 +216,7 @@ def test_demo_default_backend_says_which(tmp_path, capsys, monkeypatch):
 
 # ---------------------------------------------------------------------------------- run
 def _stand_ins(monkeypatch, calls, bad=(), trial=None, die=()):
-    """gidsym.read_c3d / read_dumas_mat replaced by the synthetic trial (60 kg); the real
+    """gidsym.read_c3d / read_dumas_mat (as gidsym run calls them) replaced by the synthetic trial (60 kg); the real
     gidsym.process runs on it. Trials named in ``bad`` fail to read; in ``die``, kill their process."""
 
     def read(path, side="right"):
@@ -229,8 +229,8 @@ def _stand_ins(monkeypatch, calls, bad=(), trial=None, die=()):
             raise InputError(f"marker 'RANK' missing in {Path(path).name}")
         return trial if trial is not None else gait(body_mass=60.0)
 
-    monkeypatch.setattr(gidsym, "read_c3d", read)
-    monkeypatch.setattr(gidsym, "read_dumas_mat", lambda path: read(path))
+    monkeypatch.setattr(runner, "read_c3d", read)  # the readers gidsym run calls
+    monkeypatch.setattr(runner, "read_dumas_mat", lambda path: read(path))
 
 
 def test_run_one_c3d_with_options(tmp_path, monkeypatch, capsys):

@@ -102,7 +102,7 @@ def test_orientation_of_the_reaction():
     up = fp.process_plate(plate, ch, 2000.0, 100.0, T)
     assert np.allclose(up.F, F[0]) and not up.notes
     down = fp.process_plate(plate, -ch, 2000.0, 100.0, T)  # a plate storing the action ON it
-    assert np.allclose(down.F, F[0]) and np.allclose(down.cop, cop[0]) and "negated" in down.notes[0]
+    assert np.allclose(down.F, F[0]) and np.allclose(down.cop, cop[0]) and "negated" in down.notes[0].text
 
 
 def test_resample_with_anti_aliasing():
@@ -156,11 +156,11 @@ def test_assign_feet_single_both_none():
     stance_l[20:] = True
     a = fp.assign_feet(d, {"right": fp.Foot(rh, rt, stance_r), "left": fp.Foot(lh2, lt2, stance_l)}, up, 100.0)
     assert np.flatnonzero(a.ambiguous).tolist() == list(range(20, 30))
-    assert "both on the plate" in a.notes[0]
+    assert "both on the plate" in a.notes[0].text
     # no events, feet judged from their motion; a CoP far from every foot is unassigned
     far = fp.PlateData(plate, F, np.zeros((T, 3)), np.tile([0.2, 1.0, 0.0], (T, 1)), np.zeros((T, 3)), np.ones(T, bool))
     a = fp.assign_feet(far, {"right": fp.Foot(rh + [0, -0.7, 0], rt + [0, -0.7, 0])}, up, 100.0)
-    assert a.unassigned.all() and "no foot within" in a.notes[0]
+    assert a.unassigned.all() and "no foot within" in a.notes[0].text
 
 
 def test_foot_on_two_plates_gets_both():

@@ -103,7 +103,7 @@ def test_gaps_split_signals_and_short_runs_are_reported():
     assert np.all(np.isnan(y[50:61])) and np.all(np.isfinite(y[:50])) and np.all(np.isfinite(y[61:]))
     assert np.allclose(y[:50], kin.butterworth(x[:50], 100.0, 6.0), atol=0, rtol=0)
     assert np.allclose(y[61:], kin.butterworth(x[61:], 100.0, 6.0), atol=0, rtol=0)
-    assert any("frames 55–59" in n and "too short" in n for n in d.notes)
+    assert any("frames 55–59" in n.text and "too short" in n.text for n in d.notes)
 
 
 def test_spline_derivatives_of_a_smooth_signal():
@@ -160,7 +160,7 @@ def test_float32_rotations_are_accepted_and_orthonormalised():
     res = gidsym.process(t32)
     assert np.max(np.abs(np.einsum("tkji,tkjl->tkil", t32.R, t32.R) - np.eye(3))) < 1e-14
     assert np.max(np.abs(t32.R - t.R)) < 1e-6  # the nearest rotation: within float32 rounding
-    assert any("field 'R' segment 'foot'" in n and "nearest rotation" in n for n in res.notes)
-    assert any("field 'R_above'" in n for n in res.notes)
+    assert any("field 'R' segment 'foot'" in n.text and "nearest rotation" in n.text for n in res.notes)
+    assert any("field 'R_above'" in n.text for n in res.notes)
     ref = gidsym.process(t)
     assert np.max(np.abs(res.M - ref.M)) < 1e-3 * np.max(np.abs(ref.M))

@@ -3,8 +3,6 @@ joint power against the energy balance, normalisations, time normalisation and g
 
 from __future__ import annotations
 
-from types import SimpleNamespace
-
 import numpy as np
 import pytest
 from gidsym.reference.cases import batch_inputs, random_chain, smooth_motion
@@ -14,6 +12,7 @@ from gidsym.lab import outputs
 from gidsym.reference.conventional import rotation_xyz, rotation_xyz_derivatives
 from gidsym.errors import InputError
 from gidsym.lab.synthetic import Z_UP, gait_result
+from tests.helpers.results import result_of
 
 
 def Rz(a):
@@ -224,11 +223,11 @@ def _kinematics(case, chain):
     return R, vee(W), vee(A), rc, vc, ac, b
 
 
-def _result(chain, case, out, R, omega, T):
-    return SimpleNamespace(F=out["F"], M=out["M"], R=R, omega=omega, p=case["p"], pdot=case["pdot"],
-                           omega_above=np.zeros((T, 3)), pdot_above=np.zeros((T, 3)),
-                           trial=SimpleNamespace(p_above=np.tile([0.3, -0.2, 1.4], (T, 1))),
-                           chain=chain, time=np.linspace(0, 1, T))
+def _result(chain, case, out, R, omega, T, **given):
+    """The Result of a case hanging from a fixed base (the segment above at rest)."""
+    given.setdefault("p_above", np.tile([0.3, -0.2, 1.4], (T, 1)))
+    return result_of(chain, out["F"], out["M"], R, omega, case["p"], case["pdot"], omega_above=np.zeros((T, 3)),
+                     pdot_above=np.zeros((T, 3)), time=np.linspace(0, 1, T), **given)
 
 
 def test_power_balances_mechanical_energy_of_a_chain_with_translating_joints(rng):
@@ -281,10 +280,9 @@ def test_pendulum_swinging_under_gravity():
     out = gidsym.evaluate(chain, "numpy", p=np.zeros((T, 1, 3)), pddot=np.zeros((T, 1, 3)), q=q, qdot=qd,
                           qddot=qdd, cop=z, grf=z, grm=z, gravity=g)
     omega = np.zeros((T, 1, 3)); omega[:, 0, 2] = thd
-    r = SimpleNamespace(F=out["F"], M=out["M"], R=Rz(th)[:, None], omega=omega, p=np.zeros((T, 1, 3)),
-                        pdot=np.zeros((T, 1, 3)), omega_above=z, pdot_above=z, time=t, chain=chain,
-                        trial=SimpleNamespace(R_above=np.broadcast_to(np.eye(3), (T, 3, 3)), p_above=z,
-                                              joint_names=("pivot",), joint_sequences={"pivot": "zxy"}))
+    r = result_of(chain, out["F"], out["M"], Rz(th)[:, None], omega, np.zeros((T, 1, 3)), np.zeros((T, 1, 3)),
+                  omega_above=z, pdot_above=z, time=t, R_above=np.broadcast_to(np.eye(3), (T, 3, 3)), p_above=z,
+                  joint_names=("pivot",), joint_sequences=("zxy",), gravity=g)
     Ip = Izz + m * l * l
     M1 = Ip * thdd + m * 9.81 * l * np.sin(th)
     jcs = outputs.joint_wrench(r, "jcs")["M"][:, 0]
@@ -310,11 +308,10 @@ def test_static_stance_hand_statics():
                           qdot=np.zeros_like(q), qddot=np.zeros_like(q), cop=np.tile(cop, (T, 1)),
                           grf=np.tile(grf, (T, 1)), grm=np.zeros((T, 3)), gravity=g)
     I3 = np.broadcast_to(np.eye(3), (T, 3, 3, 3))
-    r = SimpleNamespace(F=out["F"], M=out["M"], R=I3, omega=np.zeros((T, 3, 3)), p=np.broadcast_to(P, (T, 3, 3)),
-                        pdot=np.zeros((T, 3, 3)), omega_above=np.zeros((T, 3)), pdot_above=np.zeros((T, 3)),
-                        time=np.arange(T) / 100.0, chain=chain,
-                        trial=SimpleNamespace(R_above=I3[:, 0], p_above=np.zeros((T, 3)),
-                                              joint_names=("ankle", "knee", "hip")))
+    r = result_of(chain, out["F"], out["M"], I3, np.zeros((T, 3, 3)), np.broadcast_to(P, (T, 3, 3)),
+                  np.zeros((T, 3, 3)), omega_above=np.zeros((T, 3)), pdot_above=np.zeros((T, 3)),
+                  time=np.arange(T) / 100.0, R_above=I3[:, 0], p_above=np.zeros((T, 3)),
+                  joint_names=("ankle", "knee", "hip"), gravity=g)
     jcs = outputs.joint_wrench(r, "jcs")["M"][0]
     for i in range(3):
         Mi = -np.cross(cop - P[i], grf) - sum(np.cross(P[k] + b["com"][k] - P[i], b["mass"][k] * g) for k in range(i + 1))
@@ -414,18 +411,17 @@ def test_top_joint_through_the_segment_above_equals_the_same_joint_inside_a_chai
     case = smooth_motion(chain, T, rng, translate=0.05)
     out = gidsym.evaluate(chain, "numpy", **batch_inputs(case))
     R, om, _, _, _, _, _ = _kinematics(case, chain)
-    full = _result(chain, case, out, R, om, T)
-    full.trial.joint_names = ("ankle", "knee", "hip")
-    full.trial.R_above = np.broadcast_to(np.eye(3), (T, 3, 3))
-    sub = SimpleNamespace(F=out["F"][:, :2], M=out["M"][:, :2], R=R[:, :2], omega=om[:, :2], p=case["p"][:, :2],
-                          pdot=case["pdot"][:, :2], omega_above=om[:, 2], pdot_above=case["pdot"][:, 2],
-                          trial=SimpleNamespace(R_above=R[:, 2], p_above=case["p"][:, 2], joint_names=("ankle", "knee")),
-                          chain=None, time=full.time)
+    full = _result(chain, case, out, R, om, T, joint_names=("ankle", "knee", "hip"),
+                   R_above=np.broadcast_to(np.eye(3), (T, 3, 3)))
+    sub_chain = gidsym.Chain(list(chain.segments[:2]), name="sub")
+    sub = result_of(sub_chain, out["F"][:, :2], out["M"][:, :2], R[:, :2], om[:, :2], case["p"][:, :2],
+                    case["pdot"][:, :2], omega_above=om[:, 2], pdot_above=case["pdot"][:, 2], R_above=R[:, 2],
+                    p_above=case["p"][:, 2], joint_names=("ankle", "knee"), time=full.time)
     for proj in ("non-orthogonal", "orthogonal"):
         a, b = outputs.joint_wrench(full, "jcs", proj), outputs.joint_wrench(sub, "jcs", proj)
         np.testing.assert_allclose(b["M"], a["M"][:, :2], rtol=1e-13, atol=1e-12)
     np.testing.assert_allclose(outputs.joint_power(sub), outputs.joint_power(full)[:, :2], rtol=1e-13, atol=1e-12)
-    assert outputs.joint_names(SimpleNamespace(F=out["F"], chain=chain, trial=None)) == ("s0_s1", "s1_s2", "s2_above")
+    assert outputs.joint_names(_result(chain, case, out, R, om, T)) == ("s0_s1", "s1_s2", "s2_above")  # the default
 
 
 def test_stance_from_events_of_any_naming():

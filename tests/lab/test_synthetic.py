@@ -209,7 +209,7 @@ def test_marker_gaps_stay_nan_and_are_reported():
     assert np.array_equal(np.flatnonzero(nanF[:, 1]), np.r_[40:45, 60:62])  # shank: its gap and the foot's
     assert np.array_equal(np.flatnonzero(nanF[:, 2]), np.r_[40:45, 60:62])  # thigh: every distal gap
     assert list(res.missing) == ["foot", "shank", "thigh"]
-    assert any("'shank'" in n and "40–44" in n for n in res.notes)
+    assert any("'shank'" in n.text and "40–44" in n.text for n in res.notes)
     # each run of finite frames is filtered on its own: 35+ frames before the first gap the
     # backward pass's response to the run's end has decayed below 1e-3 of the peak moment
     full = gidsym.process(trial)
