@@ -1,17 +1,25 @@
-"""Command line: ``gidsym demo | info | generate | bench | ...`` (``gidsym --help``)."""
+"""Command line: ``gidsym demo | info | generate | bench | ...`` (``gidsym --help``).
+
+Each command imports what it runs inside its function (the lab runner, files and plots, the
+code generator, the compiled solver): ``gidsym --help`` and the other commands do not load
+them. None of these imports breaks a cycle.
+"""
 
 from __future__ import annotations
 
 import argparse
 import sys
 from pathlib import Path
-from typing import List
+from typing import TYPE_CHECKING, List, Optional, Tuple
 
 import numpy as np
 
 from .model.bsp import PRESETS, preset
 from .errors import GidsymError
 from .model.chain import Chain
+
+if TYPE_CHECKING:
+    from .lab.process import Result
 
 
 def _chain(args: argparse.Namespace) -> Chain:
@@ -22,7 +30,7 @@ def _chain(args: argparse.Namespace) -> Chain:
     raise GidsymError("give a chain file CHAIN.toml or --preset NAME")
 
 
-def _peaks_per_kg(result) -> List[str]:  # type: ignore[no-untyped-def]
+def _peaks_per_kg(result: Result) -> List[str]:
     """Lines of peak JCS moments (N·m/kg) and powers (W/kg) over the first gait cycle."""
     from .lab import outputs
 
@@ -44,10 +52,10 @@ def _peaks_per_kg(result) -> List[str]:  # type: ignore[no-untyped-def]
 DEMO_TRIAL = dict(margin_s=0.5)
 
 
-def _demo_backend(requested, chain):  # type: ignore[no-untyped-def]
+def _demo_backend(requested: Optional[str], chain: Chain) -> Tuple[str, str]:
     """``(backend, reason)``: the one asked for, else ``"c"`` when a compiler builds the chain's
-    solver (0.4-0.5 s cold for the lower limb on the project's machines, cached after), else
-    ``"casadi"``."""
+    solver (a build of under a second for the lower limb, cached after; benchmarks/RESULTS.md),
+    else ``"casadi"``."""
     if requested:
         return requested, "as asked"
     from .compiled.solver import compile as compile_solver

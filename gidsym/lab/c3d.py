@@ -37,7 +37,7 @@ Segment frames, ``frames=``:
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Dict, List, Union
+from typing import Any, Dict, List, Union
 
 import numpy as np
 
@@ -102,7 +102,8 @@ class C3DFile:
             raise DataError(f"{self.path}: truncated or damaged: {self.analogs.shape[1]} analog samples at "
                             f"{self.analog_rate:g} Hz for {self.T} frames at {self.rate:g} Hz")
 
-    def param(self, group: str, name: str, default=None):  # type: ignore[no-untyped-def]
+    def param(self, group: str, name: str, default: Any = None) -> Any:
+        """The value of parameter ``group:name``, else ``default`` (absent or empty)."""
         g = self.params.get(group)
         if not isinstance(g, dict) or name not in g:
             return default
@@ -178,7 +179,7 @@ class C3DFile:
         units = list(self.param("ANALOG", "UNITS", [""] * len(labels)))
         out = []
         for pl in plates:
-            nums = chan[:, pl.index - 1] if chan.ndim == 2 and chan.shape[1] >= pl.index else []
+            nums = [int(c) for c in chan[:, pl.index - 1]] if chan.ndim == 2 and chan.shape[1] >= pl.index else []
             ch = plate_channels(pl.index, nums, self.analogs, labels, units, self.scale, pl.type)
             out.append(process_plate(pl, ch, self.analog_rate, self.rate, self.T, threshold_n))
         return out
@@ -362,11 +363,12 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
                              "frame(s): its ground reaction is unknown there (load 'unmeasured', NaN)"))
     active = {n: np.any(np.nan_to_num(ld.grf) != 0, axis=1) for n, ld in loads.items() if n != "unmeasured"}
     names = list(active)
-    for i, a in enumerate(names):
-        for b in names[i + 1:]:
-            k = int((active[a] & active[b]).sum())
+    for i, first in enumerate(names):
+        for second in names[i + 1:]:
+            k = int((active[first] & active[second]).sum())
             if k:
-                notes.append(info(f"{side} foot on two plates at once ({a} and {b}, {k} frame(s)): both loads applied"))
+                notes.append(info(f"{side} foot on two plates at once ({first} and {second}, {k} frame(s)): "
+                                  "both loads applied"))
     lengths: Dict[str, float] = {}
     s = SIDES[side]
     if f"{s}TOE" in f.points:

@@ -306,8 +306,8 @@ def assign_feet(data: PlateData, feet: Dict[str, Foot], up: np.ndarray, rate: fl
     T = len(data.contact)
     names = list(feet)
     frames = {f: np.zeros(T, bool) for f in names}
-    amb = np.zeros(T, bool)
-    none = np.zeros(T, bool)
+    ambiguous = np.zeros(T, bool)
+    unassigned = np.zeros(T, bool)
     stand = {f: on_plate(data.plate, ft.heel, up, rate, ft.stance) | on_plate(data.plate, ft.toe, up, rate, ft.stance)
              for f, ft in feet.items()}
     dist = {f: foot_distance(data.cop, ft.heel, ft.toe, up) for f, ft in feet.items()}
@@ -318,7 +318,7 @@ def assign_feet(data: PlateData, feet: Dict[str, Foot], up: np.ndarray, rate: fl
             if len(on) == 1:
                 frames[on[0]][k] = True
             elif len(on) > 1:
-                amb[k] = True
+                ambiguous[k] = True
                 for f in on:
                     frames[f][k] = True
             else:
@@ -327,19 +327,19 @@ def assign_feet(data: PlateData, feet: Dict[str, Foot], up: np.ndarray, rate: fl
                 if best is not None and d[best] <= radius:
                     frames[best][k] = True
                 else:
-                    none[k] = True
+                    unassigned[k] = True
         span = f"{data.name} contact frames {a}–{b - 1}"
-        parts = [f"{f} {int((frames[f][a:b] & ~amb[a:b]).sum())}" for f in names if frames[f][a:b].any()]
+        parts = [f"{f} {int((frames[f][a:b] & ~ambiguous[a:b]).sum())}" for f in names if frames[f][a:b].any()]
         msg = f"{span}: " + (", ".join(parts) + " frame(s)" if parts else "no foot")
-        left_out = bool(amb[a:b].any() or none[a:b].any())  # frames whose load is NaN or not applied
-        if amb[a:b].any():
-            both = " and ".join(f for f in names if (frames[f][a:b] & amb[a:b]).any())
-            msg += (f"; {int(amb[a:b].sum())} frame(s) with {both} both on the plate: the load cannot be "
+        left_out = bool(ambiguous[a:b].any() or unassigned[a:b].any())  # frames whose load is NaN or not applied
+        if ambiguous[a:b].any():
+            both = " and ".join(f for f in names if (frames[f][a:b] & ambiguous[a:b]).any())
+            msg += (f"; {int(ambiguous[a:b].sum())} frame(s) with {both} both on the plate: the load cannot be "
                     "split, NaN there")
-        if none[a:b].any():
-            msg += f"; {int(none[a:b].sum())} frame(s) with no foot within {radius:g} m of the CoP: load not applied"
+        if unassigned[a:b].any():
+            msg += f"; {int(unassigned[a:b].sum())} frame(s) with no foot within {radius:g} m of the CoP: load not applied"
         notes.append(warning(msg) if left_out else info(msg))
-    return Assignment(frames, amb, none, notes)
+    return Assignment(frames, ambiguous, unassigned, notes)
 
 
 def plate_channels(plate_index: int, channel_numbers: Sequence[int], analogs: np.ndarray,

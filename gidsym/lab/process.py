@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass, field, replace
-from typing import Any, Dict, List, Mapping, Sequence, Tuple
+from typing import Any, Callable, Dict, List, Mapping, Sequence, Tuple
 
 import numpy as np
 
@@ -38,7 +38,9 @@ from .trial import Trial
 
 log = logging.getLogger("gidsym")
 
-PRESET_FOR = {("foot", "shank", "thigh"): lower_limb, ("hand", "forearm", "arm"): upper_limb}
+#: The preset matching a trial's segments (terminal first).
+PRESET_FOR: Dict[Tuple[str, ...], Callable[..., Chain]] = {("foot", "shank", "thigh"): lower_limb,
+                                                          ("hand", "forearm", "arm"): upper_limb}
 
 
 @dataclass
@@ -171,7 +173,8 @@ class Result:
         ``seg.acom`` (:attr:`acom_com`, the ``derived`` argument of :func:`gidsym.propagate`),
         so the result is the derivative of the whole processing, not of the model alone.
         Returns :func:`gidsym.propagate`'s dict (``F_std``, ``M_std``, ``F_cov``, ``M_cov``...)."""
-        if not self.inputs:
+        arrays: Dict[str, Any] = dict(self.inputs)
+        if not arrays:
             raise DataError("this Result holds no batch inputs (Result.inputs): it was not made by "
                             "gidsym.process; call gidsym.propagate with the arrays instead")
         derived = None
@@ -179,7 +182,7 @@ class Result:
             derived = {f"{seg}.com.{'xyz'[k]}": {f"{seg}.acom.{'xyz'[j]}": self.acom_com[:, i, j, k] for j in range(3)}
                        for i, seg in enumerate(self.chain.names) for k in range(3)}
         return propagate(self.chain, std, cov, params, backend, entry=self.entry, threads=threads,
-                         derived=derived, **self.inputs)
+                         derived=derived, **arrays)
 
 
 def segment_lengths(trial: Trial) -> Dict[str, float]:
@@ -277,7 +280,7 @@ def process(
             raise DataError(f"chain {chain.name!r}: 'com' is free; differentiate-then-filter needs the "
                             "centre of mass to form its acceleration: give the chain its values")
         kin = differentiate_then_filter(diff, trial.p, q, com, trial.segments)
-        inputs = dict(p=trial.p, q=q, omega=kin["omega"], alpha=kin["alpha"], acom=kin["acom"])
+        inputs: Dict[str, Any] = dict(p=trial.p, q=q, omega=kin["omega"], alpha=kin["alpha"], acom=kin["acom"])
         entry = "motion"
         p_used, q_used, omega, pdot, acom_com = trial.p, q, kin["omega"], kin["pdot"], kin["acom_com"]
     else:
@@ -289,14 +292,14 @@ def process(
     out = evaluate(chain, backend, entry=entry, **inputs)
     omega_above = pdot_above = R_above = p_above = w_used = None
     if trial.R_above is not None and trial.p_above is not None:
-        qa = quaternions(trial.R_above[:, None], f"trial {trial.name!r} R_above", ("above",))
-        pa = trial.p_above[:, None]
+        q_above = quaternions(trial.R_above[:, None], f"trial {trial.name!r} R_above", ("above",))
+        p_above_points = trial.p_above[:, None]
         if derivatives == "differentiate-then-filter":
-            ka = differentiate_then_filter(diff, pa, qa, np.zeros((1, 3)), ("above",))
+            kin_above = differentiate_then_filter(diff, p_above_points, q_above, np.zeros((1, 3)), ("above",))
         else:
-            ka = filter_then_differentiate(diff, pa, qa, ("above",))
-            R_above, p_above = matrix_from_quaternion(ka["q"][:, 0]), ka["p"][:, 0]
-        omega_above, pdot_above = ka["omega"][:, 0], ka["pdot"][:, 0]
+            kin_above = filter_then_differentiate(diff, p_above_points, q_above, ("above",))
+            R_above, p_above = matrix_from_quaternion(kin_above["q"][:, 0]), kin_above["p"][:, 0]
+        omega_above, pdot_above = kin_above["omega"][:, 0], kin_above["pdot"][:, 0]
     if derivatives == "filter-then-differentiate" and trial.w is not None:
         w_used = filtered_directions(diff, trial.w, tuple(trial.segments) + ("above",))
     R_used = trial.R if derivatives == "differentiate-then-filter" else matrix_from_quaternion(q_used)

@@ -18,7 +18,7 @@ analytic, so the trial is exact to rounding: it tests and demonstrates, it is no
 
 from __future__ import annotations
 
-from typing import Dict, List, Sequence, Tuple
+from typing import Any, Dict, List, Sequence, Tuple
 
 import numpy as np
 
@@ -32,7 +32,8 @@ from .notes import info
 from .trial import GRAVITY_Y_UP, Load, Trial
 
 
-def _fourier(t: np.ndarray, period: float, mean: float, coeffs):  # type: ignore[no-untyped-def]
+def _fourier(t: np.ndarray, period: float, mean: float,
+             coeffs: Sequence[Tuple[float, float]]) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Angle curve mean + Σ a_k cos(kωt) + b_k sin(kωt), with first and second derivatives."""
     w = 2 * np.pi / period
     x, xd, xdd = np.full_like(t, mean), np.zeros_like(t), np.zeros_like(t)
@@ -164,8 +165,8 @@ def _gait(rate_hz: float = 100.0, body_mass: float = 75.0, height: float = 1.75,
         p_pel, cop, grf, grm, g = map(rot, (p_pel, cop, grf, grm, g))
         Rp = Q @ Rp
     events: Dict[str, List[float]] = {"Right Foot Strike": [], "Right Foot Off": []}
-    for k in range(-int(np.ceil(margin_s / period_s)) - 1, cycles + int(np.ceil(margin_s / period_s)) + 1):
-        for label, at in (("Right Foot Strike", k * period_s), ("Right Foot Off", (k + FOOT_OFF) * period_s)):
+    for c in range(-int(np.ceil(margin_s / period_s)) - 1, cycles + int(np.ceil(margin_s / period_s)) + 1):
+        for label, at in (("Right Foot Strike", c * period_s), ("Right Foot Off", (c + FOOT_OFF) * period_s)):
             if t[0] - 1e-9 <= at <= t[-1] + 1e-9:
                 events[label].append(float(at))
     trial = Trial(
@@ -205,7 +206,7 @@ def gait_result(backend: str = "numpy", chain: Chain | None = None, **gait_args:
     default the trial's. What ``gidsym.process(gait(...))`` approximates."""
     trial, x = _gait(**gait_args)  # type: ignore[arg-type]
     chain = chain_for(trial, chain)
-    inputs = dict(p=x["p"], pddot=x["pddot"], q=x["q"], qdot=x["qdot"], qddot=x["qddot"], gravity=trial.gravity,
+    inputs: Dict[str, Any] = dict(p=x["p"], pddot=x["pddot"], q=x["q"], qdot=x["qdot"], qddot=x["qddot"], gravity=trial.gravity,
                   **load_inputs(trial))
     out = evaluate(chain, backend, **inputs)
     return Result(trial=trial, chain=chain, F=out["F"], M=out["M"], q=x["q"], R=trial.R,

@@ -23,7 +23,8 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
-from typing import Tuple, Union
+from dataclasses import dataclass
+from typing import Any, Tuple, Union
 
 import numpy as np
 
@@ -33,17 +34,31 @@ from .frames import frame_from_natural
 from .notes import info
 from .trial import GRAVITY_Y_UP, Load, Trial
 
+@dataclass(frozen=True)
+class Limb:
+    """What a toolbox folder of one limb holds: its ``segments`` (terminal first), the segment
+    ``above`` them, the name of its ``load``, its ``joints`` and their JCS ``sequences``, and the
+    labels of its contact and release ``events``."""
+
+    segments: Tuple[str, str, str]
+    above: str
+    load: str
+    joints: Tuple[str, str, str]
+    sequences: Tuple[str, str, str]
+    events: Tuple[str, str]
+
+
 LIMBS = {
-    "lower": dict(segments=("foot", "shank", "thigh"), above="pelvis", load="plate",
+    "lower": Limb(segments=("foot", "shank", "thigh"), above="pelvis", load="plate",
                   joints=("ankle", "knee", "hip"), sequences=("zyx", "zxy", "zxy"),
                   events=("Right Foot Strike", "Right Foot Off")),
-    "upper": dict(segments=("hand", "forearm", "arm"), above="thorax", load="handrim",
+    "upper": Limb(segments=("hand", "forearm", "arm"), above="thorax", load="handrim",
                   joints=("wrist", "elbow", "shoulder"), sequences=("zyx", "zxy", "zxy"),
                   events=("Right Hand Contact", "Right Hand Release")),
 }
 
 
-def _loadmat(path: Path, key: str):  # type: ignore[no-untyped-def]
+def _loadmat(path: Path, key: str) -> Any:
     from scipy import io
 
     if not path.is_file():
@@ -58,7 +73,7 @@ def _loadmat(path: Path, key: str):  # type: ignore[no-untyped-def]
     return m[key]
 
 
-def _field(path: Path, struct, index: int, name: str, shape_tail: Tuple[int, ...] | None = None) -> np.ndarray:  # type: ignore[no-untyped-def]
+def _field(path: Path, struct: Any, index: int, name: str, shape_tail: Tuple[int, ...] | None = None) -> np.ndarray:
     where = f"{path}: {path.stem}({index + 1})"
     if name not in getattr(struct, "_fieldnames", ()):
         raise DataError(f"{where}: no field {name!r}")
@@ -122,7 +137,7 @@ def read_dumas_mat(folder: Union[str, Path], rate: float = 100.0, limb: str | No
         if a.ndim != 3 or a.shape[2] != T:
             raise DataError(f"{joint_path}: Joint(1).{name}: expected shape (3, 1, {T}) (the frames of "
                             f"Segment.Q), got {a.shape}")
-    names = spec["segments"]
+    names = spec.segments
     p = np.stack([q[k][:, 3:6] for k in (1, 2, 3)], axis=1)
     R = np.stack([frame_from_natural(q[k][:, 0:3], q[k][:, 3:6], q[k][:, 6:9]) for k in (1, 2, 3)], axis=1)
     R_above = frame_from_natural(q[4][:, 0:3], q[4][:, 3:6], q[4][:, 6:9])
@@ -136,11 +151,11 @@ def read_dumas_mat(folder: Union[str, Path], rate: float = 100.0, limb: str | No
             raise DataError(f"{seg_path}: Segment({k + 1}): expected m (1), rCs (3 × 1), Is (3 × 3), got "
                             f"{m.shape}, {c.shape}, {I.shape}")
         segments.append(Segment(names[j], mass=float(m[0]), com=tuple(c), inertia=tuple(map(tuple, I)),  # type: ignore[arg-type]
-                                loads=(spec["load"],) if j == 0 else ()))
+                                loads=(spec.load,) if j == 0 else ()))
     chain = Chain(segments, name=f"dumas_{limb}_limb")
     load = Load(cop=q[0][:, 3:6].copy(), grf=-F0[:, 0, :].T, grm=-M0[:, 0, :].T, segment=names[0])
     on = np.flatnonzero(np.linalg.norm(load.grf, axis=1) > contact_n)
-    strike, off = spec["events"]
+    strike, off = spec.events
     events = {strike: [0.0, (T - 1) / rate]}
     if on.size and on[-1] + 1 < T:
         events[off] = [float(on[-1] + 1) / rate]
@@ -149,8 +164,8 @@ def read_dumas_mat(folder: Union[str, Path], rate: float = 100.0, limb: str | No
                   "Segment.mat; SCS from natural coordinates (X = u, Y ⟂ rP − rD, Z = X × Y)")]
     return Trial(
         name=folder.name, rate=float(rate), segments=names, p=p, R=R, R_above=R_above,
-        p_above=q[4][:, 3:6].copy(), w=w, loads={spec["load"]: load}, gravity=GRAVITY_Y_UP.copy(),
+        p_above=q[4][:, 3:6].copy(), w=w, loads={spec.load: load}, gravity=GRAVITY_Y_UP.copy(),
         body_mass=body_mass if body_mass is not None else readme_mass,
         height=height if height is not None else readme_height, chain=chain, events=events,
-        joint_names=spec["joints"], joint_sequences=spec["sequences"], side="right", notes=notes,
+        joint_names=spec.joints, joint_sequences=spec.sequences, side="right", notes=notes,
     )
