@@ -2,8 +2,9 @@
 quaternions and derivatives, force plates, and :func:`process`."""
 
 from .c3d import read_c3d
+from .notes import Note
 from .toolbox import read_dumas_mat
 from .process import Result, process
 from .trial import Load, Trial
 
-__all__ = ["Load", "Result", "Trial", "process", "read_c3d", "read_dumas_mat"]
+__all__ = ["Load", "Note", "Result", "Trial", "process", "read_c3d", "read_dumas_mat"]

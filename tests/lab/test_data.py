@@ -509,7 +509,8 @@ def test_gaps_above_the_chain_and_in_w_are_reported(lower):
     w[10:15, 3] = np.nan  # the pelvis's w: the hip's flexion axis
     t = dataclasses.replace(lower, w=w)
     res = gidsym.process(t, **TOOLBOX)
-    assert "segment 'above': w axis missing at 5 frame(s) (10–14): JCS components using it are NaN there" in [n.text for n in res.notes]
+    texts = [n.text for n in res.notes]
+    assert "segment 'above': w axis missing at 5 frame(s) (10–14): JCS components using it are NaN there" in texts
     assert np.all(np.isfinite(res.M)) and not res.missing
     jcs = res.joint_wrench("jcs")["M"]
     assert np.isnan(jcs[10:15, 2]).any(axis=1).all() and np.all(np.isfinite(jcs[:, :2]))

@@ -19,7 +19,8 @@ def test_shepperd_recovers_every_branch(rng):
     near = [rotation_xyz(np.array([[np.pi - 1e-3, 0.2, 0.0]]))[0], rotation_xyz(np.array([[0.1, np.pi / 2 - 1e-4, 0.3]]))[0]]
     R = np.concatenate([np.array(half), np.array(near), _random_rotations(rng, 200)])
     q = kin.quaternion_from_matrix(R)
-    cand = np.stack([1 + np.trace(R, axis1=1, axis2=2)] + [1 + 2 * R[:, k, k] - np.trace(R, axis1=1, axis2=2) for k in range(3)], 1)
+    tr = np.trace(R, axis1=1, axis2=2)
+    cand = np.stack([1 + tr] + [1 + 2 * R[:, k, k] - tr for k in range(3)], 1)
     assert set(np.argmax(cand, 1)) == {0, 1, 2, 3}
     assert np.allclose(np.linalg.norm(q, axis=1), 1, atol=1e-15)
     assert np.max(np.abs(kin.matrix_from_quaternion(q) - R)) < 1e-14

@@ -270,7 +270,9 @@ def test_pendulum_swinging_under_gravity():
     t = np.linspace(0, 2, T)
     A, W = 0.8, 3.0
     th, thd, thdd = A * np.sin(W * t), A * W * np.cos(W * t), -A * W * W * np.sin(W * t)
-    q = np.zeros((T, 1, 4)); qd = np.zeros_like(q); qdd = np.zeros_like(q)
+    q = np.zeros((T, 1, 4))
+    qd = np.zeros_like(q)
+    qdd = np.zeros_like(q)
     c, s = np.cos(th / 2), np.sin(th / 2)
     q[:, 0, 0], q[:, 0, 3] = c, s
     qd[:, 0, 0], qd[:, 0, 3] = -s * thd / 2, c * thd / 2
@@ -279,7 +281,8 @@ def test_pendulum_swinging_under_gravity():
     g = np.array([0, -9.81, 0])
     out = gidsym.evaluate(chain, "numpy", p=np.zeros((T, 1, 3)), pddot=np.zeros((T, 1, 3)), q=q, qdot=qd,
                           qddot=qdd, cop=z, grf=z, grm=z, gravity=g)
-    omega = np.zeros((T, 1, 3)); omega[:, 0, 2] = thd
+    omega = np.zeros((T, 1, 3))
+    omega[:, 0, 2] = thd
     r = result_of(chain, out["F"], out["M"], Rz(th)[:, None], omega, np.zeros((T, 1, 3)), np.zeros((T, 1, 3)),
                   omega_above=z, pdot_above=z, time=t, R_above=np.broadcast_to(np.eye(3), (T, 3, 3)), p_above=z,
                   joint_names=("pivot",), joint_sequences=("zxy",), gravity=g)
@@ -303,7 +306,8 @@ def test_static_stance_hand_statics():
     cop = np.array([0.06, 0.0, 0.11])
     grf = np.array([8.0, 0.45 * 70 * 9.81, -5.0])
     g = np.array([0, -9.81, 0])
-    q = np.zeros((T, 3, 4)); q[..., 0] = 1
+    q = np.zeros((T, 3, 4))
+    q[..., 0] = 1
     out = gidsym.evaluate(chain, "numpy", p=np.broadcast_to(P, (T, 3, 3)), pddot=np.zeros((T, 3, 3)), q=q,
                           qdot=np.zeros_like(q), qddot=np.zeros_like(q), cop=np.tile(cop, (T, 1)),
                           grf=np.tile(grf, (T, 1)), grm=np.zeros((T, 3)), gravity=g)
@@ -329,8 +333,10 @@ def test_top_power_nan_without_segment_above():
 
 def test_nan_frame_stays_in_its_frame():
     r = gait_result()
-    r.M = r.M.copy(); r.M[7, 1] = np.nan
-    r.R = r.R.copy(); r.R[12, 0, 0, 0] = np.nan
+    r.M = r.M.copy()
+    r.M[7, 1] = np.nan
+    r.R = r.R.copy()
+    r.R[12, 0, 0, 0] = np.nan
     j = outputs.joint_wrench(r, "jcs")["M"]
     bad = np.isnan(j).any(axis=2)
     assert bad[7, 1] and bad[12, 0] and bad.sum() == 2  # the foot is the distal segment of the ankle only

@@ -94,3 +94,25 @@ def test_propagate_derived_inputs_are_checked():
     with pytest.raises(InputError, match=r"expected a number or \(101,\) per frame"):
         gidsym.propagate(res.chain, std={"foot.com.x": 0.01}, entry="motion",
                          derived={"foot.com.x": {"foot.acom.x": np.ones(3)}}, **res.inputs)
+
+
+# -- notes ------------------------------------------------------------------------------------------------
+def test_notes_carry_their_level_and_filter_without_reading_words():
+    """Each note has a level from where it was made: a caller keeps the warnings by level."""
+    from gidsym.lab.notes import WRENCH_NAN, Note
+
+    clean = gidsym.process(gait())
+    assert clean.notes and all(isinstance(n, Note) and n.level in ("info", "warning") for n in clean.notes)
+    assert [n for n in clean.notes if n.level == "warning"] == []  # nothing missing: only what was done
+    assert [n.text for n in clean.notes if n.level == "info"][0].startswith("synthetic gait: 1 cycle(s)")
+    trial = gait()
+    p = trial.p.copy()
+    p[40:45, 1] = np.nan
+    res = gidsym.process(dataclasses.replace(trial, p=p, notes=[]))
+    warnings = [n for n in res.notes if n.level == "warning"]
+    assert any(n.text == "segment 'shank': pose missing at 5 frame(s) (40–44): NaN there" for n in warnings)
+    wrench = [n for n in warnings if n.topic == WRENCH_NAN]
+    assert [n.text.split(":")[0] for n in wrench] == [f"joint wrench of {s!r}" for s in res.missing]
+    assert not [n for n in res.notes if n.level == "info" and "missing" in n.text]
+    assert str(warnings[0]) == warnings[0].text
+    assert dataclasses.replace(trial, notes=["a plain string"]).notes[0] == Note("info", "a plain string")
