@@ -18,7 +18,7 @@ analytic, so the trial is exact to rounding: it tests and demonstrates, it is no
 
 from __future__ import annotations
 
-from typing import Dict, List, Sequence, Tuple
+from typing import Any, Dict, List, Sequence, Tuple
 
 import numpy as np
 
@@ -28,10 +28,12 @@ from ..reference.conventional import rotation_xyz_derivatives
 from ..model.chain import Chain
 from .kinematics import angular_velocity, matrix_from_quaternion, quaternion_product
 from .process import Result, chain_for, load_inputs
+from .notes import info
 from .trial import GRAVITY_Y_UP, Load, Trial
 
 
-def _fourier(t: np.ndarray, period: float, mean: float, coeffs):  # type: ignore[no-untyped-def]
+def _fourier(t: np.ndarray, period: float, mean: float,
+             coeffs: Sequence[Tuple[float, float]]) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Angle curve mean + Σ a_k cos(kωt) + b_k sin(kωt), with first and second derivatives."""
     w = 2 * np.pi / period
     x, xd, xdd = np.full_like(t, mean), np.zeros_like(t), np.zeros_like(t)
@@ -72,7 +74,9 @@ def gait_trial(frames: int = 101, rate_hz: float = 100.0, body_mass: float = 75.
         phase = np.mod(t / period, 1.0)
     names = ("foot", "shank", "thigh")
     th = {k: _fourier(t, period, *_ANGLES[k]) for k in names}
-    q = np.zeros((frames, 3, 4)); qd = np.zeros_like(q); qdd = np.zeros_like(q)
+    q = np.zeros((frames, 3, 4))
+    qd = np.zeros_like(q)
+    qdd = np.zeros_like(q)
     for i, k in enumerate(names):
         a, ad, add = th[k]
         c, s = np.cos(a / 2), np.sin(a / 2)
@@ -82,7 +86,9 @@ def gait_trial(frames: int = 101, rate_hz: float = 100.0, body_mass: float = 75.
         qdd[:, i, 3] = -s * ad**2 / 4 + c * add / 2
     speed = 1.3
     hip_y, hip_yd, hip_ydd = _fourier(t, period / 2, 0.92, [(0.02, 0.0)])
-    p = np.zeros((frames, 3, 3)); pd = np.zeros_like(p); pdd = np.zeros_like(p)
+    p = np.zeros((frames, 3, 3))
+    pd = np.zeros_like(p)
+    pdd = np.zeros_like(p)
     p[:, 2] = np.stack([speed * t, hip_y, np.full_like(t, 0.09)], axis=1)
     pd[:, 2] = np.stack([np.full_like(t, speed), hip_yd, np.zeros_like(t)], axis=1)
     pdd[:, 2] = np.stack([np.zeros_like(t), hip_ydd, np.zeros_like(t)], axis=1)
@@ -159,8 +165,8 @@ def _gait(rate_hz: float = 100.0, body_mass: float = 75.0, height: float = 1.75,
         p_pel, cop, grf, grm, g = map(rot, (p_pel, cop, grf, grm, g))
         Rp = Q @ Rp
     events: Dict[str, List[float]] = {"Right Foot Strike": [], "Right Foot Off": []}
-    for k in range(-int(np.ceil(margin_s / period_s)) - 1, cycles + int(np.ceil(margin_s / period_s)) + 1):
-        for label, at in (("Right Foot Strike", k * period_s), ("Right Foot Off", (k + FOOT_OFF) * period_s)):
+    for c in range(-int(np.ceil(margin_s / period_s)) - 1, cycles + int(np.ceil(margin_s / period_s)) + 1):
+        for label, at in (("Right Foot Strike", c * period_s), ("Right Foot Off", (c + FOOT_OFF) * period_s)):
             if t[0] - 1e-9 <= at <= t[-1] + 1e-9:
                 events[label].append(float(at))
     trial = Trial(
@@ -170,7 +176,7 @@ def _gait(rate_hz: float = 100.0, body_mass: float = 75.0, height: float = 1.75,
         body_mass=float(body_mass), height=float(height), chain=lower_limb(body_mass=body_mass, lengths=lengths),
         events={k: v for k, v in events.items() if v}, joint_names=("ankle", "knee", "hip"),
         joint_sequences=("zyx", "zxy", "zxy"), t0=t0, side="right",
-        notes=[f"synthetic gait: {cycles} cycle(s) of {period_s:g} s, {margin_s:g} s recorded before and after"])
+        notes=[info(f"synthetic gait: {cycles} cycle(s) of {period_s:g} s, {margin_s:g} s recorded before and after")])
     return trial, motion
 
 
@@ -200,12 +206,12 @@ def gait_result(backend: str = "numpy", chain: Chain | None = None, **gait_args:
     default the trial's. What ``gidsym.process(gait(...))`` approximates."""
     trial, x = _gait(**gait_args)  # type: ignore[arg-type]
     chain = chain_for(trial, chain)
-    inputs = dict(p=x["p"], pddot=x["pddot"], q=x["q"], qdot=x["qdot"], qddot=x["qddot"], gravity=trial.gravity,
+    inputs: Dict[str, Any] = dict(p=x["p"], pddot=x["pddot"], q=x["q"], qdot=x["qdot"], qddot=x["qddot"], gravity=trial.gravity,
                   **load_inputs(trial))
     out = evaluate(chain, backend, **inputs)
     return Result(trial=trial, chain=chain, F=out["F"], M=out["M"], q=x["q"], R=trial.R,
                   omega=angular_velocity(x["q"], x["qdot"]), p=x["p"], pdot=x["pdot"],
                   omega_above=x["omega_above"], pdot_above=x["pdot_above"], time=trial.time,
-                  notes=list(trial.notes) + ["exact (analytic) derivatives"],
+                  notes=list(trial.notes) + [info("exact (analytic) derivatives")],
                   settings=dict(derivatives="exact", backend=backend),
                   entry="quaternion", inputs=inputs)
