@@ -10,13 +10,14 @@ gidsym applies the sign of docs/method.md §2 itself.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Dict, Mapping
+from typing import Dict, Mapping, Tuple
 
 import numpy as np
 
+from ..core.signature import Signature
+from ..core.spatial import sym6_from_matrix
 from ..errors import ChainError, InputError
 from ..model.chain import Chain, check_inertia, check_mass
-from ..core.signature import Signature
 
 #: Largest accepted deviation | |q| − 1 | of an input quaternion (quaternions are used as
 #: given, not renormalised: beyond this the attitude matrix is no longer a rotation).
@@ -52,6 +53,17 @@ class Batch:
     def slot_arrays(self) -> Dict[str, np.ndarray]:
         """Every input slot, in the signature's order, as :meth:`slot` gives it."""
         return {s.name: self.slot(s.name) for s in self.signature.inputs}
+
+    def slot_blocks(self, name: str) -> np.ndarray:
+        """Input slot ``name`` in its storage layout (:mod:`gidsym.core.signature`), a view:
+        ``(T, cols, rows)`` for a per-frame slot, ``(cols, rows)`` for the others (``mass``
+        (n, 1), ``com`` (n, 3), ``inertia`` (n, 6), ``gravity`` (1, 3)); entry ``(row, col)``
+        of frame ``t`` is ``[t, col, row]`` (or ``[col, row]``)."""
+        slot = self.signature.input(name)
+        arr = self.slot(name)
+        if slot.per_frame:
+            return arr
+        return arr.reshape(slot.cols(self.signature.chain.n), slot.rows)
 
 
 def _as_float(name: str, value: object) -> np.ndarray:
@@ -160,7 +172,9 @@ def _check_quaternions(chain: Chain, q: np.ndarray) -> None:
         )
 
 
-def _bsp(chain: Chain, arrays: Mapping[str, object]):  # type: ignore[no-untyped-def]
+def _bsp(chain: Chain, arrays: Mapping[str, object]) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``mass`` (n,), ``com`` (n, 3), ``inertia`` (n, 6, :data:`gidsym.core.spatial.SYM6_ORDER`):
+    the chain's values with the overrides of ``arrays``, checked; free ones must be given."""
     n = chain.n
     base = chain.bsp_arrays()
     mass, com, inertia = base["mass"], base["com"], base["inertia"]
@@ -175,8 +189,8 @@ def _bsp(chain: Chain, arrays: Mapping[str, object]):  # type: ignore[no-untyped
             if c.shape != (n, 3):
                 raise InputError(f"input 'com': expected shape ({n}, 3) (m, SCS from P_i), got {c.shape}")
             if not np.all(np.isfinite(c)):
-                bad = chain.names[int(np.argwhere(~np.isfinite(c))[0][0])]
-                raise InputError(f"input 'com', segment {bad!r}: expected finite values (m, SCS from P_i)")
+                bad_segment = chain.names[int(np.argwhere(~np.isfinite(c))[0][0])]
+                raise InputError(f"input 'com', segment {bad_segment!r}: expected finite values (m, SCS from P_i)")
             com = c
         if "inertia" in arrays:
             I = _as_float("inertia", arrays["inertia"])
@@ -192,8 +206,4 @@ def _bsp(chain: Chain, arrays: Mapping[str, object]):  # type: ignore[no-untyped
                 f"segment(s) {bad}: field {name!r} is declared free in chain {chain.name!r}; "
                 f"pass {name}= with the values of all {n} segments"
             )
-    inertia6 = np.stack(
-        [inertia[:, 0, 0], inertia[:, 1, 1], inertia[:, 2, 2], inertia[:, 0, 1], inertia[:, 0, 2], inertia[:, 1, 2]],
-        axis=1,
-    )
-    return mass, np.ascontiguousarray(com), inertia6
+    return mass, np.ascontiguousarray(com), sym6_from_matrix(inertia)

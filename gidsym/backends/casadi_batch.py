@@ -13,17 +13,14 @@ from .casadi_model import cached_function
 def slot_args(batch: Batch) -> Dict[str, np.ndarray]:
     """The batch as ``map(T)`` arguments: per-frame slots (rows, cols·T), constants (rows, cols)."""
     args: Dict[str, np.ndarray] = {}
-    for name, arr in batch.frames.items():
-        T, cols, rows = arr.shape
-        args[name] = arr.reshape(T * cols, rows).T
-    args["mass"] = batch.mass[None, :]
-    args["com"] = batch.com.T
-    args["inertia"] = batch.inertia6.T
-    args["gravity"] = batch.gravity[:, None]
+    for slot in batch.signature.inputs:
+        blocks = batch.slot_blocks(slot.name)  # (T, cols, rows) or (cols, rows)
+        args[slot.name] = blocks.reshape(-1, slot.rows).T
     return args
 
 
 def evaluate(batch: Batch, form: str = "lean", scs: bool = False) -> Dict[str, np.ndarray]:
+    """Wrenches ``F``, ``M`` (T, n, 3), ICS (and ``F_scs``, ``M_scs`` in each SCS)."""
     sig = batch.signature
     f = cached_function(sig.chain, form, sig.entry, "input", scs)
     res = f.map(batch.T)(**slot_args(batch))

@@ -15,7 +15,7 @@ import casadi as ca
 
 from ..core.dynamics import FORMS, to_scs, tree_wrenches
 from ..model.chain import Chain
-from ..core.signature import Signature, segment_inputs
+from ..core.signature import Signature, matrix_accessor, segment_inputs
 
 #: The CasADi version that generated output (operation counts, C code) is pinned to.
 CASADI_VERSION = "3.8.2"
@@ -45,11 +45,8 @@ class SymbolicModel:
         syms: Dict[str, ca.SX] = {}
         for s in Signature(self.chain, entry=self.entry, bsp="input").inputs:
             syms[s.name] = ca.SX.sym(s.name, s.rows, s.cols(n))
-        get = {name: (lambda m: (lambda r, c: m[r, c]))(m) for name, m in syms.items()}
-        segs, loads, gravity = segment_inputs(sig, get)
-        wrenches = tree_wrenches(
-            self.chain.order, self.chain.children, self.chain.segment_loads, segs, loads, gravity, self.form
-        )
+        segs, loads, gravity = segment_inputs(sig, {name: matrix_accessor(m) for name, m in syms.items()})
+        wrenches = tree_wrenches(self.chain.topology, segs, loads, gravity, self.form)
         outs: Dict[str, ca.SX] = {
             "F": _matrix([F for F, _ in wrenches]),
             "M": _matrix([M for _, M in wrenches]),

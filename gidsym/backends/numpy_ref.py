@@ -8,19 +8,23 @@ import numpy as np
 
 from .batch import Batch
 from ..core.dynamics import to_scs, tree_wrenches
-from ..core.signature import segment_inputs
+from ..core.signature import Accessor, segment_inputs
 
 
-def accessors(batch: Batch) -> Dict[str, object]:
-    """Slot accessors ``(row, col) -> (T,) array or float`` over a validated batch."""
-    get: Dict[str, object] = {}
-    for name, arr in batch.frames.items():
-        get[name] = (lambda a: (lambda r, c: a[:, c, r]))(arr)
-    get["mass"] = lambda r, c: float(batch.mass[c])
-    get["com"] = lambda r, c: float(batch.com[c, r])
-    get["inertia"] = lambda r, c: float(batch.inertia6[c, r])
-    get["gravity"] = lambda r, c: float(batch.gravity[r])
-    return get
+def accessors(batch: Batch) -> Dict[str, Accessor]:
+    """Slot accessors ``(row, col) -> (T,) array`` (per-frame slots) or ``float`` (the others)
+    over a validated batch."""
+    return {
+        slot.name: _accessor(batch.slot_blocks(slot.name), slot.per_frame) for slot in batch.signature.inputs
+    }
+
+
+def _accessor(blocks: np.ndarray, per_frame: bool) -> Accessor:
+    """``(row, col)`` → ``blocks[:, col, row]`` ((T,), per-frame ``(T, cols, rows)``) or
+    ``float(blocks[col, row])`` (constant ``(cols, rows)``)."""
+    if per_frame:
+        return lambda r, c: blocks[:, c, r]
+    return lambda r, c: float(blocks[c, r])
 
 
 def stack(vectors: List[Tuple], T: int) -> np.ndarray:
@@ -34,10 +38,9 @@ def stack(vectors: List[Tuple], T: int) -> np.ndarray:
 
 def evaluate(batch: Batch, form: str = "lean", scs: bool = False) -> Dict[str, np.ndarray]:
     """Wrenches ``F``, ``M`` (T, n, 3), ICS (and ``F_scs``, ``M_scs`` in each SCS)."""
-    chain = batch.signature.chain
     segs, loads, gravity = segment_inputs(batch.signature, accessors(batch))
     with np.errstate(invalid="ignore"):
-        w = tree_wrenches(chain.order, chain.children, chain.segment_loads, segs, loads, gravity, form)
+        w = tree_wrenches(batch.signature.chain.topology, segs, loads, gravity, form)
         out = {"F": stack([F for F, _ in w], batch.T), "M": stack([M for _, M in w], batch.T)}
         if scs:
             out["F_scs"] = stack([to_scs(s.q, F) for s, (F, _) in zip(segs, w)], batch.T)

@@ -11,21 +11,25 @@ from typing import Dict, List, Tuple
 import sympy
 
 from ..core.dynamics import tree_wrenches
+from ..core.spatial import SYM6_ORDER, Vec3
 from ..model.chain import Chain
-from ..core.signature import Signature, segment_inputs
+from ..core.signature import Accessor, Signature, segment_inputs
 
-_COMP = {3: "xyz", 4: "sxyz", 6: ("xx", "yy", "zz", "xy", "xz", "yz"), 1: ("",)}
+_COMPONENTS = {3: "xyz", 4: "sxyz", 6: SYM6_ORDER, 1: ("",)}
+#: ``table[slot][col][row]``: one sympy symbol per slot entry.
+SymbolTable = Dict[str, List[List[sympy.Symbol]]]
+
 _TEX = {"pddot": r"\ddot{p}", "qdot": r"\dot{q}", "qddot": r"\ddot{q}", "mass": "m", "com": "c",
         "inertia": "I", "gravity": "g", "omega": r"\omega", "alpha": r"\alpha", "acom": "a"}
 
 
-def symbols(chain: Chain, entry: str = "quaternion") -> Dict[str, List[List[sympy.Symbol]]]:
+def symbols(chain: Chain, entry: str = "quaternion") -> SymbolTable:
     """``sym[slot][col][row]``: one real symbol per slot entry, named like ``p_{2,x}``."""
     sig = Signature(chain, entry=entry)
-    out: Dict[str, List[List[sympy.Symbol]]] = {}
+    out: SymbolTable = {}
     for s in sig.inputs:
         tex = _TEX.get(s.name, s.name.replace("_", r"\_"))
-        comps = _COMP[s.rows]
+        comps = _COMPONENTS[s.rows]
         cols = []
         for c in range(s.cols(chain.n)):
             owner = str(c + 1) if s.per_segment else ""
@@ -37,12 +41,17 @@ def symbols(chain: Chain, entry: str = "quaternion") -> Dict[str, List[List[symp
     return out
 
 
-def wrenches(chain: Chain, entry: str = "quaternion", form: str = "lean") -> Tuple[Dict[str, List[List[sympy.Symbol]]], List[Tuple[tuple, tuple]]]:
+def wrenches(chain: Chain, entry: str = "quaternion", form: str = "lean") -> Tuple[SymbolTable, List[Tuple[Vec3, Vec3]]]:
     """The symbols and ``[(F_i, M_i)]`` per segment as sympy expressions (ICS)."""
     sym = symbols(chain, entry)
-    get = {name: (lambda m: (lambda r, c: m[c][r]))(m) for name, m in sym.items()}
+    get = {name: _accessor(columns) for name, columns in sym.items()}
     segs, loads, gravity = segment_inputs(Signature(chain, entry=entry), get)
-    return sym, tree_wrenches(chain.order, chain.children, chain.segment_loads, segs, loads, gravity, form)
+    return sym, tree_wrenches(chain.topology, segs, loads, gravity, form)
+
+
+def _accessor(columns: List[List[sympy.Symbol]]) -> Accessor:
+    """``(row, col)`` → ``columns[col][row]``."""
+    return lambda r, c: columns[c][r]
 
 
 def latex(chain: Chain, segment: str, form: str = "lean") -> str:

@@ -34,7 +34,7 @@ from typing import Dict, List, Sequence, Tuple
 
 import casadi as ca
 
-from ..core.dynamics import SegmentInputs, distal_wrench, inertial_terms, proximal_wrench, to_scs
+from ..core.dynamics import SEGMENT_INPUTS, distal_wrench, inertial_terms, proximal_wrench, to_scs
 from ..model.chain import Chain
 from ..core.signature import Signature
 from .templates import render
@@ -91,7 +91,7 @@ def step_functions(entry: str, form: str) -> Dict[str, ca.Function]:
     for k, m in (("mass", 1), ("com", 3), ("inertia", 6), ("gravity", 3), ("Fd", 3), ("Md", 3)):
         syms[k] = _sym(k, m)
     v = {k: s[1] for k, s in syms.items()}
-    seg = SegmentInputs(mass=v["mass"][0], com=v["com"], inertia=v["inertia"], **{k: v[k] for k in kin_names})
+    seg = SEGMENT_INPUTS[entry](mass=v["mass"][0], com=v["com"], inertia=v["inertia"], **{k: v[k] for k in kin_names})
     F, M = proximal_wrench(seg.mass, inertial_terms(seg, form), v["gravity"], v["Fd"], v["Md"])
     vec = lambda t: ca.vertcat(*[ca.SX(x) if not isinstance(x, ca.SX) else x for x in t])  # noqa: E731
     step_in = list(kin_names) + ["mass", "com", "inertia", "gravity", "Fd", "Md"]

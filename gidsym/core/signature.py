@@ -37,13 +37,17 @@ own SCS.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable, Dict, List, Mapping, Tuple
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, Mapping, Tuple
 
-from .dynamics import SegmentInputs
-from ..model.chain import Chain
-from .spatial import SYM6_ORDER, Vec3
+from .dynamics import SEGMENT_INPUTS, LoadInputs, MotionInputs, QuaternionInputs, SegmentInputs
+from .spatial import SYM6_INDEX, SYM6_ORDER, Quat, Scalar, Sym6, Vec3
 
-ENTRIES = ("quaternion", "motion")
+if TYPE_CHECKING:  # the model package builds on core: no import at run time
+    from ..model.chain import Chain, Segment
+
+#: The entry points: which kinematic inputs a model takes (one input type each,
+#: :data:`gidsym.core.dynamics.SEGMENT_INPUTS`).
+ENTRIES = tuple(SEGMENT_INPUTS)
 BSP_MODES = ("input", "constant")
 GROUPS = ("kinematics", "bsp", "loads", "gravity")
 
@@ -100,24 +104,25 @@ _COMPONENTS: Dict[str, Tuple[str, ...]] = {
 }
 
 
-def _seg(name: str, rows: int, group: str, frame: str, unit: str, desc: str) -> Slot:
-    return Slot(name, rows, True, True, group, frame, unit, desc)
+def _kinematic_slot(name: str, rows: int, frame: str, unit: str, description: str) -> Slot:
+    """A per-segment, per-frame slot of the group ``kinematics``."""
+    return Slot(name, rows, True, True, "kinematics", frame, unit, description)
 
 
 KINEMATIC_SLOTS: Dict[str, Tuple[Slot, ...]] = {
     "quaternion": (
-        _seg("p", 3, "kinematics", "ICS", "m", "proximal point P_i"),
-        _seg("pddot", 3, "kinematics", "ICS", "m/s^2", "acceleration of P_i"),
-        _seg("q", 4, "kinematics", "SCS->ICS", "1", "unit quaternion, scalar first"),
-        _seg("qdot", 4, "kinematics", "-", "1/s", "first time derivative of q"),
-        _seg("qddot", 4, "kinematics", "-", "1/s^2", "second time derivative of q"),
+        _kinematic_slot("p", 3, "ICS", "m", "proximal point P_i"),
+        _kinematic_slot("pddot", 3, "ICS", "m/s^2", "acceleration of P_i"),
+        _kinematic_slot("q", 4, "SCS->ICS", "1", "unit quaternion, scalar first"),
+        _kinematic_slot("qdot", 4, "-", "1/s", "first time derivative of q"),
+        _kinematic_slot("qddot", 4, "-", "1/s^2", "second time derivative of q"),
     ),
     "motion": (
-        _seg("p", 3, "kinematics", "ICS", "m", "proximal point P_i"),
-        _seg("q", 4, "kinematics", "SCS->ICS", "1", "unit quaternion, scalar first"),
-        _seg("omega", 3, "kinematics", "ICS", "rad/s", "angular velocity"),
-        _seg("alpha", 3, "kinematics", "ICS", "rad/s^2", "angular acceleration"),
-        _seg("acom", 3, "kinematics", "ICS", "m/s^2", "centre-of-mass acceleration"),
+        _kinematic_slot("p", 3, "ICS", "m", "proximal point P_i"),
+        _kinematic_slot("q", 4, "SCS->ICS", "1", "unit quaternion, scalar first"),
+        _kinematic_slot("omega", 3, "ICS", "rad/s", "angular velocity"),
+        _kinematic_slot("alpha", 3, "ICS", "rad/s^2", "angular acceleration"),
+        _kinematic_slot("acom", 3, "ICS", "m/s^2", "centre-of-mass acceleration"),
     ),
 }
 GRAVITY_SLOT = Slot("gravity", 3, False, False, "gravity", "ICS", "m/s^2", "gravity")
@@ -184,40 +189,65 @@ class Signature:
         raise KeyError(name)
 
 
-Accessor = Callable[[int, int], object]
+#: ``get[slot](row, col)``: one scalar of a slot (a numpy (T,) array or float, an SX, a sympy symbol).
+Accessor = Callable[[int, int], Scalar]
+
+
+def matrix_accessor(m: Any) -> Accessor:
+    """The accessor of a matrix indexed ``m[row, col]`` (a CasADi ``SX``, a numpy array)."""
+    return lambda r, c: m[r, c]
+
+
+def _vec3(get: Accessor, col: int) -> Vec3:
+    """Column ``col`` of a 3-row slot."""
+    return (get(0, col), get(1, col), get(2, col))
+
+
+def _quat(get: Accessor, col: int) -> Quat:
+    """Column ``col`` of a 4-row slot (a quaternion or its derivative, scalar first)."""
+    return (get(0, col), get(1, col), get(2, col), get(3, col))
+
+
+def _body_parameters(sig: Signature, segment: "Segment", i: int, get: Mapping[str, Accessor]) -> Tuple[Scalar, Vec3, Sym6]:
+    """``(mass, com, inertia)`` of segment ``i``: the slots' entries, or in ``bsp="constant"``
+    mode the chain's numbers for the fields not declared free (inertia as :data:`SYM6_ORDER`)."""
+    def constant(field: str) -> bool:
+        return sig.bsp == "constant" and not segment.is_free(field)
+
+    mass = segment.mass if constant("mass") else get["mass"](0, i)
+    com = tuple(segment.com) if constant("com") else _vec3(get["com"], i)
+    if constant("inertia"):
+        I = segment.inertia
+        inertia = tuple(I[r][c] for r, c in SYM6_INDEX)
+    else:
+        inertia = tuple(get["inertia"](r, i) for r in range(6))
+    return mass, com, inertia  # type: ignore[return-value]  # tuples of 3 and 6 by construction
 
 
 def segment_inputs(
     sig: Signature, get: Mapping[str, Accessor]
-) -> Tuple[List[SegmentInputs], Dict[str, Tuple[Vec3, Vec3, Vec3]], Vec3]:
-    """Turn slot accessors into the per-segment inputs of :func:`gidsym.core.dynamics.tree_wrenches`.
+) -> Tuple[List[SegmentInputs], Dict[str, LoadInputs], Vec3]:
+    """Turn slot accessors into the inputs of :func:`gidsym.core.dynamics.tree_wrenches`: one
+    :class:`~gidsym.core.dynamics.QuaternionInputs` or :class:`~gidsym.core.dynamics.MotionInputs`
+    per segment (by ``sig.entry``), the loads ``{name: (cop, grf, grm)}`` and gravity (ICS).
 
     ``get[slot](row, col)`` returns one scalar (a numpy (T,) array, an SX, a sympy symbol...).
     In ``bsp="constant"`` mode the chain's numeric values are used, free ones from ``get``.
     """
     chain = sig.chain
-    v3 = lambda a, c: (a(0, c), a(1, c), a(2, c))  # noqa: E731
-    v4 = lambda a, c: (a(0, c), a(1, c), a(2, c), a(3, c))  # noqa: E731
-    segs = []
-    for i, s in enumerate(chain.segments):
-        def bsp(field: str, rows: int):  # type: ignore[no-untyped-def]
-            if sig.bsp == "constant" and not s.is_free(field):
-                if field == "mass":
-                    return s.mass
-                if field == "com":
-                    return tuple(s.com)
-                I = s.inertia
-                return (I[0][0], I[1][1], I[2][2], I[0][1], I[0][2], I[1][2])
-            a = get[field]
-            return a(0, i) if rows == 1 else tuple(a(r, i) for r in range(rows))
-
-        kin = {
-            slot.name: (v4 if slot.rows == 4 else v3)(get[slot.name], i)
-            for slot in KINEMATIC_SLOTS[sig.entry]
-        }
-        segs.append(SegmentInputs(mass=bsp("mass", 1), com=bsp("com", 3), inertia=bsp("inertia", 6), **kin))
-    loads = {
-        ld: (v3(get[f"cop_{ld}"], 0), v3(get[f"grf_{ld}"], 0), v3(get[f"grm_{ld}"], 0))
-        for ld in chain.loads
-    }
-    return segs, loads, v3(get["gravity"], 0)
+    segments: List[SegmentInputs] = []
+    for i, segment in enumerate(chain.segments):
+        mass, com, inertia = _body_parameters(sig, segment, i, get)
+        p, q = _vec3(get["p"], i), _quat(get["q"], i)
+        if sig.entry == "quaternion":
+            segments.append(QuaternionInputs(
+                p=p, pddot=_vec3(get["pddot"], i), q=q, qdot=_quat(get["qdot"], i), qddot=_quat(get["qddot"], i),
+                mass=mass, com=com, inertia=inertia,
+            ))
+        else:
+            segments.append(MotionInputs(
+                p=p, q=q, omega=_vec3(get["omega"], i), alpha=_vec3(get["alpha"], i), acom=_vec3(get["acom"], i),
+                mass=mass, com=com, inertia=inertia,
+            ))
+    loads = {ld: (_vec3(get[f"cop_{ld}"], 0), _vec3(get[f"grf_{ld}"], 0), _vec3(get[f"grm_{ld}"], 0)) for ld in chain.loads}
+    return segments, loads, _vec3(get["gravity"], 0)

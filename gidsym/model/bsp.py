@@ -23,10 +23,11 @@ Choices named here:
 
 from __future__ import annotations
 
-from typing import Dict, Mapping, Tuple
+from typing import Callable, Dict, Mapping, Tuple
 
 import numpy as np
 
+from ..core.spatial import matrix_from_sym6
 from .chain import Chain, Segment
 
 # name: (mass %, CoM (x, y, z) %L, (rxx, ryy, rzz), (rxy, rxz, ryz)); negative = marked i
@@ -75,9 +76,8 @@ def segment_bsp(kind: str, body_mass: float, length: float, sex: str = "M", side
     m = body_mass * pct / 100.0
     com = length * np.array(com_pct, float) / 100.0
     sq = lambda r: np.sign(r) * r * r  # noqa: E731  r |r|
-    xx, yy, zz = (sq(r) for r in r_diag)
-    xy, xz, yz = (sq(r) for r in r_prod)
-    inertia = m * length**2 / 1e4 * np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]], float)
+    radii = np.array([sq(r) for r in (*r_diag, *r_prod)], float)  # xx yy zz xy xz yz
+    inertia = m * length**2 / 1e4 * matrix_from_sym6(radii)
     if physical:
         inertia = make_physical(inertia)
     if side == "left":
@@ -113,14 +113,18 @@ def _lengths(lengths: Mapping[str, float] | None) -> Dict[str, float]:
     return out
 
 
-def lower_limb(body_mass: float = DEFAULT_BODY_MASS, sex: str = "M", lengths: Mapping[str, float] | None = None, side: str = "right") -> Chain:
+def lower_limb(
+    body_mass: float = DEFAULT_BODY_MASS, sex: str = "M", lengths: Mapping[str, float] | None = None, side: str = "right"
+) -> Chain:
     """Foot, shank, thigh (terminal first); the foot carries the load ``ground``."""
     L = _lengths(lengths)
     segs = [_segment(k, k, body_mass, L, sex, side) for k in ("foot", "shank", "thigh")]
     return Chain(segs, name="lower_limb")
 
 
-def upper_limb(body_mass: float = DEFAULT_BODY_MASS, sex: str = "M", lengths: Mapping[str, float] | None = None, side: str = "right") -> Chain:
+def upper_limb(
+    body_mass: float = DEFAULT_BODY_MASS, sex: str = "M", lengths: Mapping[str, float] | None = None, side: str = "right"
+) -> Chain:
     """Hand, forearm, arm (terminal first); the hand carries the load ``handrim``."""
     L = _lengths(lengths)
     segs = [_segment(k, k, body_mass, L, sex, side) for k in ("hand", "forearm", "arm")]
@@ -153,11 +157,11 @@ def full_body(body_mass: float = DEFAULT_BODY_MASS, sex: str = "M", lengths: Map
     return Chain(segs, name="full_body")
 
 
-PRESETS = {"lower_limb": lower_limb, "upper_limb": upper_limb, "full_body": full_body}
+PRESETS: Dict[str, Callable[..., Chain]] = {"lower_limb": lower_limb, "upper_limb": upper_limb, "full_body": full_body}
 
 
 def preset(name: str, **kwargs: object) -> Chain:
     """A preset chain by name: ``lower_limb``, ``upper_limb`` or ``full_body``."""
     if name not in PRESETS:
         raise ValueError(f"unknown preset {name!r}: expected one of {sorted(PRESETS)}")
-    return PRESETS[name](**kwargs)  # type: ignore[operator]
+    return PRESETS[name](**kwargs)

@@ -31,6 +31,7 @@ from typing import Dict, List, Mapping, Sequence, Tuple, Union
 import numpy as np
 
 from .._fs import write_atomic
+from ..core.topology import Topology
 from ..errors import ChainError
 
 FREE = "free"
@@ -144,9 +145,11 @@ class Segment:
 class Chain:
     """A validated chain or tree of segments (see the module docstring).
 
-    Attributes derived at construction: ``names`` (segment order, the order of every array),
-    ``parent_index`` (−1 for the root), ``children``, ``order`` (children before parents),
-    ``loads`` (load name → segment index, in declaration order), ``segment_loads``.
+    Derived at construction: ``names`` (segment order, the order of every array) and
+    ``topology`` (:class:`gidsym.core.topology.Topology`, what the recursion walks), whose
+    fields are also the chain's: ``parent_index`` (−1 for the root), ``children``, ``order``
+    (children before parents), ``segment_loads``, ``loads`` (load name → segment index, in
+    declaration order).
     """
 
     segments: Tuple[Segment, ...]
@@ -154,11 +157,7 @@ class Chain:
     source: Mapping[Tuple[str, str], str] = field(default_factory=dict, compare=False, repr=False)
 
     names: Tuple[str, ...] = field(init=False, compare=False, repr=False)
-    parent_index: Tuple[int, ...] = field(init=False, compare=False, repr=False)
-    children: Tuple[Tuple[int, ...], ...] = field(init=False, compare=False, repr=False)
-    order: Tuple[int, ...] = field(init=False, compare=False, repr=False)
-    loads: Dict[str, int] = field(init=False, compare=False, repr=False)
-    segment_loads: Tuple[Tuple[str, ...], ...] = field(init=False, compare=False, repr=False)
+    topology: Topology = field(init=False, compare=False, repr=False)
 
     def __init__(
         self,
@@ -246,16 +245,8 @@ class Chain:
                     f"{where}a tree needs exactly one root (a segment without parent); found "
                     f"{len(roots)}: {', '.join(roots)}: the segments are disconnected"
                 )
-        children = tuple(tuple(j for j in range(len(segs)) if parent[j] == i) for i in range(len(segs)))
-        order: List[int] = []
-
-        def visit(i: int) -> None:
-            for j in children[i]:
-                visit(j)
-            order.append(i)
-
-        visit(parent.index(-1))
         # loads: default "ground" on the terminal segment of a serial chain
+        seg_loads: Tuple[Tuple[str, ...], ...]
         if all(s.loads is None for s in segs):
             seg_loads = tuple(("ground",) if (serial and i == 0) else () for i in range(len(segs)))
         else:
@@ -276,11 +267,33 @@ class Chain:
         # normalise: every segment states its loads (a reloaded chain file compares equal)
         set_(self, "segments", tuple(replace(sg, loads=seg_loads[i]) for i, sg in enumerate(segs)))
         set_(self, "names", names)
-        set_(self, "parent_index", parent)
-        set_(self, "children", children)
-        set_(self, "order", tuple(order))
-        set_(self, "loads", loads)
-        set_(self, "segment_loads", seg_loads)
+        set_(self, "topology", Topology.from_parents(parent, seg_loads))
+
+    # -- topology ---------------------------------------------------------------------------
+    @property
+    def parent_index(self) -> Tuple[int, ...]:
+        """Index of each segment's proximal neighbour, −1 for the root."""
+        return self.topology.parent
+
+    @property
+    def children(self) -> Tuple[Tuple[int, ...], ...]:
+        """Indices of each segment's distal neighbours."""
+        return self.topology.children
+
+    @property
+    def order(self) -> Tuple[int, ...]:
+        """Every segment index once, children before parents (the order of the recursion)."""
+        return self.topology.order
+
+    @property
+    def segment_loads(self) -> Tuple[Tuple[str, ...], ...]:
+        """Names of the external loads on each segment."""
+        return self.topology.segment_loads
+
+    @property
+    def loads(self) -> Dict[str, int]:
+        """Load name → index of the segment it acts on, in declaration order."""
+        return self.topology.loads
 
     # -- queries ----------------------------------------------------------------------------
     @property

@@ -207,3 +207,33 @@ def test_motion_entry_matches_quaternion_entry(rng):
     for backend in ("numpy", "casadi"):
         r2 = gidsym.evaluate(chain, backend, entry="motion", omega=omega, alpha=alpha, acom=acom, **motion)
         assert rel_err(r2["F"], r["F"]) < TOL and rel_err(r2["M"], r["M"]) < TOL
+
+
+def test_each_entry_has_one_complete_input_type():
+    """The kinematic slots of each entry point and the BSP slots are exactly the fields of its
+    input type: every field required, none left for another entry."""
+    from dataclasses import MISSING, fields
+
+    from gidsym.core.dynamics import SEGMENT_INPUTS
+    from gidsym.core.signature import BSP_SLOTS, ENTRIES, KINEMATIC_SLOTS
+
+    assert set(SEGMENT_INPUTS) == set(ENTRIES) == set(KINEMATIC_SLOTS)
+    for entry, cls in SEGMENT_INPUTS.items():
+        names = {f.name for f in fields(cls)}
+        assert names == {s.name for s in KINEMATIC_SLOTS[entry]} | {s.name for s in BSP_SLOTS}, entry
+        assert all(f.default is MISSING and f.default_factory is MISSING for f in fields(cls)), entry
+    with pytest.raises(TypeError):
+        SEGMENT_INPUTS["quaternion"](p=(0, 0, 0), q=(1, 0, 0, 0), mass=1.0, com=(0, 0, 0), inertia=(0,) * 6)
+
+
+def test_chain_topology_is_what_the_recursion_walks():
+    """Chain's topology attributes are those of its :class:`Topology`; every child precedes its
+    parent in ``order``, which visits each segment once."""
+    chain = gidsym.full_body()
+    topo = chain.topology
+    assert (chain.order, chain.children, chain.parent_index, chain.segment_loads, chain.loads) == (
+        topo.order, topo.children, topo.parent, topo.segment_loads, topo.loads)
+    assert sorted(topo.order) == list(range(chain.n)) and topo.order[-1] == topo.root
+    for i, p in enumerate(topo.parent):
+        assert p < 0 or topo.order.index(i) < topo.order.index(p)
+        assert p < 0 or i in topo.children[p]

@@ -11,6 +11,7 @@ from gidsym.backends import numpy_ref
 from gidsym.backends.batch import prepare
 from gidsym.core.dynamics import tree_wrenches
 from gidsym.core.signature import segment_inputs
+from gidsym.core.spatial import sym6_from_matrix
 
 
 def _sd(res):
@@ -33,7 +34,7 @@ def evaluate_samples(chain, inputs, mass, com, inertia6):
     get["com"] = lambda r, k: c[:, k, r]
     get["inertia"] = lambda r, k: I[:, k, r]
     segs, loads, g = segment_inputs(batch.signature, get)
-    w = tree_wrenches(chain.order, chain.children, chain.segment_loads, segs, loads, g)
+    w = tree_wrenches(chain.topology, segs, loads, g)
     F = numpy_ref.stack([F for F, _ in w], S * T)
     M = numpy_ref.stack([M for _, M in w], S * T)
     return wrench_rows({"F": F, "M": M}).reshape(S, T, -1)
@@ -55,7 +56,7 @@ def test_bsp_bands_agree_with_monte_carlo():
     assert len(res["params"]) == 30
     S = 20000
     b = chain.bsp_arrays()
-    I6 = np.stack([b["inertia"][:, r, c] for r, c in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))], -1)
+    I6 = sym6_from_matrix(b["inertia"])
     mass = b["mass"] * (1 + 0.1 * rng.standard_normal((S, 3)))
     com = b["com"] + 0.02 * rng.standard_normal((S, 3, 3))
     inertia6 = I6 * (1 + 0.1 * rng.standard_normal((S, 3, 6)))
