@@ -45,6 +45,7 @@ import gidsym  # noqa: E402
 from common import best, chain_for, tiled  # noqa: E402
 from gidsym.reference.cases import batch_inputs, smooth_motion  # noqa: E402
 from gidsym.derivatives import jacobians as dv  # noqa: E402
+from gidsym.derivatives import regressor as rg  # noqa: E402
 from gidsym.compiled import derivatives as c_derivatives  # noqa: E402
 from gidsym.backends.batch import Batch, prepare  # noqa: E402
 
@@ -95,7 +96,7 @@ def run(n: int, frames: List[int], repeat: int, max_output_mb: float, cache: str
                  "build_s": plain_build, "nnz": 6 * n, "times": {T: (plain[T], 1.0) for T in frames}})
     specs = [(f"J {g}", dv.jacobian_function(chain, g),
               dv.jacobian_description(chain, dv.columns(chain, g), "quaternion", "lean")) for g in GROUPS]
-    specs.append(("regressor", dv.regressor_function(chain), dv.regressor_description(chain, "lean")))
+    specs.append(("regressor", rg.regressor_function(chain), rg.regressor_description(chain, "lean")))
     for label, f, desc in specs:
         t0 = time.perf_counter()
         comp = c_derivatives.compiled(f, chain, desc, cache_dir=cache)

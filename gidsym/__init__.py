@@ -8,7 +8,8 @@ model (:func:`build`) and export it as CasADi functions, or evaluate it over fra
 from .api import build, evaluate
 from .compiled.solver import Solver, compile
 from .backends.casadi_model import CASADI_VERSION, SymbolicModel, count_operations, load_function, save_function
-from .derivatives.jacobians import bsp_to_pi, jacobian, jacobian_function, pi_to_bsp, regressor, regressor_function
+from .derivatives.jacobians import jacobian, jacobian_function
+from .derivatives.regressor import bsp_to_pi, pi_to_bsp, regressor, regressor_function
 from .model.bsp import full_body, lower_limb, preset, upper_limb
 from .derivatives.uncertainty import plot_band, plot_bands, propagate
 from .errors import ChainError, CompilerError, DataError, GidsymError, InputError

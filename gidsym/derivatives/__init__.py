@@ -1,2 +1,3 @@
-"""Exact derivatives of the wrenches: Jacobians, the regressor, first-order uncertainty
-propagation (numbers only: the plots live in :mod:`gidsym.lab.plots`)."""
+"""Exact derivatives of the wrenches: Jacobians (:mod:`.jacobians`), the inertial-parameter
+regressor and π ↔ BSPs (:mod:`.regressor`), first-order uncertainty propagation
+(:mod:`.uncertainty`; numbers only: the plots live in :mod:`gidsym.lab.plots`)."""

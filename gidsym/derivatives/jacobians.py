@@ -1,4 +1,5 @@
-"""Exact derivatives of the joint wrenches: Jacobians, the inertial-parameter regressor, π ↔ BSPs.
+"""Exact Jacobians of the joint wrenches with respect to named inputs, and the machinery that
+evaluates a derivative function over the frames of a batch (shared with :mod:`.regressor`).
 
 Everything here is automatic differentiation of the one symbolic model
 (:meth:`gidsym.SymbolicModel.expressions`, CasADi ``SX``), never finite differences.
@@ -30,23 +31,10 @@ structural non-zero pattern is fixed (``pattern``, CasADi's sparsity of the Jaco
 expression); structural zeros are exact zeros. ``layout="dense"`` (default) returns ``J``;
 ``layout="sparse"`` returns only the structural non-zeros per frame, ``values`` ``(T, nnz)`` in
 column-major (CasADi CCS) order with their ``row`` and ``col`` indices ``(nnz,)``: the layout
-the compiled kernels write (pattern density: 47 % for the lower limb's BSP Jacobian, 15 % for
-the full body's; dense is simpler, sparse saves memory on trees and long chains).
+the compiled kernels write (the pattern is far from dense for trees and long chains: figures
+in benchmarks/RESULTS.md; dense is simpler, sparse saves memory there).
 
-The regressor (docs/method.md §7): with ``π_i = (m, m c^s, I_P^s)``,
-``I_P^s = I^s + m (|c^s|² E − c^s c^sᵀ)`` the inertia about the proximal point in the SCS, the
-wrench is affine in ``π``: ``W = Y π + W_loads``. ``Y`` is derived from the model itself: the
-BSP inputs are replaced by ``m = π_m``, ``c = (m c)/m``, ``I = I_P − (|m c|² E − (m c)(m c)ᵀ)/m``
-and CasADi differentiates with respect to ``π``; the derivative is taken at ``π⁰ = (1, 0, 0)``
-per segment, where that substitution is regular and exact (the terms quadratic in ``m c`` vanish
-with their derivatives), and the constants are folded, so ``Y`` has no BSP input at all.
-``W_loads`` is the model with ``m = 0``, ``c = 0``, ``I = 0`` in its own parameters: the external
-loads carried to each proximal point. Neither evaluates the singular map at ``m = 0``, so ``Y`` and
-``W_loads`` are exact for any ``π``, massless segments (``π_i = 0``) included. The identity
-needs unit quaternions: for ``|q| = 1 + ε`` (batch validation accepts ``ε ≤ 1e-6``) the model's
-terms quadratic in ``c`` differ from ``Y π`` by a relative ``O(ε)``. It needs the quaternion entry
-too: with ``entry="motion"`` the centre-of-mass acceleration is an input, and the wrench is not
-linear in ``π``.
+The inertial-parameter regressor and π ↔ BSPs are in :mod:`gidsym.derivatives.regressor`.
 """
 
 from __future__ import annotations
@@ -54,23 +42,20 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Dict, List, Mapping, Sequence, Tuple, Union
+from typing import Dict, List, Sequence, Tuple, Union
 
 import casadi as ca
 import numpy as np
 
+from ..backends.batch import Batch, prepare
+from ..backends.casadi_batch import slot_args
 from ..backends.casadi_model import SymbolicModel
-from ..backends.batch import BSP_NAMES, Batch, prepare
+from ..core.signature import GROUPS, Signature, Slot
 from ..errors import InputError
 from ..model.chain import Chain
-from ..core.signature import GROUPS, Signature, Slot
-from ..core.spatial import Scalar, Sym6, Vec3
 
 JAC_BACKENDS = ("casadi", "c")
 LAYOUTS = ("dense", "sparse")
-#: Names of the ten inertial parameters of one segment, in the regressor's column order.
-PI_NAMES = ("mass", "mcom.x", "mcom.y", "mcom.z",
-            "inertia_P.xx", "inertia_P.yy", "inertia_P.zz", "inertia_P.xy", "inertia_P.xz", "inertia_P.yz")
 
 
 # -- columns -----------------------------------------------------------------------------------
@@ -196,12 +181,14 @@ def columns(chain: Chain, wrt: Union[str, Sequence[str]], entry: str = "quaterni
     return out
 
 
-def _tag(text: str) -> str:
+def function_name(text: str) -> str:
+    """``text`` as a CasADi function name and C identifier: runs of non-word characters become
+    one ``_`` (``"leg_jac_foot.mass"`` → ``"leg_jac_foot_mass"``)."""
     return re.sub(r"\W+", "_", text).strip("_")
 
 
 # -- symbolic functions ----------------------------------------------------------------------------
-def _wrench_rows(F: ca.SX, M: ca.SX) -> ca.SX:
+def wrench_rows(F: ca.SX, M: ca.SX) -> ca.SX:
     """``(3, n)`` F, M → ``(6n, 1)``: segment by segment, F x y z then M x y z."""
     return ca.vertcat(*[ca.vertcat(F[:, i], M[:, i]) for i in range(F.shape[1])])
 
@@ -214,7 +201,7 @@ def _jacobian_function(
     ins, outs, sig = SymbolicModel(chain, form, entry).expressions(bsp="input")
     syms = dict(zip([s.name for s in sig.inputs], ins))
     x = ca.vertcat(*[syms[s][r, c] for s, r, c in cols])
-    W = _wrench_rows(outs[0], outs[1])
+    W = wrench_rows(outs[0], outs[1])
     chosen = set(cols)
     rest = [syms[s.name][r, c] for s in sig.inputs for c in range(s.cols(chain.n)) for r in range(s.rows)
             if (s.name, r, c) not in chosen]
@@ -233,143 +220,63 @@ def jacobian_function(
     """
     cols = columns(chain, wrt, entry)
     items = _wrt_items(wrt)
-    name = _tag(f"{chain.name}_jac_{'_'.join(items)}")
+    name = function_name(f"{chain.name}_jac_{'_'.join(items)}")
     return _jacobian_function(chain, entry, form, tuple((c.slot, c.row, c.col) for c in cols), name)
 
 
 def forward_jacobian(y: ca.SX, x: ca.SX, rest: Sequence[ca.SX]) -> ca.SX:
     """``∂y/∂x`` by CasADi's forward mode (``ad_weight = 0``); ``rest``: every other symbol
     ``y`` may depend on (scalars). ``casadi.jacobian`` picks reverse mode for these shapes; forward
-    mode gives 20-40 % fewer operations and 2-3× faster compiled kernels here (the kinematics
-    Jacobian of the lower limb: 5,061 operations against 6,429, 712 against 1,915 ns per frame),
+    mode gives fewer operations and faster compiled kernels (figures in benchmarks/RESULTS.md),
     as each column follows one input through the recursion distal to proximal."""
     others = ca.vertcat(*rest) if rest else ca.SX(0, 1)
     helper = ca.Function("jac_helper", [x, others], [y], {"ad_weight": 0, "ad_weight_sp": 0})
     return helper.jacobian()(x, others, y)[0]
 
 
-def _parallel_axis(I: Sym6, k: Scalar, v: Vec3) -> Sym6:
-    """``I + k (|v|² E − v vᵀ)`` on ``(xx, yy, zz, xy, xz, yz)`` tuples (any scalar type).
-
-    With ``(I, m, c)`` it moves a central inertia to the proximal point (``I_P``); with
-    ``(I_P, −1/m, m c)`` it moves it back.
-    """
-    x, y, z = v
-    return (
-        I[0] + k * (y * y + z * z),
-        I[1] + k * (x * x + z * z),
-        I[2] + k * (x * x + y * y),
-        I[3] - k * (x * y),
-        I[4] - k * (x * z),
-        I[5] - k * (y * z),
-    )
-
-
-def _bsp_of_pi(pi: ca.SX, i: int) -> Tuple[ca.SX, ca.SX, ca.SX]:
-    """Segment ``i``'s (mass, com (3), inertia (6)) as expressions of its ``π`` column."""
-    m = pi[0, i]
-    h = (pi[1, i], pi[2, i], pi[3, i])
-    K = tuple(pi[4 + r, i] for r in range(6))
-    com = [hk / m for hk in h]
-    inertia = _parallel_axis(K, -1 / m, h)  # type: ignore[arg-type]
-    return m, ca.vertcat(*com), ca.vertcat(*inertia)
-
-
-@lru_cache(maxsize=16)
-def _regressor_function(chain: Chain, form: str, at: Tuple[float, ...]) -> ca.Function:
-    ins, outs, sig = SymbolicModel(chain, form, "quaternion").expressions(bsp="input")
-    syms = dict(zip([s.name for s in sig.inputs], ins))
-    W = _wrench_rows(outs[0], outs[1])
-    n = chain.n
-    pi = ca.SX.sym("pi", 10, n)
-    parts = [_bsp_of_pi(pi, i) for i in range(n)]
-    bsp_syms = [syms["mass"], syms["com"], syms["inertia"]]
-    bsp_of_pi = [ca.horzcat(*[p[0] for p in parts]), ca.horzcat(*[p[1] for p in parts]),
-                 ca.horzcat(*[p[2] for p in parts])]
-    W_pi = ca.substitute([W], bsp_syms, bsp_of_pi)[0]
-    rest = [syms[s.name][r, c] for s in sig.inputs if s.group != "bsp"
-            for c in range(s.cols(n)) for r in range(s.rows)]
-    Y = forward_jacobian(W_pi, ca.vec(pi), rest)  # columns: π of segment 0 (10), then segment 1 ...
-    Y = ca.sparsify(ca.substitute(Y, ca.vec(pi), ca.DM(at)))  # fold π = π⁰: no BSP input left
-    zeros = [ca.DM.zeros(*s.shape) for s in bsp_syms]
-    W_loads = ca.substitute([W], bsp_syms, zeros)[0]
-    keep = [s for s in sig.inputs if s.group != "bsp"]
-    return ca.Function(
-        _tag(f"{chain.name}_regressor"),
-        [syms[s.name] for s in keep],
-        [Y, W_loads],
-        [s.name for s in keep],
-        ["Y", "W_loads"],
-        {"cse": True},
-    )
-
-
-def regressor_function(chain: Chain, form: str = "lean", at: np.ndarray | None = None) -> ca.Function:
-    """The per-frame regressor as a named ``casadi.Function``.
-
-    Inputs: the kinematic slots, ``gravity`` and the load slots (no BSPs); outputs ``Y``
-    (``6n × 10n``; rows as the Jacobians, columns per segment ``π_i`` in :data:`PI_NAMES` order)
-    and ``W_loads`` (``6n × 1``). ``at``: the point ``π⁰`` (``(n, 10)``) where the derivative is
-    taken; the default ``m = 1, m c = 0, I_P = 0`` is exact. Any other regular point gives the
-    same ``Y`` up to rounding (a test of the linearity).
-    """
-    n = chain.n
-    if at is None:
-        at_arr = np.zeros((n, 10))
-        at_arr[:, 0] = 1.0
-    else:
-        at_arr = np.asarray(at, dtype=float).reshape(n, 10)
-        if np.any(at_arr[:, 0] == 0):
-            raise ValueError("regressor_function: π⁰ needs non-zero masses (c = m c / m)")
-    return _regressor_function(chain, form, tuple(at_arr.ravel()))  # vec order: segment 0 first
-
-
 # -- evaluation over frames --------------------------------------------------------------------
-def _map_args(f: ca.Function, batch: Batch) -> Dict[str, np.ndarray]:
-    from ..backends.casadi_batch import slot_args
-
-    args = slot_args(batch)
-    return {k: v for k, v in args.items() if k in f.name_in()}
-
-
-def _run(
+def run_over_frames(
     f: ca.Function, batch: Batch, backend: str, threads: int = 1, description: Sequence[str] = (), form: str = "lean"
 ) -> Dict[str, np.ndarray]:
     """Evaluate ``f`` over the frames of ``batch``: every output's structural non-zeros per
-    frame, ``(T, nnz)`` in CasADi's compressed-column order (``f.sparsity_out``)."""
+    frame, ``(T, nnz)`` in CasADi's compressed-column order (``f.sparsity_out``). ``backend``
+    ``"c"`` compiles ``f`` (``description``: its header's layout lines), ``"casadi"`` maps it."""
     if backend == "c":
         from ..compiled import derivatives as c_derivatives
 
         return c_derivatives.compiled(f, batch.signature.chain, description, form).run(batch, threads)
-    res = f.map(batch.T)(**_map_args(f, batch))
+    names_in = set(f.name_in())  # a regressor takes no BSP
+    res = f.map(batch.T)(**{k: v for k, v in slot_args(batch).items() if k in names_in})
     return {
         name: np.asarray(res[name].nonzeros(), dtype=float).reshape(batch.T, f.sparsity_out(name).nnz())
         for name in f.name_out()
     }
 
 
-def _scatter(values: np.ndarray, sp: ca.Sparsity) -> np.ndarray:
-    rows, cols = (np.asarray(a, dtype=np.intp) for a in sp.get_triplet())
-    dense = np.zeros((values.shape[0], sp.size1(), sp.size2()))
+def scatter(values: np.ndarray, sparsity: ca.Sparsity) -> np.ndarray:
+    """Per-frame non-zeros ``(T, nnz)`` in the order of ``sparsity`` → dense ``(T, rows, cols)``."""
+    rows, cols = (np.asarray(a, dtype=np.intp) for a in sparsity.get_triplet())
+    dense = np.zeros((values.shape[0], sparsity.size1(), sparsity.size2()))
     dense[:, rows, cols] = values
     return dense
 
 
-def _pattern(sp: ca.Sparsity) -> np.ndarray:
-    rows, cols = sp.get_triplet()
-    mask = np.zeros((sp.size1(), sp.size2()), dtype=bool)
+def _pattern(sparsity: ca.Sparsity) -> np.ndarray:
+    rows, cols = sparsity.get_triplet()
+    mask = np.zeros((sparsity.size1(), sparsity.size2()), dtype=bool)
     mask[rows, cols] = True
     return mask
 
 
-def _package(values: np.ndarray, sp: ca.Sparsity, layout: str) -> Dict[str, object]:
+def _package(values: np.ndarray, sparsity: ca.Sparsity, layout: str) -> Dict[str, object]:
     if layout == "dense":
-        return {"J": _scatter(values, sp)}
-    rows, cols = (np.asarray(a, dtype=np.intp) for a in sp.get_triplet())
+        return {"J": scatter(values, sparsity)}
+    rows, cols = (np.asarray(a, dtype=np.intp) for a in sparsity.get_triplet())
     return {"values": values, "row": rows, "col": cols}
 
 
-def _check_options(backend: str, layout: str) -> None:
+def check_options(backend: str, layout: str) -> None:
+    """Raise ``ValueError`` for an unknown ``backend`` or ``layout``."""
     if backend not in JAC_BACKENDS:
         raise ValueError(f"backend {backend!r}: expected one of {JAC_BACKENDS} (derivatives are exact AD)")
     if layout not in LAYOUTS:
@@ -400,14 +307,14 @@ def jacobian(
     for ``"sparse"``), ``columns`` (k names), ``rows`` (6n names) and ``pattern`` ``(6n, k)``
     (structural non-zeros); layout in the module docstring. NaN inputs give NaN in their frames.
     """
-    _check_options(backend, layout)
+    check_options(backend, layout)
     cols = columns(chain, wrt, entry)
     f = jacobian_function(chain, wrt, entry, form)
     batch = prepare(chain, arrays, entry=entry)
-    sp = f.sparsity_out("J")
-    values = _run(f, batch, backend, threads, jacobian_description(chain, cols, entry, form), form)["J"]
-    out = _package(values, sp, layout)
-    out.update(columns=[c.name for c in cols], rows=row_names(chain), pattern=_pattern(sp))
+    sparsity = f.sparsity_out("J")
+    values = run_over_frames(f, batch, backend, threads, jacobian_description(chain, cols, entry, form), form)["J"]
+    out = _package(values, sparsity, layout)
+    out.update(columns=[c.name for c in cols], rows=row_names(chain), pattern=_pattern(sparsity))
     return out
 
 
@@ -439,134 +346,14 @@ def jacobian_description(chain: Chain, cols: Sequence[Column], entry: str, form:
     return lines
 
 
-def _columns_jacobian(
+def wrench_and_jacobian(
     chain: Chain, cols: Sequence[Column], batch: Batch, form: str, backend: str, threads: int
 ) -> Tuple[np.ndarray, np.ndarray]:
     """The wrench rows ``(T, 6n)`` and the dense Jacobian ``(T, 6n, k)`` for an explicit list
-    of columns, from one function (used by the propagation)."""
+    of columns, from one function (used by :func:`gidsym.propagate`)."""
     key = tuple((c.slot, c.row, c.col) for c in cols)
     entry = batch.signature.entry
-    f = _jacobian_function(chain, entry, form, key, _tag(f"{chain.name}_value_jac_{len(cols)}"), True)
+    f = _jacobian_function(chain, entry, form, key, function_name(f"{chain.name}_value_jac_{len(cols)}"), True)
     desc = jacobian_description(chain, cols, entry, form) + ["W: the wrench rows (6n x 1), in the row order of J."]
-    out = _run(f, batch, backend, threads, desc, form)
-    return out["W"], _scatter(out["J"], f.sparsity_out("J"))
-
-
-def _prepare_regressor(chain: Chain, arrays: Mapping[str, object]) -> Tuple[Batch, np.ndarray]:
-    """Validate the inputs; BSPs are optional (the regressor does not use them). Returns the
-    batch and ``π`` ``(n, 10)`` of the BSPs known (chain values or overrides), NaN elsewhere."""
-    arrays = dict(arrays)
-    unknown = np.zeros(chain.n, dtype=bool)
-    placeholders = {"mass": lambda: np.ones(chain.n), "com": lambda: np.zeros((chain.n, 3)),
-                    "inertia": lambda: np.tile(np.eye(3), (chain.n, 1, 1))}
-    free = {f for _, f in chain.free_fields()}
-    for f in BSP_NAMES:
-        if f in free and f not in arrays:
-            arrays[f] = placeholders[f]()
-            unknown |= np.array([s.is_free(f) for s in chain.segments])
-    batch = prepare(chain, arrays)
-    inertia = np.empty((chain.n, 3, 3))
-    I6 = batch.inertia6
-    for a, (r, c) in enumerate(((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))):
-        inertia[:, r, c] = inertia[:, c, r] = I6[:, a]
-    pi = bsp_to_pi(batch.mass, batch.com, inertia)
-    pi[unknown] = np.nan
-    return batch, pi
-
-
-def regressor(
-    chain: Chain,
-    backend: str = "casadi",
-    *,
-    form: str = "lean",
-    threads: int = 1,
-    **arrays: object,
-) -> Dict[str, object]:
-    """The inertial-parameter regressor over T frames: ``W = Y π + W_loads``.
-
-    ``arrays``: the batch inputs of :func:`gidsym.evaluate` (entry ``"quaternion"``); BSPs are
-    optional (free BSPs need no value: identification). Returns ``Y`` ``(T, 6n, 10n)`` (rows as
-    :func:`jacobian`, columns segment by segment in :data:`PI_NAMES` order: m, m c_x, m c_y,
-    m c_z, I_xx, I_yy, I_zz, I_xy, I_xz, I_yz of ``I_P`` in the SCS, tensor elements),
-    ``W_loads`` ``(T, 6n)`` (the external loads carried to each proximal point, ICS),
-    ``columns`` (``foot.mass``, ``foot.mcom.x``, ``foot.inertia_P.xy``...), ``rows``, and
-    ``pi`` ``(10n,)``: π of the chain's BSPs (or the ``mass``/``com``/``inertia`` given), NaN
-    for free ones not given, so that ``Y @ pi + W_loads`` is the wrench.
-    """
-    _check_options(backend, "dense")
-    f = regressor_function(chain, form)
-    batch, pi = _prepare_regressor(chain, arrays)
-    out = _run(f, batch, backend, threads, regressor_description(chain, form), form)
-    return {
-        "Y": _scatter(out["Y"], f.sparsity_out("Y")),
-        "W_loads": _scatter(out["W_loads"], f.sparsity_out("W_loads"))[:, :, 0],
-        "columns": [f"{seg}.{p}" for seg in chain.names for p in PI_NAMES],
-        "rows": row_names(chain),
-        "pi": pi.ravel(),
-    }
-
-
-def regressor_description(chain: Chain, form: str) -> List[str]:
-    """The layout of the regressor function's outputs, as lines (the C header's description)."""
-    return [
-        f"The inertial-parameter regressor of chain {chain.name!r} (form {form!r}): W = Y pi + W_loads",
-        "(exact for unit quaternions). Rows (6n) of Y and W_loads: segment by segment in chain",
-        f"order ({', '.join(chain.names)}), F x y z then M x y z, ICS. Columns of Y (10n): per",
-        "segment pi_i = (m, m c_x, m c_y, m c_z, I_xx, I_yy, I_zz, I_xy, I_xz, I_yz), with",
-        "I = I_P = I_c + m (|c|^2 E - c c^T) about the proximal point, SCS, tensor elements.",
-        "W_loads: the external loads carried to each proximal point (the massless chain).",
-        "Y is sparse with a fixed pattern: each frame stores its structural nonzeros in CasADi's",
-        "compressed-column order; <function>_sparsity_out gives the pattern.",
-    ]
-
-
-# -- π ↔ BSPs ------------------------------------------------------------------------------------
-def _sym6(inertia: np.ndarray) -> Tuple[np.ndarray, ...]:
-    I = np.asarray(inertia, dtype=float)
-    if I.shape[-2:] != (3, 3):
-        raise ValueError(f"inertia: expected shape (..., 3, 3), got {I.shape}")
-    asym = np.max(np.abs(I - np.swapaxes(I, -1, -2)), initial=0.0)
-    if asym > 1e-9 * max(np.max(np.abs(I), initial=0.0), 1e-300):
-        raise ValueError(f"inertia: not symmetric (max |I − Iᵀ| = {asym:.3g} kg·m²)")
-    return tuple(I[..., r, c] for r, c in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)))
-
-
-def bsp_to_pi(mass: object, com: object, inertia: object) -> np.ndarray:
-    """π from the BSPs: ``mass`` (...,) kg, ``com`` (..., 3) m (SCS, from P), ``inertia``
-    (..., 3, 3) kg·m² (at the centre of mass, SCS) → ``(..., 10)``: ``m, m c, I_P`` with
-    ``I_P = I + m (|c|² E − c cᵀ)`` as ``xx yy zz xy xz yz`` (tensor elements)."""
-    m = np.asarray(mass, dtype=float)
-    c = np.asarray(com, dtype=float)
-    if c.shape[-1:] != (3,) or c.shape[:-1] != m.shape:
-        raise ValueError(f"com: expected shape {m.shape + (3,)} for mass of shape {m.shape}, got {c.shape}")
-    I6 = _sym6(inertia)
-    if I6[0].shape != m.shape:
-        raise ValueError(f"inertia: expected shape {m.shape + (3, 3)}, got {np.shape(inertia)}")
-    IP = _parallel_axis(I6, m, (c[..., 0], c[..., 1], c[..., 2]))  # type: ignore[arg-type]
-    return np.stack([m, m * c[..., 0], m * c[..., 1], m * c[..., 2], *IP], axis=-1)
-
-
-def pi_to_bsp(pi: object) -> Dict[str, np.ndarray]:
-    """The BSPs of π ``(..., 10)``: ``mass`` (...,), ``com`` (..., 3), ``inertia`` (..., 3, 3) at
-    the centre of mass. No physical check (an identified π may be non-physical: build a
-    :class:`gidsym.Chain` to validate). ``m = 0``: the centre of mass is undefined; ``com`` is
-    set to 0 and ``inertia`` to ``I_P`` when ``m c = 0``, and a ``ValueError`` is raised when
-    ``m c ≠ 0`` (a massless body has no first moment)."""
-    p = np.asarray(pi, dtype=float)
-    if p.shape[-1:] != (10,):
-        raise ValueError(f"pi: expected shape (..., 10) (m, m c, I_P per segment), got {p.shape}")
-    m = p[..., 0]
-    h = p[..., 1:4]
-    zero = m == 0
-    if np.any(zero & np.any(h != 0, axis=-1)):
-        idx = np.argwhere(zero & np.any(h != 0, axis=-1))[0]
-        raise ValueError(f"pi{list(idx)}: m = 0 with m c = {h[tuple(idx)].tolist()} ≠ 0 has no centre of mass")
-    safe = np.where(zero, 1.0, m)
-    com = np.where(zero[..., None], 0.0, h / safe[..., None])
-    K = tuple(p[..., 4 + r] for r in range(6))
-    inv = np.where(zero, 0.0, -1.0 / safe)
-    I6 = _parallel_axis(K, inv, (h[..., 0], h[..., 1], h[..., 2]))  # type: ignore[arg-type]
-    inertia = np.empty(m.shape + (3, 3))
-    for a, (r, c) in enumerate(((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))):
-        inertia[..., r, c] = inertia[..., c, r] = I6[a]
-    return {"mass": m.copy(), "com": com, "inertia": inertia}
+    out = run_over_frames(f, batch, backend, threads, desc, form)
+    return out["W"], scatter(out["J"], f.sparsity_out("J"))

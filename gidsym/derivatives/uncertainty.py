@@ -30,10 +30,10 @@ from typing import Dict, List, Mapping, Sequence, Tuple, Union
 import numpy as np
 
 from ..backends.batch import Batch, prepare
-from .jacobians import Column, _columns_jacobian, all_columns, parameter_aliases
+from ..core.signature import GROUPS
 from ..errors import InputError
 from ..model.chain import Chain
-from ..core.signature import GROUPS
+from .jacobians import Column, all_columns, parameter_aliases, wrench_and_jacobian
 
 #: Tolerances of the covariance checks, both unit-free: asymmetry relative to
 #: ``sqrt(cov_ii cov_jj)``, negative eigenvalues of the correlation matrix ``D^-1/2 C D^-1/2``.
@@ -43,20 +43,10 @@ COV_PSD_RTOL = 1e-10
 StdValue = Union[float, str]
 
 
-_aliases = parameter_aliases  # the shared name resolver (gidsym.derivatives.jacobians)
-
-
 def _nominal(batch: Batch, c: Column) -> np.ndarray:
     """The input value of column ``c``: ``(T,)`` for per-frame inputs, a scalar otherwise."""
-    if c.slot in batch.frames:
-        return batch.frames[c.slot][:, c.col, c.row]
-    if c.slot == "mass":
-        return np.asarray(batch.mass[c.col])
-    if c.slot == "com":
-        return np.asarray(batch.com[c.col, c.row])
-    if c.slot == "inertia":
-        return np.asarray(batch.inertia6[c.col, c.row])
-    return np.asarray(batch.gravity[c.row])
+    blocks = batch.slot_blocks(c.slot)  # (T, cols, rows) or (cols, rows)
+    return np.asarray(blocks[..., c.col, c.row])
 
 
 def _std_value(key: str, value: object) -> Tuple[float, bool]:
@@ -124,7 +114,7 @@ def _check_cov(cov: object, params: Sequence[str] | None) -> np.ndarray:
     scale = np.outer(d, d)
     asym = np.abs(C - C.T)
     if asym.size and np.any(asym > COV_SYM_RTOL * scale):
-        i, j = np.unravel_index(np.argmax(asym - COV_SYM_RTOL * scale), asym.shape)
+        i, j = (int(x) for x in np.unravel_index(np.argmax(asym - COV_SYM_RTOL * scale), asym.shape))
         raise InputError(
             f"cov is not symmetric: cov[{params[i]!r}, {params[j]!r}] = {C[i, j]:.6g} but "
             f"cov[{params[j]!r}, {params[i]!r}] = {C[j, i]:.6g} (tolerance {COV_SYM_RTOL:g} of "
@@ -133,7 +123,7 @@ def _check_cov(cov: object, params: Sequence[str] | None) -> np.ndarray:
     S = 0.5 * (C + C.T)
     pos = var > 0
     zero_rows = np.flatnonzero(~pos)
-    for i in zero_rows:  # a zero variance: no covariance with anything
+    for i in map(int, zero_rows):  # a zero variance: no covariance with anything
         j = int(np.argmax(np.abs(S[i])))
         if S[i, j] != 0:
             raise InputError(
@@ -196,7 +186,7 @@ def propagate(
     if not std and cov is None:
         raise InputError("propagate: std= is empty and there is no cov=: nothing to propagate")
     batch = prepare(chain, arrays, entry=entry)
-    aliases = _aliases(chain, entry)
+    aliases = parameter_aliases(chain, entry)
     owner: Dict[str, str] = {}
     cols: List[Column] = []
     sigma: List[np.ndarray] = []
@@ -228,7 +218,7 @@ def propagate(
             cov_cols.append(table[p])
     all_cols = cols + cov_cols
     links, extra = _derived(chain, entry, derived, all_cols, owner, batch.T)
-    W, J = _columns_jacobian(chain, all_cols + extra, batch, form, backend, threads)  # (T, 6n), (T, 6n, k)
+    W, J = wrench_and_jacobian(chain, all_cols + extra, batch, form, backend, threads)  # (T, 6n), (T, 6n, k)
     k = len(all_cols)
     for j, terms in links.items():  # the chain rule through the derived inputs
         for e, d in terms:

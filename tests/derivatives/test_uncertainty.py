@@ -121,7 +121,10 @@ def test_covariance_along_one_direction_is_a_directional_derivative(rng):
     outs = []
     for sgn in (1, -1):
         m, c = b["mass"].copy(), b["com"].copy()
-        m[0] += sgn * h * v[0]; m[1] += sgn * h * v[1]; c[0, 1] += sgn * h * v[2]; c[2, 0] += sgn * h * v[3]
+        m[0] += sgn * h * v[0]
+        m[1] += sgn * h * v[1]
+        c[0, 1] += sgn * h * v[2]
+        c[2, 0] += sgn * h * v[3]
         outs.append(wrench_rows(gidsym.evaluate(chain, mass=m, com=c, **inp)))
     assert rel_err(_sd(res), np.abs(outs[0] - outs[1]) / (2 * h)) < 1e-8
     # a diagonal covariance is the std= route
@@ -146,9 +149,11 @@ def test_bad_parameters_and_covariances(rng):
     with pytest.raises(InputError, match=r"std\['mass'\] = 'ten%'"):
         gidsym.propagate(chain, std={"mass": "ten%"}, **inp)
     params = ["s0.mass", "s1.mass"]
-    with pytest.raises(InputError, match=r"cov is not symmetric: cov\['s0.mass', 's1.mass'\] = 0.1 but cov\['s1.mass', 's0.mass'\] = 0"):
+    not_symmetric = r"cov is not symmetric: cov\['s0.mass', 's1.mass'\] = 0.1 but cov\['s1.mass', 's0.mass'\] = 0"
+    with pytest.raises(InputError, match=not_symmetric):
         gidsym.propagate(chain, cov=np.array([[1.0, 0.1], [0.0, 1.0]]), params=params, **inp)
-    with pytest.raises(InputError, match=r"cov is not positive semi-definite: smallest eigenvalue of its correlation matrix .* is -1 "):
+    not_psd = r"cov is not positive semi-definite: smallest eigenvalue of its correlation matrix .* is -1 "
+    with pytest.raises(InputError, match=not_psd):
         gidsym.propagate(chain, cov=np.array([[1.0, 2.0], [2.0, 1.0]]), params=params, **inp)
     with pytest.raises(InputError, match=r"cov: expected shape \(2, 2\)"):
         gidsym.propagate(chain, cov=np.eye(3), params=params, **inp)

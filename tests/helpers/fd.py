@@ -31,8 +31,7 @@ import numpy as np
 import gidsym
 from gidsym.backends import numpy_ref
 from gidsym.backends.batch import prepare
-
-SYM6 = ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))
+from gidsym.core.spatial import SYM6_INDEX
 STEP = 1e-3  # inputs the model is at most quadratic in: central differences are exact
 Q_STEP = 1e-5  # the quaternion components: truncation error ~1e-10
 
@@ -56,7 +55,7 @@ def _step(c, values: np.ndarray) -> float:
 
 
 def fd_jacobian(chain: gidsym.Chain, inputs: Dict[str, object], cols: Sequence, entry: str = "quaternion") -> np.ndarray:
-    """(T, 6n, k) central differences for the columns ``cols`` (``gidsym.derivatives.jacobians.Column``)."""
+    """(T, 6n, k) central differences for the columns ``cols`` (:class:`gidsym.derivatives.jacobians.Column`)."""
     base = dict(inputs)
     bsp = chain.bsp_arrays()
     for f in ("mass", "com", "inertia"):
@@ -79,7 +78,7 @@ def fd_jacobian(chain: gidsym.Chain, inputs: Dict[str, object], cols: Sequence, 
                 elif c.slot == "gravity":
                     a[c.row] += sgn * h
                 else:
-                    r, k = SYM6[c.row]
+                    r, k = SYM6_INDEX[c.row]
                     a[c.col, r, k] += sgn * h
                     if r != k:
                         a[c.col, k, r] += sgn * h
@@ -100,7 +99,7 @@ def fd_jacobian(chain: gidsym.Chain, inputs: Dict[str, object], cols: Sequence, 
             c = cols[j]
             h = _step(c, np.asarray(base[c.slot], dtype=float))
             steps.append(h)
-            frames = batch.frames[c.slot]  # (T·2k, cols, rows): per segment or (.., 1, 3) loads
+            frames = batch.slot(c.slot)  # (T·2k, cols, rows): per segment or (.., 1, 3) loads
             for s, sgn in enumerate((1.0, -1.0)):
                 sl = slice((2 * b + s) * T, (2 * b + s + 1) * T)
                 frames[sl, c.col, c.row] += sgn * h
