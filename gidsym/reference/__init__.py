@@ -1,2 +1,5 @@
-"""Independent references: the conventional three-step method (Euler/Cardan angles), used by
-the tests and the docs to check the one-step method."""
+"""Independent references and the workloads they are compared on: the conventional three-step
+method with Euler/Cardan angles (:mod:`.conventional`, numpy only), Pinocchio's RNEA
+(:mod:`.pinocchio`, needs the ``pin`` package of the ``test`` extra; neither imports gidsym),
+and random chains and smooth motions (:mod:`.cases`), used by the tests, the benchmarks and
+the docs to check the one-step method."""

@@ -1,8 +1,12 @@
-"""Test cases: random chains and smooth random motions with exact derivatives.
+"""Independent check workloads: random chains and trees, and smooth random motions with exact
+derivatives, on which the tests and the benchmarks (``benchmarks/``) compare gidsym with its
+references (:mod:`gidsym.reference.pinocchio`, :mod:`gidsym.reference.conventional`).
 
-Independent of gidsym's dynamics: attitudes come from Cardan XYZ angle trajectories (sums of
-sines, exact derivatives by the product rule in :mod:`gidsym.reference.conventional`, itself checked
+Independent of gidsym's dynamics: only :class:`gidsym.Chain` and :class:`gidsym.Segment` are
+used, to describe the chains. Attitudes come from Cardan XYZ angle trajectories (sums of sines,
+exact derivatives by the product rule in :mod:`gidsym.reference.conventional`, itself checked
 against finite differences), positions from the parent's attitude plus a small translation.
+Arrays are frame first: ``(T, n, 3)`` points (m, ICS), ``(T, n, 4)`` quaternions (scalar first).
 """
 
 from __future__ import annotations
@@ -28,7 +32,8 @@ def random_segment(rng: np.random.Generator, name: str, **kw) -> Segment:
     com = (rng.uniform(-0.05, 0.05), rng.uniform(-0.3, -0.1), rng.uniform(-0.04, 0.04))
     I = random_inertia(rng)
     I = 0.5 * (I + I.T)
-    return Segment(name, mass=float(rng.uniform(0.5, 10.0)), com=com, inertia=tuple(map(tuple, I)), **kw)
+    inertia = (tuple(I[0]), tuple(I[1]), tuple(I[2]))
+    return Segment(name, mass=float(rng.uniform(0.5, 10.0)), com=com, inertia=inertia, **kw)
 
 
 def random_chain(n: int, rng: np.random.Generator) -> Chain:
@@ -71,8 +76,8 @@ def smooth_motion(chain: Chain, T: int, rng: np.random.Generator, gravity=(0.0, 
     ang[..., 1] = np.clip(ang[..., 1], -1.2, 1.2)
     q, qd, qdd = quaternion_from_xyz(ang, angd, angdd)
     R, Rd, Rdd = rotation_xyz_derivatives(ang, angd, angdd)
-    p = np.zeros((T, n, 3)); pd = np.zeros_like(p); pdd = np.zeros_like(p)
-    root = chain.parent_index.index(-1)
+    p, pd, pdd = np.zeros((T, n, 3)), np.zeros((T, n, 3)), np.zeros((T, n, 3))
+    root = chain.topology.root
     p[:, root], pd[:, root], pdd[:, root] = _sines(rng, t, (3,), 0.2, offset=np.array([0.0, 0.0, 1.0]))
     for i in reversed(chain.order):  # parents before children
         j = chain.parent_index[i]
@@ -108,6 +113,7 @@ def loads_dict(chain: Chain, case: Dict[str, object]):
 
 
 def bsp(chain: Chain):
+    """``(mass (n,), com (n, 3), inertia (n, 3, 3), parents (n,))``: the references' arguments."""
     b = chain.bsp_arrays()
     return b["mass"], b["com"], b["inertia"], [max(p, -1) for p in chain.parent_index]
 

@@ -367,10 +367,10 @@ def angles_from_quaternion(
     omega = 2.0 * _qmul(qd, qc)[..., 1:]
     alpha = 2.0 * _qmul(qdd, qc)[..., 1:]
     j_ics, _ = _rate_matrices(angles)
-    angles_dot = np.linalg.solve(j_ics, omega[..., None])[..., 0]
+    angles_dot = np.asarray(np.linalg.solve(j_ics, omega[..., None])[..., 0], dtype=np.float64)  # no copy
     jd_ics, _ = _rate_matrices_dot(angles, angles_dot)
-    rhs = alpha - _matvec(jd_ics, angles_dot)
-    angles_ddot = np.linalg.solve(j_ics, rhs[..., None])[..., 0]
+    rhs: Array = alpha - _matvec(jd_ics, angles_dot)
+    angles_ddot = np.asarray(np.linalg.solve(j_ics, rhs[..., None])[..., 0], dtype=np.float64)
     return angles, angles_dot, angles_ddot
 
 

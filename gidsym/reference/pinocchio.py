@@ -1,6 +1,8 @@
-"""Independent reference for gidsym's joint wrenches, built on Pinocchio.
+"""The Pinocchio reference: gidsym's joint wrenches computed independently, by Pinocchio.
 
-This module does NOT import gidsym. It reproduces, with Pinocchio's recursive
+It needs the ``pin`` package (Pinocchio's Python bindings, in gidsym's ``test`` extra:
+``pip install -e ".[test]"``), and it does NOT import gidsym: the tests and the benchmarks
+hold gidsym's results against it. It reproduces, with Pinocchio's recursive
 Newton-Euler algorithm (``pin.rnea``), the quantity gidsym computes by the
 Dumas 2004 method (see ``docs/method.md`` §1-4): the wrench
 exerted ON each segment AT its proximal point ``P_i`` BY its proximal
@@ -104,7 +106,7 @@ def topological_order(parent) -> list[int]:
             raise ValueError(f"segment {i}: parent {pa} out of range")
         if pa == i:
             raise ValueError(f"segment {i} is its own parent")
-    children = [[] for _ in range(n)]
+    children: list[list[int]] = [[] for _ in range(n)]
     for i, pa in enumerate(parent):
         if pa >= 0:
             children[pa].append(i)

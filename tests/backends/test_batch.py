@@ -65,7 +65,8 @@ def test_non_unit_quaternion(setup):
 
 def test_bad_bsp_overrides(setup):
     chain, inp = setup
-    I = np.stack([np.eye(3)] * 3); I[1, 0, 1] = 0.5
+    I = np.stack([np.eye(3)] * 3)
+    I[1, 0, 1] = 0.5
     _raise(chain, dict(inp, inertia=I), "input 'inertia', segment 's1': the tensor is not symmetric")
     _raise(chain, dict(inp, mass=np.array([1.0, -1.0, 1.0])), "input 'mass', segment 's1'")
     _raise(chain, dict(inp, com=np.full((3, 3), np.nan)), "input 'com', segment 's0': expected finite values")

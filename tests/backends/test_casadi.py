@@ -2,7 +2,6 @@
 
 import casadi as ca
 import numpy as np
-import pytest
 
 import gidsym
 from gidsym.reference.cases import batch_inputs, random_chain, rel_err, smooth_motion

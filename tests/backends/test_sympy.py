@@ -5,11 +5,11 @@ import pytest
 
 sympy = pytest.importorskip("sympy")
 
-import gidsym
-from gidsym.reference.cases import batch_inputs, random_chain, random_tree, smooth_motion
-from gidsym.backends import sympy_model
-from gidsym.backends.casadi_batch import slot_args
-from gidsym.backends.batch import prepare
+import gidsym  # noqa: E402  (after the skip: the backend imports sympy)
+from gidsym.backends import sympy_model  # noqa: E402
+from gidsym.backends.batch import prepare  # noqa: E402
+from gidsym.backends.casadi_batch import slot_args  # noqa: E402
+from gidsym.reference.cases import batch_inputs, random_chain, random_tree, smooth_motion  # noqa: E402
 
 
 @pytest.mark.parametrize("make", [lambda r: random_chain(2, r), random_tree], ids=["chain2", "tree7"])

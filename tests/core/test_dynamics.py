@@ -52,7 +52,7 @@ def test_pinocchio_random_states(rng):
     case = pr.random_case(m, c, I, par, dict(chain.loads), 30, rng)
     inputs = dict(p=case["p"], pddot=case["pddot"], q=case["q"], qdot=case["qdot"], qddot=case["qddot"],
                   gravity=case["gravity"])
-    for ld, (i, cop, grf, grm) in case["loads"].items():
+    for ld, (_, cop, grf, grm) in case["loads"].items():
         inputs.update({f"cop_{ld}": cop, f"grf_{ld}": grf, f"grm_{ld}": grm})
     r = gidsym.evaluate(chain, "numpy", **inputs)
     assert rel_err(r["F"], case["F"]) < TOL and rel_err(r["M"], case["M"]) < TOL
@@ -84,7 +84,9 @@ def test_static_chain_carries_weight_and_load(rng):
     q = np.tile(q / np.linalg.norm(q, axis=-1, keepdims=True), (T, 1, 1))
     p = np.tile(np.array([[0.0, 0.1, 0], [0, 0.5, 0], [0, 0.9, 0]]), (T, 1, 1))
     g = np.array([0.0, -9.81, 0.0])
-    cop = np.tile([0.05, 0.0, 0.02], (T, 1)); grf = np.tile([3.0, 300.0, -2.0], (T, 1)); grm = np.tile([0, 1.5, 0.0], (T, 1))
+    cop = np.tile([0.05, 0.0, 0.02], (T, 1))
+    grf = np.tile([3.0, 300.0, -2.0], (T, 1))
+    grm = np.tile([0, 1.5, 0.0], (T, 1))
     r = gidsym.evaluate(chain, "numpy", p=p, pddot=0 * p, q=q, qdot=0 * q, qddot=0 * q, cop=cop, grf=grf, grm=grm, gravity=g)
     b = chain.bsp_arrays()
     for i in range(3):
@@ -181,8 +183,10 @@ def test_scs_outputs_are_rotated_ics_outputs(rng):
 def test_nan_frames_stay_in_their_frames(rng):
     chain = random_chain(3, rng)
     inp = batch_inputs(smooth_motion(chain, 12, rng))
-    inp["q"] = inp["q"].copy(); inp["q"][3, 1] = np.nan
-    inp["cop_ground"] = inp["cop_ground"].copy(); inp["cop_ground"][7] = np.nan
+    inp["q"] = inp["q"].copy()
+    inp["q"][3, 1] = np.nan
+    inp["cop_ground"] = inp["cop_ground"].copy()
+    inp["cop_ground"][7] = np.nan
     for backend in ("numpy", "casadi"):
         r = gidsym.evaluate(chain, backend, **inp)
         bad = np.isnan(r["M"]).any(axis=(1, 2))

@@ -177,6 +177,12 @@ def test_table_matches_method_md():
     method = DATA.parent / "METHOD.md"
     if not method.exists():
         pytest.skip(f"{method} is absent (the shared folder is not beside the project)")
+
+    def num(cell):
+        """``"12, −3i"`` → ``[12.0, -3.0]`` (a marked ``i`` entry is negative)."""
+        values = [x.strip() for x in cell.split(",")]
+        return [(-1 if x.endswith("i") else 1) * float(x.rstrip("i").replace("−", "-")) for x in values]
+
     rows = {}
     last = None
     for line in method.read_text().splitlines():
@@ -186,7 +192,6 @@ def test_table_matches_method_md():
         seg_name = cells[0].split()[0].rstrip(",") if cells[0] else last
         seg_name = {"head": "head"}.get(seg_name, seg_name)
         last = seg_name
-        num = lambda c: [(-1 if x.strip().endswith("i") else 1) * float(x.strip().rstrip("i").replace("−", "-")) for x in c.split(",")]
         rows[(seg_name, cells[1])] = (float(cells[2]), tuple(num(cells[3])), tuple(num(cells[4])), tuple(num(cells[5])))
     assert len(rows) == 18
     for key, (pct, com, rd, rp) in rows.items():

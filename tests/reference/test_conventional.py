@@ -13,7 +13,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from gidsym.reference.conventional import angles_from_quaternion, angular_acceleration_xyz, angular_velocity_xyz, inverse_dynamics_conventional, quaternion_from_xyz, rotation_xyz, rotation_xyz_derivatives
+from gidsym.reference.conventional import (
+    angles_from_quaternion,
+    angular_acceleration_xyz,
+    angular_velocity_xyz,
+    inverse_dynamics_conventional,
+    quaternion_from_xyz,
+    rotation_xyz,
+    rotation_xyz_derivatives,
+)
 
 RTOL = 1e-10
 G = np.array([0.0, -9.81, 0.0])
@@ -84,15 +92,18 @@ def trajectory(rng: np.random.Generator, shape: tuple[int, ...], tau: np.ndarray
     ph = rng.uniform(0, 2 * np.pi, shape)
 
     def ang(t):
-        t = np.asarray(t); t = t.reshape(t.shape + (1,) * len(shape))
+        t = np.asarray(t)
+        t = t.reshape(t.shape + (1,) * len(shape))
         return a0 + a1 * np.sin(w * t + ph)
 
     def dang(t):
-        t = np.asarray(t); t = t.reshape(t.shape + (1,) * len(shape))
+        t = np.asarray(t)
+        t = t.reshape(t.shape + (1,) * len(shape))
         return a1 * w * np.cos(w * t + ph)
 
     def ddang(t):
-        t = np.asarray(t); t = t.reshape(t.shape + (1,) * len(shape))
+        t = np.asarray(t)
+        t = t.reshape(t.shape + (1,) * len(shape))
         return -a1 * w**2 * np.sin(w * t + ph)
 
     return ang(tau), dang(tau), ddang(tau), ang, dang
