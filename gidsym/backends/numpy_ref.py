@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-from typing import Dict, List, Tuple
+from typing import Dict, Sequence
 
 import numpy as np
 
 from .batch import Batch
 from ..core.dynamics import to_scs, tree_wrenches
 from ..core.signature import Accessor, segment_inputs
+from ..core.spatial import Vec3
 
 
 def accessors(batch: Batch) -> Dict[str, Accessor]:
@@ -27,7 +28,7 @@ def _accessor(blocks: np.ndarray, per_frame: bool) -> Accessor:
     return lambda r, c: float(blocks[c, r])
 
 
-def stack(vectors: List[Tuple], T: int) -> np.ndarray:
+def stack(vectors: Sequence[Vec3], T: int) -> np.ndarray:
     """Per-segment 3-tuples of (T,) arrays or floats → (T, n, 3)."""
     out = np.empty((T, len(vectors), 3))
     for i, v in enumerate(vectors):
@@ -40,9 +41,9 @@ def evaluate(batch: Batch, form: str = "lean", scs: bool = False) -> Dict[str, n
     """Wrenches ``F``, ``M`` (T, n, 3), ICS (and ``F_scs``, ``M_scs`` in each SCS)."""
     segs, loads, gravity = segment_inputs(batch.signature, accessors(batch))
     with np.errstate(invalid="ignore"):
-        w = tree_wrenches(batch.signature.chain.topology, segs, loads, gravity, form)
-        out = {"F": stack([F for F, _ in w], batch.T), "M": stack([M for _, M in w], batch.T)}
+        wrenches = tree_wrenches(batch.signature.chain.topology, segs, loads, gravity, form)
+        out = {"F": stack([F for F, _ in wrenches], batch.T), "M": stack([M for _, M in wrenches], batch.T)}
         if scs:
-            out["F_scs"] = stack([to_scs(s.q, F) for s, (F, _) in zip(segs, w)], batch.T)
-            out["M_scs"] = stack([to_scs(s.q, M) for s, (_, M) in zip(segs, w)], batch.T)
+            out["F_scs"] = stack([to_scs(s.q, F) for s, (F, _) in zip(segs, wrenches)], batch.T)
+            out["M_scs"] = stack([to_scs(s.q, M) for s, (_, M) in zip(segs, wrenches)], batch.T)
     return out

@@ -224,32 +224,36 @@ def propagate(
         for e, d in terms:
             J[:, :, j] += d[:, None] * J[:, :, k + e]
     J = J[:, :, :k]
-    k1 = len(cols)
+    k_std = len(cols)
     T, n = batch.T, chain.n
-    cov_w = np.zeros((T, n, 2, 3, 2, 3))  # per segment: (F, M) × (F, M) blocks
-    Js = J.reshape(T, n, 2, 3, k)
-    if k1:
-        S = np.stack(sigma, axis=1)  # (T, k1)
-        A = Js[..., :k1] * S[:, None, None, None, :]
-        cov_w += np.einsum("tnaij,tnbkj->tnaibk", A, A)
+    cov_wrench = np.zeros((T, n, 2, 3, 2, 3))  # per segment: (F, M) × (F, M) blocks
+    J_blocks = J.reshape(T, n, 2, 3, k)
+    if k_std:
+        S = np.stack(sigma, axis=1)  # (T, k_std)
+        J_scaled = J_blocks[..., :k_std] * S[:, None, None, None, :]
+        cov_wrench += np.einsum("tnaij,tnbkj->tnaibk", J_scaled, J_scaled)
     if C is not None and cov_cols:
-        Jc = Js[..., k1:]
-        cov_w += np.einsum("tnaij,jl,tnbkl->tnaibk", Jc, C, Jc)
-    F_cov, M_cov = cov_w[:, :, 0, :, 0, :], cov_w[:, :, 1, :, 1, :]
+        J_cov = J_blocks[..., k_std:]
+        cov_wrench += np.einsum("tnaij,jl,tnbkl->tnaibk", J_cov, C, J_cov)
+    F_cov, M_cov = cov_wrench[:, :, 0, :, 0, :], cov_wrench[:, :, 1, :, 1, :]
     mean = W.reshape(T, n, 2, 3)
     # where the wrench is NaN (missing input data) its spread is unknown too, even where the
     # Jacobian happens to be finite (a loads Jacobian does not depend on a NaN attitude)
     nan = np.isnan(mean)  # (T, n, 2, 3)
     F_cov = np.where(nan[:, :, 0, :, None] | nan[:, :, 0, None, :], np.nan, F_cov)
     M_cov = np.where(nan[:, :, 1, :, None] | nan[:, :, 1, None, :], np.nan, M_cov)
-    sd = lambda c: np.sqrt(np.maximum(np.diagonal(c, axis1=-2, axis2=-1), 0.0))  # noqa: E731
     return {
         "F": mean[:, :, 0].copy(), "M": mean[:, :, 1].copy(),
-        "F_std": sd(F_cov), "M_std": sd(M_cov),
+        "F_std": _std_of(F_cov), "M_std": _std_of(M_cov),
         "F_cov": F_cov.copy(), "M_cov": M_cov.copy(),
         "params": [c.name for c in all_cols],
         "segments": list(chain.names),
     }
+
+
+def _std_of(cov: np.ndarray) -> np.ndarray:
+    """Standard deviations ``(..., 3)`` from covariances ``(..., 3, 3)`` (rounding below 0 → 0)."""
+    return np.sqrt(np.maximum(np.diagonal(cov, axis1=-2, axis2=-1), 0.0))
 
 
 def _derived(chain: Chain, entry: str, derived: Mapping[str, Mapping[str, object]] | None,
