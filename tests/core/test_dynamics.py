@@ -52,7 +52,7 @@ def test_pinocchio_random_states(rng):
     case = pr.random_case(m, c, I, par, dict(chain.loads), 30, rng)
     inputs = dict(p=case["p"], pddot=case["pddot"], q=case["q"], qdot=case["qdot"], qddot=case["qddot"],
                   gravity=case["gravity"])
-    for ld, (i, cop, grf, grm) in case["loads"].items():
+    for ld, (_, cop, grf, grm) in case["loads"].items():
         inputs.update({f"cop_{ld}": cop, f"grf_{ld}": grf, f"grm_{ld}": grm})
     r = gidsym.evaluate(chain, "numpy", **inputs)
     assert rel_err(r["F"], case["F"]) < TOL and rel_err(r["M"], case["M"]) < TOL
@@ -84,7 +84,9 @@ def test_static_chain_carries_weight_and_load(rng):
     q = np.tile(q / np.linalg.norm(q, axis=-1, keepdims=True), (T, 1, 1))
     p = np.tile(np.array([[0.0, 0.1, 0], [0, 0.5, 0], [0, 0.9, 0]]), (T, 1, 1))
     g = np.array([0.0, -9.81, 0.0])
-    cop = np.tile([0.05, 0.0, 0.02], (T, 1)); grf = np.tile([3.0, 300.0, -2.0], (T, 1)); grm = np.tile([0, 1.5, 0.0], (T, 1))
+    cop = np.tile([0.05, 0.0, 0.02], (T, 1))
+    grf = np.tile([3.0, 300.0, -2.0], (T, 1))
+    grm = np.tile([0, 1.5, 0.0], (T, 1))
     r = gidsym.evaluate(chain, "numpy", p=p, pddot=0 * p, q=q, qdot=0 * q, qddot=0 * q, cop=cop, grf=grf, grm=grm, gravity=g)
     b = chain.bsp_arrays()
     for i in range(3):
@@ -181,8 +183,10 @@ def test_scs_outputs_are_rotated_ics_outputs(rng):
 def test_nan_frames_stay_in_their_frames(rng):
     chain = random_chain(3, rng)
     inp = batch_inputs(smooth_motion(chain, 12, rng))
-    inp["q"] = inp["q"].copy(); inp["q"][3, 1] = np.nan
-    inp["cop_ground"] = inp["cop_ground"].copy(); inp["cop_ground"][7] = np.nan
+    inp["q"] = inp["q"].copy()
+    inp["q"][3, 1] = np.nan
+    inp["cop_ground"] = inp["cop_ground"].copy()
+    inp["cop_ground"][7] = np.nan
     for backend in ("numpy", "casadi"):
         r = gidsym.evaluate(chain, backend, **inp)
         bad = np.isnan(r["M"]).any(axis=(1, 2))
@@ -207,3 +211,33 @@ def test_motion_entry_matches_quaternion_entry(rng):
     for backend in ("numpy", "casadi"):
         r2 = gidsym.evaluate(chain, backend, entry="motion", omega=omega, alpha=alpha, acom=acom, **motion)
         assert rel_err(r2["F"], r["F"]) < TOL and rel_err(r2["M"], r["M"]) < TOL
+
+
+def test_each_entry_has_one_complete_input_type():
+    """The kinematic slots of each entry point and the BSP slots are exactly the fields of its
+    input type: every field required, none left for another entry."""
+    from dataclasses import MISSING, fields
+
+    from gidsym.core.dynamics import SEGMENT_INPUTS
+    from gidsym.core.signature import BSP_SLOTS, ENTRIES, KINEMATIC_SLOTS
+
+    assert set(SEGMENT_INPUTS) == set(ENTRIES) == set(KINEMATIC_SLOTS)
+    for entry, cls in SEGMENT_INPUTS.items():
+        names = {f.name for f in fields(cls)}
+        assert names == {s.name for s in KINEMATIC_SLOTS[entry]} | {s.name for s in BSP_SLOTS}, entry
+        assert all(f.default is MISSING and f.default_factory is MISSING for f in fields(cls)), entry
+    with pytest.raises(TypeError):
+        SEGMENT_INPUTS["quaternion"](p=(0, 0, 0), q=(1, 0, 0, 0), mass=1.0, com=(0, 0, 0), inertia=(0,) * 6)
+
+
+def test_chain_topology_is_what_the_recursion_walks():
+    """Chain's topology attributes are those of its :class:`Topology`; every child precedes its
+    parent in ``order``, which visits each segment once."""
+    chain = gidsym.full_body()
+    topo = chain.topology
+    assert (chain.order, chain.children, chain.parent_index, chain.segment_loads, chain.loads) == (
+        topo.order, topo.children, topo.parent, topo.segment_loads, topo.loads)
+    assert sorted(topo.order) == list(range(chain.n)) and topo.order[-1] == topo.root
+    for i, p in enumerate(topo.parent):
+        assert p < 0 or topo.order.index(i) < topo.order.index(p)
+        assert p < 0 or i in topo.children[p]

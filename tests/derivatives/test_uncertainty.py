@@ -11,6 +11,7 @@ from gidsym.backends import numpy_ref
 from gidsym.backends.batch import prepare
 from gidsym.core.dynamics import tree_wrenches
 from gidsym.core.signature import segment_inputs
+from gidsym.core.spatial import sym6_from_matrix
 
 
 def _sd(res):
@@ -33,7 +34,7 @@ def evaluate_samples(chain, inputs, mass, com, inertia6):
     get["com"] = lambda r, k: c[:, k, r]
     get["inertia"] = lambda r, k: I[:, k, r]
     segs, loads, g = segment_inputs(batch.signature, get)
-    w = tree_wrenches(chain.order, chain.children, chain.segment_loads, segs, loads, g)
+    w = tree_wrenches(chain.topology, segs, loads, g)
     F = numpy_ref.stack([F for F, _ in w], S * T)
     M = numpy_ref.stack([M for _, M in w], S * T)
     return wrench_rows({"F": F, "M": M}).reshape(S, T, -1)
@@ -55,7 +56,7 @@ def test_bsp_bands_agree_with_monte_carlo():
     assert len(res["params"]) == 30
     S = 20000
     b = chain.bsp_arrays()
-    I6 = np.stack([b["inertia"][:, r, c] for r, c in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))], -1)
+    I6 = sym6_from_matrix(b["inertia"])
     mass = b["mass"] * (1 + 0.1 * rng.standard_normal((S, 3)))
     com = b["com"] + 0.02 * rng.standard_normal((S, 3, 3))
     inertia6 = I6 * (1 + 0.1 * rng.standard_normal((S, 3, 6)))
@@ -120,7 +121,10 @@ def test_covariance_along_one_direction_is_a_directional_derivative(rng):
     outs = []
     for sgn in (1, -1):
         m, c = b["mass"].copy(), b["com"].copy()
-        m[0] += sgn * h * v[0]; m[1] += sgn * h * v[1]; c[0, 1] += sgn * h * v[2]; c[2, 0] += sgn * h * v[3]
+        m[0] += sgn * h * v[0]
+        m[1] += sgn * h * v[1]
+        c[0, 1] += sgn * h * v[2]
+        c[2, 0] += sgn * h * v[3]
         outs.append(wrench_rows(gidsym.evaluate(chain, mass=m, com=c, **inp)))
     assert rel_err(_sd(res), np.abs(outs[0] - outs[1]) / (2 * h)) < 1e-8
     # a diagonal covariance is the std= route
@@ -145,9 +149,11 @@ def test_bad_parameters_and_covariances(rng):
     with pytest.raises(InputError, match=r"std\['mass'\] = 'ten%'"):
         gidsym.propagate(chain, std={"mass": "ten%"}, **inp)
     params = ["s0.mass", "s1.mass"]
-    with pytest.raises(InputError, match=r"cov is not symmetric: cov\['s0.mass', 's1.mass'\] = 0.1 but cov\['s1.mass', 's0.mass'\] = 0"):
+    not_symmetric = r"cov is not symmetric: cov\['s0.mass', 's1.mass'\] = 0.1 but cov\['s1.mass', 's0.mass'\] = 0"
+    with pytest.raises(InputError, match=not_symmetric):
         gidsym.propagate(chain, cov=np.array([[1.0, 0.1], [0.0, 1.0]]), params=params, **inp)
-    with pytest.raises(InputError, match=r"cov is not positive semi-definite: smallest eigenvalue of its correlation matrix .* is -1 "):
+    not_psd = r"cov is not positive semi-definite: smallest eigenvalue of its correlation matrix .* is -1 "
+    with pytest.raises(InputError, match=not_psd):
         gidsym.propagate(chain, cov=np.array([[1.0, 2.0], [2.0, 1.0]]), params=params, **inp)
     with pytest.raises(InputError, match=r"cov: expected shape \(2, 2\)"):
         gidsym.propagate(chain, cov=np.eye(3), params=params, **inp)
