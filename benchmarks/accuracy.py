@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the checkout's gidsym, not an installed one
 
 import gidsym  # noqa: E402
 from gidsym.reference import pinocchio as pr  # noqa: E402
@@ -44,7 +45,8 @@ def main() -> int:
                                                    case["gravity"], inertia_formula=formula)
             conv[formula] = max(rel_err(Fc, F), rel_err(Mc, M))
         ops = gidsym.build(chain).operation_count()
-        print(f"{chain.name:10s} {chain.n:3d} {ops:6d} {e_np:9.1e} {e_pa:9.1e} {e_ca:9.1e} {conv['full']:9.1e} {conv['principal']:9.1e}")
+        print(f"{chain.name:10s} {chain.n:3d} {ops:6d} {e_np:9.1e} {e_pa:9.1e} {e_ca:9.1e} "
+              f"{conv['full']:9.1e} {conv['principal']:9.1e}")
     return 0
 
 

@@ -57,16 +57,7 @@ def tiled_batch(chain: gidsym.Chain, T: int) -> Batch:
 
 
 def slot_arrays(names: List[str], batch: Batch) -> List[np.ndarray]:
-    out = []
-    for name in names:
-        if name in batch.frames:
-            a = batch.frames[name]
-        elif name == "inertia":
-            a = batch.inertia6
-        else:
-            a = getattr(batch, name)
-        out.append(np.ascontiguousarray(a, dtype=np.float64))
-    return out
+    return [np.ascontiguousarray(batch.slot(name), dtype=np.float64) for name in names]
 
 
 def kernel_runner(lib, fname: str, names: List[str], batch: Batch, T: int) -> Callable[[], None]:
@@ -87,7 +78,8 @@ def run(n: int, frames: List[int], repeat: int, max_output_mb: float, cache: str
     plain_names = [p.name for p in solver.library.ports(chain.name)[0]]
 
     def plain_ns(T: int) -> float:
-        return best(kernel_runner(solver.library, chain.name, plain_names, batch, T), repeat, min_seconds=0.3, warmup=True) / T * 1e9
+        run = kernel_runner(solver.library, chain.name, plain_names, batch, T)
+        return best(run, repeat, min_seconds=0.3, warmup=True) / T * 1e9
 
     rows: List[Dict[str, object]] = []
     plain = {T: plain_ns(T) for T in frames}
@@ -104,7 +96,8 @@ def run(n: int, frames: List[int], repeat: int, max_output_mb: float, cache: str
         times = {}
         for T in frames:
             Tf = int(max(1000, min(T, max_output_mb * 1e6 // (8 * nnz))))
-            ns = best(kernel_runner(comp.library, comp.name, list(f.name_in()), batch, Tf), repeat, min_seconds=0.3, warmup=True) / Tf * 1e9
+            run = kernel_runner(comp.library, comp.name, list(f.name_in()), batch, Tf)
+            ns = best(run, repeat, min_seconds=0.3, warmup=True) / Tf * 1e9
             ref = plain[T] if Tf == T else plain_ns(Tf)
             times[T] = (ns, ns / ref)
         rows.append({"n": n, "function": label, "ops": comp.operations, "O": comp.opt_level, "build_s": build,

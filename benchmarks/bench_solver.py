@@ -39,7 +39,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
-from typing import Callable, Dict, List
+from typing import Callable, Dict, List, Optional
 
 import numpy as np
 
@@ -62,11 +62,7 @@ def vm_runner(chain: gidsym.Chain, N: int, arrays: Dict[str, np.ndarray]) -> Cal
     buf, trigger = fm.buffer()
     keep = []
     for i, s in enumerate(sig.inputs):
-        if s.per_frame:
-            a = np.ascontiguousarray(batch.frames[s.name])
-        else:
-            a = np.ascontiguousarray({"gravity": batch.gravity, "mass": batch.mass, "com": batch.com,
-                                      "inertia": batch.inertia6}[s.name])
+        a = np.ascontiguousarray(batch.slot(s.name))
         keep.append(a)
         buf.set_arg(i, memoryview(a))
     outs = [np.empty((N, chain.n, 3)) for _ in range(2)]
@@ -128,7 +124,48 @@ def compile_times(chain: gidsym.Chain) -> Dict[str, float]:
         return {"cold": cold, "cached": float(out.stdout.strip())}
 
 
-COLUMNS = ["C 1t", "C 2t", "C 1t native", "C 2t native", "kernel", "C blocked", "C blocked native", "CasADi VM", "numpy", "Pinocchio"]
+def blocked_seconds(sv: gidsym.Solver, arrays: Dict[str, np.ndarray], M: np.ndarray, rep: int) -> float:
+    """Seconds of ``sv.run_blocked`` on ``arrays`` packed (into reused outputs); its M checked
+    against the default call's ``M``. The packed arrays are freed on return."""
+    packed = sv.pack(**arrays)
+    res = sv.run_blocked(packed)
+    seconds = best(lambda: sv.run_blocked(packed, out=res), rep)
+    assert np.array_equal(sv.unpack(res)["M"], M)
+    return seconds
+
+
+def measure(chain: gidsym.Chain, arrays: Dict[str, np.ndarray], solver: gidsym.Solver, native: gidsym.Solver,
+            rep: int, pin_ns: Optional[float]) -> Dict[str, float]:
+    """Seconds per frame of every column on the batch ``arrays`` (N frames); the peers (CasADi's
+    virtual machine, numpy, Pinocchio's ``pin_ns`` ns per frame) unless ``pin_ns`` is None.
+    The arrays of one N are freed on return, before the next N's."""
+    n, N = chain.n, len(arrays["p"])
+    r: Dict[str, float] = {}
+    out = solver(**arrays)
+    r["C 1t"] = best(lambda: solver(**arrays), rep) / N
+    r["C 2t"] = best(lambda: solver(threads=2, **arrays), rep) / N
+    r["C 1t native"] = best(lambda: native(**arrays), rep) / N
+    r["C 2t native"] = best(lambda: native(threads=2, **arrays), rep) / N
+    batch = gidsym.backends.batch.prepare(chain, arrays)
+    ins = [np.ascontiguousarray(a) for a in batch.slot_arrays().values()]
+    outs = [np.empty((N, n, 3)), np.empty((N, n, 3))]
+    r["kernel"] = best(lambda: solver.library.call_arrays(solver.name, N, ins, outs, 1), rep) / N
+    assert np.array_equal(outs[1], out["M"])
+    for col, sv in (("C blocked", solver), ("C blocked native", native)):
+        r[col] = blocked_seconds(sv, arrays, out["M"], rep) / N
+    if pin_ns is not None:
+        vm = vm_runner(chain, N, arrays)
+        t1 = best(vm, 1)
+        r["CasADi VM"] = (t1 if t1 > 2 else min(t1, best(vm, rep))) / N
+        assert np.allclose(vm.outputs[1], out["M"], rtol=1e-12, atol=1e-9)
+        t1 = best(lambda: gidsym.evaluate(chain, "numpy", **arrays), 1)
+        r["numpy"] = (t1 if t1 > 2 else min(t1, best(lambda: gidsym.evaluate(chain, "numpy", **arrays), rep))) / N
+        r["Pinocchio"] = pin_ns / 1e9
+    return r
+
+
+COLUMNS = ["C 1t", "C 2t", "C 1t native", "C 2t native", "kernel", "C blocked", "C blocked native", "CasADi VM", "numpy",
+           "Pinocchio"]
 
 
 def main(argv: List[str] | None = None) -> int:
@@ -159,37 +196,8 @@ def main(argv: List[str] | None = None) -> int:
             print(f"n = {n:2d} ({chain.name}): Pinocchio vs gidsym M, relative difference {check():.1e} "
                   f"(Pinocchio timed on {min(args.pinocchio_frames, base_T)} frames, extrapolated)")
         for N in frames:
-            arrays = tiled(base, N)
-            r: Dict[str, float] = {}
-            rep = args.repeat
-            out = solver(**arrays)
-            r["C 1t"] = best(lambda: solver(**arrays), rep) / N
-            r["C 2t"] = best(lambda: solver(threads=2, **arrays), rep) / N
-            r["C 1t native"] = best(lambda: native(**arrays), rep) / N
-            r["C 2t native"] = best(lambda: native(threads=2, **arrays), rep) / N
-            batch = gidsym.backends.batch.prepare(chain, arrays)
-            ins = [np.ascontiguousarray(batch.frames[s.name]) if s.per_frame else
-                   np.ascontiguousarray({"gravity": batch.gravity, "mass": batch.mass, "com": batch.com,
-                                         "inertia": batch.inertia6}[s.name]) for s in solver.signature.inputs]
-            outs = [np.empty((N, n, 3)), np.empty((N, n, 3))]
-            r["kernel"] = best(lambda: solver.library.call_arrays(solver.name, N, ins, outs, 1), rep) / N
-            assert np.array_equal(outs[1], out["M"])
-            for col, sv in (("C blocked", solver), ("C blocked native", native)):
-                packed = sv.pack(**arrays)
-                res = sv.run_blocked(packed)
-                r[col] = best(lambda: sv.run_blocked(packed, out=res), rep) / N
-                assert np.array_equal(sv.unpack(res)["M"], out["M"])
-                del packed, res
-            if not args.no_peers:
-                vm = vm_runner(chain, N, arrays)
-                t1 = best(vm, 1)
-                r["CasADi VM"] = (t1 if t1 > 2 else min(t1, best(vm, rep))) / N
-                assert np.allclose(vm.outputs[1], out["M"], rtol=1e-12, atol=1e-9)
-                t1 = best(lambda: gidsym.evaluate(chain, "numpy", **arrays), 1)
-                r["numpy"] = (t1 if t1 > 2 else min(t1, best(lambda: gidsym.evaluate(chain, "numpy", **arrays), rep))) / N
-                r["Pinocchio"] = pin_ns / 1e9
-            results[(n, N)] = r
-            del arrays, batch, ins, outs, out
+            results[(n, N)] = measure(chain, tiled(base, N), solver, native, args.repeat,
+                                      None if args.no_peers else pin_ns)
             print(f"  measured n = {n:2d}, N = {N:.0e}", file=sys.stderr)
     cols = [c for c in COLUMNS if any(c in r for r in results.values())]
     for title, scale in (("ns per frame", lambda n: 1.0), ("ns per segment per frame", lambda n: 1.0 / n)):

@@ -154,10 +154,10 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 def cmd_generate(args: argparse.Namespace) -> int:
     """Write the standalone C folder of a chain."""
-    from .codegen import emit as c_emit
+    from .codegen.folder import write_folder
 
     chain = _chain(args)
-    paths = c_emit.emit(chain, args.output, entry=args.entry, form=args.form, name=args.name)
+    paths = write_folder(chain, args.output, entry=args.entry, form=args.form, name=args.name)
     print(f"gidsym generate: chain {chain.name!r} ({chain.n} segments, entry {args.entry!r}) -> {args.output}/")
     for p in paths:
         print(f"  {p.name}")

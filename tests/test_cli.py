@@ -1,13 +1,13 @@
 """CLI: gidsym generate writes the standalone folder; gidsym bench runs (tiny sizes)."""
 
 import gidsym
-from gidsym.codegen import emit as c_emit
+from gidsym.codegen import folder as c_folder
 from gidsym.cli import main
 
 
 def test_generate_preset_and_chain_file(tmp_path, capsys):
     assert main(["generate", "--preset", "upper_limb", "-o", str(tmp_path / "ul")]) == 0
-    expected = c_emit.folder_sources(gidsym.upper_limb())
+    expected = c_folder.folder_sources(gidsym.upper_limb())
     assert {p.name: p.read_text() for p in (tmp_path / "ul").iterdir()} == expected
     chain = gidsym.Chain([gidsym.Segment("a", mass=2.0, com=(0, -0.1, 0), inertia=[[0.02, 0, 0], [0, 0.01, 0], [0, 0, 0.02]])],
                          name="onebody")
@@ -51,7 +51,7 @@ def test_regenerate_removes_stale_generated_files(tmp_path, capsys):
     (out / "example").write_bytes(b"\x7fELF a build product")  # no banner: kept
     assert main(["generate", "--preset", "lower_limb", "-o", str(out)]) == 0
     names = {p.name for p in out.iterdir()}
-    assert names == set(c_emit.folder_sources(gidsym.lower_limb())) | {"notes.txt", "example"}
+    assert names == set(c_folder.folder_sources(gidsym.lower_limb())) | {"notes.txt", "example"}
     assert not any(n.startswith("old_leg") for n in names)
 
 

@@ -1,13 +1,13 @@
-"""SIMD over frames: per-segment step kernels printed as C over vectors of frames, and the
-tree-walking driver that chains them, for the shared library gidsym loads from Python.
+"""SIMD over frames: the per-segment *step functions* of the model printed as C over vectors of
+frames (*lane code*), and the tree-walking driver that chains them, for the shared library
+gidsym loads from Python (``NAME_lanes.c``; not part of the standalone folder).
 
-Why: the whole-chain function (the reference, :mod:`gidsym.codegen.emit`) evaluates one
+Why: the whole-chain function (the reference, :mod:`gidsym.codegen.library`) evaluates one
 frame per call, one value per instruction. Here every instruction works on a vector of ``W``
 frames (GNU C vector extensions: ``W = 2`` with the SSE2 of every x86-64 or NEON, 4 with AVX,
 8 with AVX-512, the last two with an ``-march`` that enables them, e.g. ``march="native"``),
-and the model is cut into kernels
-generated once and called per segment, which keeps the code (and its compile time) flat in
-the number of segments:
+and the model is cut into step functions generated once and called per segment, which keeps
+the code (and its compile time) flat in the number of segments (:func:`step_functions`):
 
 * ``step``: Eq. 16 for one segment, ``(kinematics, mass, com, inertia, gravity, F_d, M_d) →
   (F, M)`` (:func:`gidsym.core.dynamics.proximal_wrench` of :func:`gidsym.core.dynamics.inertial_terms`);
@@ -17,20 +17,23 @@ the number of segments:
 * ``scs``: ``(q, F, M) → (Rᵀ F, Rᵀ M)`` (:func:`gidsym.core.dynamics.to_scs`).
 
 The driver visits the segments children first, sums the distal terms in the order of
-:func:`gidsym.core.dynamics.tree_wrenches` (children in order, then loads), and the kernels are the
-CasADi graphs of the same functions, printed instruction by instruction: the arithmetic is
-the same operations on the same operands as the whole-chain code, so the results are bitwise
-identical to it (the tests hold them equal). Blocks of ``W`` frames start at multiples of
-``W`` of the absolute frame index (the threaded runner splits at such multiples); the last
-``T mod W`` frames go through the whole-chain code.
+:func:`gidsym.core.dynamics.tree_wrenches` (children in order, then loads), and the step
+functions are the CasADi graphs of the same functions, printed instruction by instruction
+(:func:`lane_code`): the arithmetic is the same operations on the same operands as the
+whole-chain code, so the results are bitwise identical to it (the tests hold them equal).
+Blocks of ``W`` frames start at multiples of ``W`` of the absolute frame index (the threaded
+runner splits at such multiples); the last ``T mod W`` frames go through the whole-chain code.
+The same driver over the blocked layout (:mod:`gidsym.compiled.blocked`) is
+``NAME_run_blocked_range``.
 
 Only the operations the model uses are printed (``+ − × ÷``, negation, square, twice,
 constants); anything else raises ``NotImplementedError`` (the whole-chain path still works).
+Text only: nothing here writes files or compiles.
 """
 
 from __future__ import annotations
 
-from typing import Dict, List, Sequence, Tuple
+from typing import Any, Dict, List, Sequence, Tuple
 
 import casadi as ca
 
@@ -52,8 +55,8 @@ def lane_code(f: ca.Function, cname: str) -> str:
     off_out = [sum(f.nnz_out(j) for j in range(i)) for i in range(f.n_out())]
     nw = f.sz_w()
     lines = [f"static void {cname}(const gidsym_v* restrict a, gidsym_v* restrict r) {{"]
-    for i in range(0, nw, 12):
-        lines.append("  gidsym_v " + ", ".join(f"w{j}" for j in range(i, min(nw, i + 12))) + ";")
+    for first in range(0, nw, 12):
+        lines.append("  gidsym_v " + ", ".join(f"w{j}" for j in range(first, min(nw, first + 12))) + ";")
     for k in range(f.n_instructions()):
         op = f.instruction_id(k)
         i = f.instruction_input(k)
@@ -78,13 +81,13 @@ def lane_code(f: ca.Function, cname: str) -> str:
     return "\n".join(lines)
 
 
-def _sym(name: str, n: int) -> Tuple[ca.SX, Tuple[ca.SX, ...]]:
+def _sym(name: str, n: int) -> Tuple[ca.SX, Tuple[Any, ...]]:
     s = ca.SX.sym(name, n)
     return s, tuple(s[k] for k in range(n))
 
 
 def step_functions(entry: str, form: str) -> Dict[str, ca.Function]:
-    """The four per-segment kernels as SX functions (see the module docstring)."""
+    """The four per-segment step functions as SX functions (see the module docstring)."""
     kin_names = ("p", "pddot", "q", "qdot", "qddot") if entry == "quaternion" else ("p", "q", "omega", "alpha", "acom")
     sizes = {"p": 3, "pddot": 3, "q": 4, "qdot": 4, "qddot": 4, "omega": 3, "alpha": 3, "acom": 3}
     syms: Dict[str, Tuple[ca.SX, tuple]] = {k: _sym(k, sizes[k]) for k in kin_names}
@@ -101,7 +104,8 @@ def step_functions(entry: str, form: str) -> Dict[str, ca.Function]:
     out["child"] = ca.Function("child", [p[0], pj[0], Fj[0], Mj[0]], [vec(dF), vec(dM)], ["p", "pj", "Fj", "Mj"], ["dF", "dM"])
     cop, grf, grm = (_sym(k, 3) for k in ("cop", "grf", "grm"))
     dF, dM = distal_wrench(p[1], [], [(cop[1], grf[1], grm[1])])
-    out["load"] = ca.Function("load", [p[0], cop[0], grf[0], grm[0]], [vec(dF), vec(dM)], ["p", "cop", "grf", "grm"], ["dF", "dM"])
+    out["load"] = ca.Function("load", [p[0], cop[0], grf[0], grm[0]], [vec(dF), vec(dM)], ["p", "cop", "grf", "grm"],
+                              ["dF", "dM"])
     q = _sym("q", 4)
     F_, M_ = _sym("F", 3), _sym("M", 3)
     out["scs"] = ca.Function("scs", [q[0], F_[0], M_[0]], [vec(to_scs(q[1], F_[1])), vec(to_scs(q[1], M_[1]))],
@@ -110,7 +114,7 @@ def step_functions(entry: str, form: str) -> Dict[str, ca.Function]:
 
 
 def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str) -> str:
-    """``NAME_lanes.c``: the kernels over lanes and ``NAME_batch_lanes`` / ``NAME_scs_batch_lanes``
+    """``NAME_lanes.c``: the step functions over lanes and ``NAME_batch_lanes`` / ``NAME_scs_batch_lanes``
     (same arguments and layout as the batch drivers), compiled only where GNU vector
     extensions and AVX are available (``GIDSYM_LANES`` > 0)."""
     fns = step_functions(entry, form)
@@ -135,7 +139,7 @@ def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str) ->
         origin=origin,
         name=name,
         n=n,
-        kernels={k: lane_code(f, f"gidsym_{k}") for k, f in fns.items()},
+        step_functions={k: lane_code(f, f"gidsym_{k}") for k, f in fns.items()},
         kin=[{"name": s.name, "rows": s.rows, "index": slot_index[s.name], "offset": _offset(step_in, fns["step"], s.name)}
              for s in kin],
         const_offsets={k: _offset(step_in, fns["step"], k) for k in ("mass", "com", "inertia", "gravity", "Fd", "Md")},

@@ -1,19 +1,17 @@
 """Compiled derivatives: the Jacobian and regressor functions as C, through the solver's path.
 
 The per-frame CasADi functions of :mod:`gidsym.derivatives.jacobians` are emitted and built exactly like
-the model (:mod:`gidsym.codegen.emit` templates, :mod:`gidsym.compiled.build` gcc build
-and content-hash cache, its POSIX-thread batch driver). Kinematics and loads are per-frame
+the model (:mod:`gidsym.codegen.library` templates, :func:`gidsym.compiled.functions.build_functions`:
+the gcc build and content-hash cache, the POSIX-thread batch runner). Kinematics and loads are per-frame
 inputs, BSPs and gravity constants of the batch; every output is written as its structural
 non-zeros per frame (CasADi's compressed-column order), the layout the generated header
 describes with the slot tables and the column names.
 
 Optimisation level by function size (:func:`opt_level_for`): gcc's time on one straight-line
-function grows faster than linearly with its length, while ``-O1`` runs within 20 % of ``-O3``
-(docs/codegen.md). Measured here (2 cores, gcc 12, no ``-march``; forward-mode Jacobians,
-benchmarks/RESULTS.md "Derivatives"): the full body's kinematics Jacobian (28,083 operations)
-builds in 9.7 s at ``-O3``, 6.5 s at ``-O2``, 2.7 s at ``-O1``; its BSP Jacobian (7,461) in
-2.0 s at ``-O3``. Hence ``-O3`` up to 15,000 operations, ``-O2`` up to 30,000, ``-O1`` beyond,
-which keeps every preset's Jacobian under 10 s.
+function grows faster than linearly with its length, while ``-O1`` code runs nearly as fast as
+``-O3`` code (docs/codegen.md). Hence ``-O3`` up to 15,000 operations, ``-O2`` up to 30,000,
+``-O1`` beyond, which keeps every preset's Jacobian build short; the measured build times by
+level are in benchmarks/RESULTS.md ("Derivatives" and "Figures formerly in docstrings").
 """
 
 from __future__ import annotations
@@ -27,11 +25,16 @@ import casadi as ca
 import numpy as np
 
 from ..backends.batch import Batch
-from ..model.chain import Chain
-from ..core.signature import Signature, Slot
-from . import build as c_build
-from ..codegen import emit as c_emit
 from ..backends.casadi_model import count_operations
+from ..codegen import casadi_c
+from ..codegen.library import chain_context, chain_origin, c_function
+from ..codegen.names import check_identifier
+from ..core.signature import Signature, Slot
+from ..model.chain import Chain
+from .cache import cache_root
+from .functions import build_functions
+from .library import CompiledLibrary
+from .toolchain import BuildOptions
 
 #: (largest operation count, gcc -O level), first match wins; beyond the last: -O1.
 OPT_LEVELS: Tuple[Tuple[int, int], ...] = ((15_000, 3), (30_000, 2))
@@ -58,7 +61,7 @@ class CompiledFunction:
     """One derivative function compiled into its own batch library."""
 
     function: ca.Function
-    library: c_build.CompiledLibrary
+    library: CompiledLibrary
     opt_level: int
     operations: int
 
@@ -78,24 +81,14 @@ class CompiledFunction:
 
     def run(self, batch: Batch, threads: int = 1) -> Dict[str, np.ndarray]:
         """Every output over the frames of ``batch``: ``{name: (T, nnz)}``."""
-        inputs: Dict[str, np.ndarray] = {}
-        for name in self.function.name_in():
-            if name in batch.frames:
-                inputs[name] = batch.frames[name]  # (T, cols, rows): T blocks, column-major
-            elif name == "mass":
-                inputs[name] = batch.mass
-            elif name == "com":
-                inputs[name] = batch.com
-            elif name == "inertia":
-                inputs[name] = batch.inertia6
-            elif name == "gravity":
-                inputs[name] = batch.gravity
+        slots = batch.slot_arrays()  # per-frame slots (T, cols, rows): T blocks, column-major
+        inputs = {name: slots[name] for name in self.function.name_in() if name in slots}
         return self.library.call(self.name, batch.T, inputs, threads=threads)
 
 
 _CACHE: Dict[Tuple[object, ...], CompiledFunction] = {}
 _LOCK = threading.Lock()
-#: id(f) -> (f, its source hash): serialising a large function costs tens of ms, and
+#: id(f) -> (f, its source hash): serialising a large function is slow, and
 #: gidsym.derivatives.jacobians hands out the same Function object for the same (chain, wrt, options)
 #: (its lru_cache); holding f keeps its id from being reused.
 _HASHES: Dict[int, Tuple[ca.Function, str]] = {}
@@ -106,7 +99,7 @@ def _hash(f: ca.Function) -> str:
         hit = _HASHES.get(id(f))
         if hit is not None and hit[0] is f:
             return hit[1]
-    h = c_emit.source_hash([f])
+    h = casadi_c.source_hash([f])
     with _LOCK:
         _HASHES[id(f)] = (f, h)
     return h
@@ -122,8 +115,8 @@ def compiled(
     cache_dir: Union[str, Path, None] = None,
 ) -> CompiledFunction:
     """``f`` (a per-frame function on the chain's model slots) compiled, built once per
-    process and options (the disk cache of :mod:`c_build` spans processes)."""
-    key = (_hash(f), chain, tuple(description), form, opt_level, march, str(c_build.cache_root(cache_dir)))
+    process and options (the disk cache of :mod:`gidsym.compiled.cache` spans processes)."""
+    key = (_hash(f), chain, tuple(description), form, opt_level, march, str(cache_root(cache_dir)))
     with _LOCK:
         if key in _CACHE:
             return _CACHE[key]
@@ -137,16 +130,12 @@ def compiled(
     per_frame = [s.name for s in sig.inputs if s.per_frame and s.name in f.name_in()]
     name = str(f.name())
     doc = f"outputs {', '.join(f.name_out())} per frame (layout at the top of this header)"
-    kernel = c_emit.make_kernel(f, per_frame, slots, doc)
-    lib_name = c_emit.check_identifier("library name", f"{name}_c")
-    origin = f"{c_emit.chain_origin(chain, sig.entry, form)}, function {name}"
-    files = c_emit.library_sources(
-        [kernel], lib_name, origin, chain=c_emit.chain_context(chain),
-        title=f"{lib_name}: {name} over batches of frames", description=list(description), split=True,
-    )
-    files, units = c_build.library_units([kernel], lib_name, origin, files)
-    library = c_build.build_and_load(files, lib_name, units, c_build.kernels_manifest([kernel]),
-                                     c_build.BuildOptions(level, march), cache_dir)
+    described = c_function(f, per_frame, slots, doc)
+    lib_name = check_identifier("library name", f"{name}_c")
+    origin = f"{chain_origin(chain, sig.entry, form)}, function {name}"
+    library = build_functions([described], lib_name, origin, BuildOptions(level, march), cache_dir,
+                              chain=chain_context(chain), title=f"{lib_name}: {name} over batches of frames",
+                              description=list(description))
     out = CompiledFunction(f, library, level, ops)
     with _LOCK:
         _CACHE[key] = out

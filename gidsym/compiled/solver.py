@@ -9,11 +9,13 @@
 
 The inputs are the batch interface of :func:`gidsym.evaluate` (validated by
 :func:`gidsym.backends.batch.prepare`, same errors). The library is built from the very sources of the
-standalone folder (:func:`gidsym.codegen.emit.folder_sources`: ``NAME.c``, ``NAME_batch.c``:
-the whole-chain functions, the reference) plus the SIMD kernels of
+standalone folder (:func:`gidsym.codegen.library.model_library_sources`, as
+:func:`gidsym.codegen.folder.folder_sources` has them: ``NAME.c``, ``NAME_batch.c``: the
+whole-chain functions, the reference) plus the SIMD step functions of
 :mod:`gidsym.codegen.simd` (vectors of 2 frames with SSE2, 8 with AVX-512 under
 ``march="native"``; bitwise identical to the whole-chain functions, ``simd=False`` leaves them
-out) and the threaded runner, with :mod:`gidsym.compiled.build` (gcc, content-hash cache).
+out) and the threaded runner, built by :mod:`gidsym.compiled.cache` (gcc, content-hash cache)
+and loaded by :mod:`gidsym.compiled.library`.
 
 Zero copy: per-frame batch arrays ``(T, n, rows)`` that are C-contiguous float64 are exactly
 the ``T`` column-major ``rows × n`` blocks the C code reads; anything else is converted once.
@@ -24,13 +26,14 @@ quaternion the message is the batch interface's own. ``threads`` splits the fram
 contiguous blocks (at multiples of the vector width): every frame is computed by the same
 code, so any number of threads gives bitwise identical results. A frame with a NaN input gives NaN in that frame's outputs only.
 
-Optional blocked layout (:mod:`gidsym.compiled.blocked`): ``solver.pack(**arrays)``,
-``solver.run_blocked(blocked, threads=k)``, ``solver.unpack(result)``: the same kernels reading
-contiguous vectors of frames instead of gathering them.
+Optional blocked layout (:mod:`gidsym.compiled.blocked`, a layer below this one):
+``solver.pack(**arrays)``, ``solver.run_blocked(blocked, threads=k)``, ``solver.unpack(result)``:
+the same step functions reading contiguous vectors of frames instead of gathering them.
 
 A fresh process finds a cached library without generating any code: the cache records it
 under a *recipe* (the chain file, entry, form, flags, compiler and a fingerprint of gidsym's
-code generating modules and templates), so ``compile`` costs milliseconds when cached.
+code generating modules and templates), so ``compile`` is fast when cached (no code generation,
+no compiler run).
 """
 
 from __future__ import annotations
@@ -44,16 +47,18 @@ from typing import Dict, List, Mapping, Optional, Tuple, Union
 import numpy as np
 
 from ..backends.batch import Batch, check_quaternions, prepare
+from ..backends.casadi_model import CASADI_VERSION
+from ..codegen.library import chain_origin, check_c_name, library_units, model_library_sources
+from ..codegen.simd import lanes_source
+from ..codegen.templates import templates_dir
+from ..core.signature import Signature
 from ..errors import InputError
 from ..model.chain import Chain
-from ..core.signature import Signature
-from ..codegen.templates import templates_dir
 from . import blocked as c_blocked
-from . import build as c_build
-from ..codegen import emit as c_emit
-from ..codegen import simd as c_lanes
 from .blocked import Blocked
-from ..backends.casadi_model import CASADI_VERSION
+from .cache import BuiltLibrary, build_library, cache_root, recipe, recipe_lookup, recipe_record
+from .library import CompiledLibrary, functions_manifest, load_or_rebuild
+from .toolchain import DEFAULT_OPT_LEVEL, DEFAULT_OPTIONS, BuildOptions
 
 
 @lru_cache(maxsize=1)
@@ -62,7 +67,8 @@ def code_fingerprint() -> str:
     the emitter), the templates and CasADi's version."""
     import casadi
 
-    h = hashlib.sha256(f"casadi {casadi.__version__} pinned {CASADI_VERSION}".encode())
+    version = casadi.__version__  # type: ignore[attr-defined]  # set at run time by casadi/__init__.py, unknown to mypy
+    h = hashlib.sha256(f"casadi {version} pinned {CASADI_VERSION}".encode())
     pkg = Path(__file__).resolve().parents[1]
     files = sorted(pkg.rglob("*.py")) + sorted(templates_dir().glob("*.j2"))
     for f in files:
@@ -73,7 +79,7 @@ def code_fingerprint() -> str:
 class Solver:
     """A compiled chain model (build it with :func:`compile`)."""
 
-    def __init__(self, chain: Chain, entry: str, form: str, name: str, library: c_build.CompiledLibrary,
+    def __init__(self, chain: Chain, entry: str, form: str, name: str, library: CompiledLibrary,
                  simd: bool = True) -> None:
         self.chain = chain
         self.entry = entry
@@ -83,9 +89,8 @@ class Solver:
         self.signature = Signature(chain, entry=entry, bsp="input")
         self._inputs = self.signature.inputs
         self._q_index = [s.name for s in self._inputs].index("q")
-        lanes = getattr(library._lib, f"{name}_lanes", None) if simd else None
         #: frames per vector of the compiled code (1: the whole-chain functions, one frame at a time)
-        self.lanes = max(1, int(lanes())) if lanes is not None else 1
+        self.lanes = library.lanes if simd else 1
 
     def __repr__(self) -> str:
         return (f"<gidsym.Solver {self.name!r}: chain {self.chain.name!r}, {self.chain.n} segments, entry {self.entry!r}, "
@@ -113,17 +118,8 @@ class Solver:
     ) -> Dict[str, np.ndarray]:
         """Evaluate a validated :class:`~gidsym.backends.batch.Batch` (quaternions checked here)."""
         n, T = self.chain.n, batch.T
-        inputs: List[Optional[np.ndarray]] = []
-        for s in self._inputs:
-            if s.per_frame:
-                a = batch.frames[s.name]
-            elif s.name == "gravity":
-                a = batch.gravity
-            elif s.name == "inertia":
-                a = batch.inertia6
-            else:
-                a = getattr(batch, s.name)
-            inputs.append(np.ascontiguousarray(a, dtype=np.float64))
+        inputs: List[Optional[np.ndarray]] = [np.ascontiguousarray(batch.slot(s.name), dtype=np.float64)
+                                              for s in self._inputs]
         names = ["F", "M"] + (["F_scs", "M_scs"] if scs else [])
         out = dict(out or {})
         unknown = sorted(set(out) - set(names))
@@ -150,27 +146,19 @@ class Solver:
         per-frame slots ``(B, S, W)``, ``W = self.lanes``, ``B = ceil(T / W)``. Done once;
         then :meth:`run_blocked` reads contiguous vectors of frames."""
         batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=True)
-        return c_blocked.pack_batch(self, batch)
+        return c_blocked.pack_batch(batch, self.lanes)
 
     def run_blocked(self, blocked: Blocked, threads: int = 1, scs: bool = False,
                     out: Optional[Blocked] = None) -> Blocked:
         """Evaluate packed inputs (:meth:`pack`): a :class:`~gidsym.compiled.blocked.Blocked`
         of ``F``, ``M`` (and ``F_scs``, ``M_scs`` when ``scs``), each ``(B, 3 n, W)``, ICS (SCS),
         bitwise identical to :meth:`__call__`'s. ``out``: a previous result to write into."""
-        return c_blocked.run(self, blocked, threads=threads, scs=scs, out=out)
+        return c_blocked.run(self.library, self.name, self._inputs, self.chain.n, blocked, threads=threads, scs=scs,
+                             out=out)
 
     def unpack(self, result: Blocked) -> Dict[str, np.ndarray]:
         """:meth:`run_blocked`'s result as ``{name: (T, n, 3)}`` arrays, as :meth:`__call__` returns."""
-        return c_blocked.unpack(self, result)
-
-
-def _recipe(chain: Chain, entry: str, form: str, name: str, options: c_build.BuildOptions, cc: Optional[str]) -> str:
-    comp = c_build.find_compiler(cc)
-    parts = ["gidsym solver", str(c_build.CACHE_FORMAT), code_fingerprint(), chain.to_toml(), entry, form, name,
-             " ".join(options.cflags()), " ".join(options.ldflags()), comp.path, " ".join(comp.args), comp.version]
-    if options.march == "native":
-        parts.append(c_build._cpu_identity())
-    return "\n".join(parts)
+        return c_blocked.unpack(self.chain.n, result)
 
 
 def build_solver_library(
@@ -178,28 +166,28 @@ def build_solver_library(
     entry: str = "quaternion",
     form: str = "lean",
     name: Optional[str] = None,
-    options: c_build.BuildOptions = c_build.BuildOptions(),
+    options: BuildOptions = DEFAULT_OPTIONS,
     cache_dir: Union[str, Path, None] = None,
     cc: Optional[str] = None,
     simd: bool = True,
     force: bool = False,
-) -> c_build.BuiltLibrary:
+) -> BuiltLibrary:
     """Generate (unless the recipe is cached) and build the solver library of a chain.
     ``force``: rebuild even a cached library (one that does not load)."""
-    name = c_emit.check_c_name(chain, name)
+    name = check_c_name(chain, name)
     Signature(chain, entry=entry)  # validates entry
-    recipe = _recipe(chain, entry, form, name, options, cc) + f"\nsimd {simd}"
-    built = None if force else c_build.recipe_lookup(recipe, cache_dir)
+    text = recipe(["gidsym solver", code_fingerprint(), chain.to_toml(), entry, form, name, f"simd {simd}"], options, cc)
+    built = None if force else recipe_lookup(text, cache_dir)
     if built is not None:
         return built
-    kernels, files = c_emit.model_library_sources(chain, entry, form, name)
-    origin = c_emit.chain_origin(chain, entry, form)
+    functions, files = model_library_sources(chain, entry, form, name)
+    origin = chain_origin(chain, entry, form)
     if simd:
-        files[f"{name}_lanes.c"] = c_lanes.lanes_source(chain, entry, form, name, origin)
-    files, units = c_build.library_units(kernels, name, origin, files, lanes=simd)
-    built = c_build.build_library(files, name, units, c_build.kernels_manifest(kernels), options, cache_dir, cc,
-                                  force=force)
-    c_build.recipe_record(recipe, built, cache_dir)
+        files[f"{name}_lanes.c"] = lanes_source(chain, entry, form, name, origin)
+    files, units = library_units(functions, name, origin, files, lanes=simd)
+    built = build_library(files, name, units, functions_manifest(functions, lanes=simd), options, cache_dir, cc,
+                          force=force)
+    recipe_record(text, built, cache_dir)
     return built
 
 
@@ -231,19 +219,13 @@ def compile(  # noqa: A001 - gidsym.compile, as the issue names it
     whole-chain functions of the standalone folder only. Both give bitwise identical results.
     Raises :class:`~gidsym.errors.CompilerError` when no compiler works.
     """
-    options = c_build.BuildOptions(c_build.DEFAULT_OPT_LEVEL if opt_level is None else opt_level, march)
-    name = c_emit.check_c_name(chain, name)
-    key = (chain, entry, form, name, options, str(c_build.cache_root(cache_dir)), cc or os.environ.get("CC", ""), simd)
+    options = BuildOptions(DEFAULT_OPT_LEVEL if opt_level is None else opt_level, march)
+    name = check_c_name(chain, name)
+    key = (chain, entry, form, name, options, str(cache_root(cache_dir)), cc or os.environ.get("CC", ""), simd)
     solver = _SOLVERS.get(key)
     if solver is None or not solver.library.path.exists():
-        built = build_solver_library(chain, entry, form, name, options, cache_dir, cc, simd)
-        try:
-            library = c_build.load(built)
-        except OSError:  # a cached library that does not load (truncated, foreign): rebuild once
-            if not built.cached:
-                raise
-            library = c_build.load(build_solver_library(chain, entry, form, name, options, cache_dir, cc, simd,
-                                                        force=True))
+        library = load_or_rebuild(lambda force: build_solver_library(chain, entry, form, name, options, cache_dir, cc,
+                                                                     simd, force=force))
         solver = Solver(chain, entry, form, name, library, simd)
         _SOLVERS[key] = solver
     return solver

@@ -31,16 +31,14 @@ from typing import Dict, List, Mapping, Sequence, Tuple, Union
 import numpy as np
 
 from .._fs import write_atomic
+from ..codegen.names import C_KEYWORDS
 from ..errors import ChainError
 
 FREE = "free"
 # Names become CasADi slot names (cop_<load>), C symbols (<chain>_...) and CSV columns: a letter
 # first, then letters and digits, single underscores between (CasADi rejects "__" and a leading "_").
 _NAME_RE = re.compile(r"[A-Za-z](?:_?[A-Za-z0-9])*")
-_RESERVED = {"null", "jac", "hess", "auto", "break", "case", "char", "const", "continue", "default",
-             "do", "double", "else", "enum", "extern", "float", "for", "goto", "if", "inline", "int",
-             "long", "register", "restrict", "return", "short", "signed", "sizeof", "static",
-             "struct", "switch", "typedef", "union", "unsigned", "void", "volatile", "while"}
+_RESERVED = C_KEYWORDS | {"null", "jac", "hess"}
 
 Vector3 = Tuple[float, float, float]
 Tensor3 = Tuple[Vector3, Vector3, Vector3]

@@ -11,11 +11,12 @@ import pytest
 
 import gidsym
 from gidsym.reference.cases import random_tree, rel_err
-from gidsym.codegen import emit as c_emit
+from gidsym.codegen import folder as c_folder
 from gidsym.core.signature import Signature
 
 STRICT = "-std=c99 -Wall -Wextra -Werror -pedantic -Wmissing-prototypes -O2"
-SANITIZE = "-std=c99 -Wall -Wextra -Werror -pedantic -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+SANITIZE = ("-std=c99 -Wall -Wextra -Werror -pedantic -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all "
+            "-fno-omit-frame-pointer")
 
 
 def _chains():
@@ -27,7 +28,7 @@ def folders(tmp_path_factory):
     out = {}
     for key, chain in _chains().items():
         d = tmp_path_factory.mktemp(key)
-        c_emit.emit(chain, d)
+        c_folder.write_folder(chain, d)
         out[key] = (chain, d)
     return out
 
@@ -85,7 +86,7 @@ def test_strict_build_and_example_matches_python(key, folders):
     F, M = _parse_output(chain, _run_example(folder))
     inputs = _read_csv_inputs(chain, folder)
     ref = gidsym.compile(chain)(**inputs)
-    assert F.shape == ref["F"].shape == (c_emit.EXAMPLE_FRAMES, chain.n, 3)
+    assert F.shape == ref["F"].shape == (c_folder.EXAMPLE_FRAMES, chain.n, 3)
     assert rel_err(F, ref["F"]) <= 1e-14 and rel_err(M, ref["M"]) <= 1e-14
     num = gidsym.evaluate(chain, "numpy", **inputs)
     assert rel_err(M, num["M"]) <= 1e-12
@@ -181,7 +182,7 @@ def test_standalone_and_reentrant(folders):
 def test_every_file_says_it_is_generated(folders):
     chain, folder = folders["lower_limb"]
     for path in sorted(folder.iterdir()):
-        if path.is_file() and path.name in c_emit.folder_sources(chain):
+        if path.is_file() and path.name in c_folder.folder_sources(chain):
             head = "\n".join(path.read_text().splitlines()[:3])
             assert "GENERATED FILE: DO NOT EDIT" in head, path.name
             assert chain.content_hash() in head, path.name
@@ -191,7 +192,7 @@ def test_every_file_says_it_is_generated(folders):
 
 def test_emission_is_deterministic_and_documents_slots():
     chain = gidsym.upper_limb()
-    a, b = c_emit.folder_sources(chain), c_emit.folder_sources(chain)
+    a, b = c_folder.folder_sources(chain), c_folder.folder_sources(chain)
     assert a == b
     assert "CasADi 3." not in a["upper_limb.c"]  # the version banner is normalised
     header = a["upper_limb.h"]
@@ -209,14 +210,14 @@ def test_names_that_would_break_the_c_code_are_refused():
     for bad in ("sqrt", "exit", "printf", "example", "w"):
         chain = gidsym.Chain([seg], name=bad)
         with pytest.raises(gidsym.ChainError, match=rf"chain name \(the chain file's 'name' field.*\) '{bad}' .*choose another"):
-            c_emit.folder_sources(chain)
+            c_folder.folder_sources(chain)
         with pytest.raises(gidsym.ChainError, match=rf"chain name .*'{bad}'"):
             gidsym.compile(chain)
-        assert "ok_name.h" in c_emit.folder_sources(chain, name="ok_name")  # another C prefix works
+        assert "ok_name.h" in c_folder.folder_sources(chain, name="ok_name")  # another C prefix works
     with pytest.raises(gidsym.ChainError, match=r"C name \(name= / --name\) 'example' is a name of the generated code"):
-        c_emit.folder_sources(gidsym.lower_limb(), name="example")
+        c_folder.folder_sources(gidsym.lower_limb(), name="example")
     with pytest.raises(gidsym.ChainError, match=r"C name \(name= / --name\) 'casadi_f' starts with a prefix reserved"):
-        c_emit.folder_sources(gidsym.lower_limb(), name="casadi_f")
+        c_folder.folder_sources(gidsym.lower_limb(), name="casadi_f")
 
 
 def test_banner_hash_is_the_canonical_chain_hash(tmp_path):
@@ -228,7 +229,7 @@ def test_banner_hash_is_the_canonical_chain_hash(tmp_path):
     path.write_text("# my lab's leg\n" + chain.to_toml())
     loaded = gidsym.Chain.load(path)
     canonical = hashlib.sha256(loaded.to_toml().encode()).hexdigest()
-    head = c_emit.folder_sources(loaded)["lower_limb.h"].splitlines()[1]
+    head = c_folder.folder_sources(loaded)["lower_limb.h"].splitlines()[1]
     assert f"canonical chain sha256 {canonical}" in head
     assert hashlib.sha256(path.read_bytes()).hexdigest() not in head and "chain file sha256" not in head
 
@@ -237,7 +238,7 @@ def test_example_of_a_chain_with_free_bsps_says_so(tmp_path):
     """The example has no values for free BSPs (NAN defaults): it says so instead of printing NaN."""
     chain = gidsym.Chain([gidsym.Segment("a", mass="free", com=(0, -0.1, 0), inertia=np.eye(3) * 0.01),
                           gidsym.Segment("b", mass=2.0, com="free", inertia="free")], name="freeleg")
-    c_emit.emit(chain, tmp_path)
+    c_folder.write_folder(chain, tmp_path)
     _make(tmp_path, STRICT)
     res = subprocess.run(["./example", "example_input.csv"], cwd=tmp_path, capture_output=True, text=True)
     assert res.returncode == 2 and res.stdout == ""

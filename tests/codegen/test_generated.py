@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 import gidsym
-from gidsym.codegen import emit as c_emit
+from gidsym.codegen import folder as c_folder
 
 GENERATED = Path(__file__).resolve().parents[2] / "generated"
 PRESETS = ("lower_limb", "upper_limb", "full_body")
@@ -23,13 +23,13 @@ def _files(folder: Path):
 @pytest.mark.parametrize("preset", PRESETS)
 def test_generated_folder_is_up_to_date(preset, request, tmp_path):
     chain = gidsym.preset(preset)
-    c_emit.emit(chain, tmp_path)
+    c_folder.write_folder(chain, tmp_path)
     fresh = _files(tmp_path)
     folder = GENERATED / preset
     if request.config.getoption("--update-golden"):
         for name in set(_files(folder)) - set(fresh):
             (folder / name).unlink()
-        c_emit.emit(chain, folder)
+        c_folder.write_folder(chain, folder)
         return
     committed = _files(folder)
     problems = []

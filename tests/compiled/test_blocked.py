@@ -27,7 +27,7 @@ def _check(solver, chain, T, seed, nan_frames=()):
         res = solver.run_blocked(blocked, threads=threads, scs=True)
         if T >= 2 * 1024:
             assert solver.library.last_threads == threads
-        for k, a in res.arrays.items():
+        for a in res.arrays.values():
             assert a.shape == (blocked.blocks, 3 * chain.n, solver.lanes) and a.ctypes.data % ALIGN == 0
         out = solver.unpack(res)
         assert sorted(out) == sorted(ref)
@@ -35,7 +35,7 @@ def _check(solver, chain, T, seed, nan_frames=()):
             assert out[k].shape == (T, chain.n, 3) and out[k].flags.c_contiguous
             assert np.array_equal(out[k], ref_padded[k], equal_nan=True), (chain.n, solver.lanes, threads, k)
             # the default call runs the last T mod W frames through the whole-chain code, which
-            # rounds like the vector kernels in every build (c_build: -fno-tree-slp-vectorize)
+            # rounds like the vector step functions in every build (toolchain: -fno-tree-slp-vectorize)
             assert np.array_equal(out[k], ref[k], equal_nan=True), (chain.n, solver.lanes, threads, k)
     for t in nan_frames:  # NaN in that frame only
         assert np.isnan(ref["F"][t, chain.n - 1, 0])

@@ -1,5 +1,5 @@
-"""The generic batch compiler (gidsym.compiled.build): any per-frame CasADi functions, the
-cache, the compiler errors. Results are checked against CasADi's virtual machine."""
+"""The generic batch compiler (gidsym.compiled.functions, .cache, .toolchain, .library): any
+per-frame CasADi functions, the cache, the compiler errors. Results are checked against CasADi's virtual machine."""
 
 import os
 import stat
@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from gidsym import CompilerError, InputError
-from gidsym.compiled import build as c_build
+from gidsym.compiled import cache as c_cache
+from gidsym.compiled.functions import compile_functions
 
 
 def _functions():
@@ -28,7 +29,7 @@ def _functions():
 @pytest.fixture(scope="module")
 def lib(tmp_path_factory):
     f, g = _functions()
-    return c_build.compile_functions([f, g], {"f": {"x"}, "g": {"p", "x"}}, "gtest",
+    return compile_functions([f, g], {"f": {"x"}, "g": {"p", "x"}}, "gtest",
                                      cache_dir=tmp_path_factory.mktemp("cache"))
 
 
@@ -38,9 +39,10 @@ def _vm(f, T, args):
     res = res if isinstance(res, (list, tuple)) else [res]
     out = []
     for i, r in enumerate(res):
-        sp = f.sparsity_out(i)
-        nz = np.array([np.array(ca.DM(r[:, t * sp.size2():(t + 1) * sp.size2()]).nonzeros()) for t in range(T)])
-        out.append(nz.reshape(T, sp.nnz()))
+        sparsity = f.sparsity_out(i)
+        cols = sparsity.size2()
+        nz = np.array([np.array(ca.DM(r[:, t * cols:(t + 1) * cols]).nonzeros()) for t in range(T)])
+        out.append(nz.reshape(T, sparsity.nnz()))
     return out
 
 
@@ -106,7 +108,7 @@ def test_input_layouts_and_errors(lib, rng):
 def test_unit_quaternion_check(tmp_path, rng):
     q = ca.SX.sym("q", 4, 2)
     f = ca.Function("qf", [q], [ca.sum1(q)], ["q"], ["s"])
-    lib = c_build.compile_functions([f], {"qf": {"q"}}, "qlib", cache_dir=tmp_path)
+    lib = compile_functions([f], {"qf": {"q"}}, "qlib", cache_dir=tmp_path)
     T = 2100  # > 2048 frames: two threads check a block each
     Q = rng.normal(size=(T, 2, 4))
     Q /= np.linalg.norm(Q, axis=-1, keepdims=True)
@@ -126,13 +128,13 @@ def test_unit_quaternion_check(tmp_path, rng):
 def test_bad_function_specs(tmp_path):
     f, g = _functions()
     with pytest.raises(ValueError, match="unknown function"):
-        c_build.compile_functions([f], {"nope": {"x"}}, "bad", cache_dir=tmp_path)
+        compile_functions([f], {"nope": {"x"}}, "bad", cache_dir=tmp_path)
     with pytest.raises(ValueError, match=r"per-frame input\(s\) \['y'\] are not inputs"):
-        c_build.compile_functions([f], {"f": {"y"}}, "bad", cache_dir=tmp_path)
+        compile_functions([f], {"f": {"y"}}, "bad", cache_dir=tmp_path)
     with pytest.raises(ValueError, match="two functions named 'f'"):
-        c_build.compile_functions([f, f], {}, "bad", cache_dir=tmp_path)
+        compile_functions([f, f], {}, "bad", cache_dir=tmp_path)
     with pytest.raises(ValueError, match="expected a C identifier"):
-        c_build.compile_functions([f], {}, "int", cache_dir=tmp_path)
+        compile_functions([f], {}, "int", cache_dir=tmp_path)
 
 
 # -- the cache -------------------------------------------------------------------------------------
@@ -146,30 +148,30 @@ def test_cache_rebuilds_only_on_change(tmp_path):
     x = ca.SX.sym("x", 2)
     f1 = ca.Function("h", [x], [x * 2], ["x"], ["y"])
     f2 = ca.Function("h", [x], [x * 3], ["x"], ["y"])
-    a = c_build.compile_functions([f1], {"h": {"x"}}, "clib", cache_dir=tmp_path)
+    a = compile_functions([f1], {"h": {"x"}}, "clib", cache_dir=tmp_path)
     assert not a.built.cached and len(_lib_dirs(tmp_path)) == 1
     mtime = a.path.stat().st_mtime_ns
-    b = c_build.compile_functions([f1], {"h": {"x"}}, "clib", cache_dir=tmp_path)
+    b = compile_functions([f1], {"h": {"x"}}, "clib", cache_dir=tmp_path)
     assert b.path == a.path and b.path.stat().st_mtime_ns == mtime  # not rebuilt
-    c = c_build.compile_functions([f2], {"h": {"x"}}, "clib", cache_dir=tmp_path)
+    c = compile_functions([f2], {"h": {"x"}}, "clib", cache_dir=tmp_path)
     assert c.path != a.path and len(_lib_dirs(tmp_path)) == 2
     assert np.array_equal(c.call("h", 1, {"x": [[1.0, 2.0]]})["y"], [[3.0, 6.0]])
-    d = c_build.compile_functions([f1], {"h": {"x"}}, "clib", opt_level=1, cache_dir=tmp_path)
+    d = compile_functions([f1], {"h": {"x"}}, "clib", opt_level=1, cache_dir=tmp_path)
     assert d.path != a.path and len(_lib_dirs(tmp_path)) == 3  # flags are part of the key
 
 
 def test_cache_env_var(tmp_path, monkeypatch):
     monkeypatch.setenv("GIDSYM_CACHE_DIR", str(tmp_path / "here"))
-    assert c_build.cache_root() == tmp_path / "here"
-    assert c_build.cache_root(tmp_path / "there") == tmp_path / "there"
+    assert c_cache.cache_root() == tmp_path / "here"
+    assert c_cache.cache_root(tmp_path / "there") == tmp_path / "there"
 
 
 _CONCURRENT = textwrap.dedent("""
     import sys, casadi as ca, numpy as np
-    from gidsym.compiled import build as c_build
+    from gidsym.compiled.functions import compile_functions
     x = ca.SX.sym("x", 3)
     f = ca.Function("race", [x], [ca.sin(x) * x[0]], ["x"], ["y"])
-    lib = c_build.compile_functions([f], {"race": {"x"}}, "racelib", cache_dir=sys.argv[1])
+    lib = compile_functions([f], {"race": {"x"}}, "racelib", cache_dir=sys.argv[1])
     y = lib.call("race", 2, {"x": [[1.0, 2.0, 3.0], [0.5, 0.0, -1.0]]})["y"]
     assert np.allclose(y[0], np.sin([1.0, 2.0, 3.0])), y
     print(lib.path)
@@ -196,7 +198,7 @@ def test_missing_compiler(tmp_path, monkeypatch):
     f, _ = _functions()
     monkeypatch.setenv("CC", "/nonexistent/gcc")
     with pytest.raises(CompilerError, match=r"'/nonexistent/gcc' not found.*apt-get install gcc"):
-        c_build.compile_functions([f], {"f": {"x"}}, "nocc", cache_dir=tmp_path)
+        compile_functions([f], {"f": {"x"}}, "nocc", cache_dir=tmp_path)
 
 
 def test_failing_compiler_shows_its_message(tmp_path, monkeypatch):
@@ -207,16 +209,16 @@ def test_failing_compiler_shows_its_message(tmp_path, monkeypatch):
     f, _ = _functions()
     monkeypatch.setenv("CC", str(fake))
     with pytest.raises(CompilerError, match=r"(?s)failed \(exit 3\).*the disk is made of cheese"):
-        c_build.compile_functions([f], {"f": {"x"}}, "badcc", cache_dir=tmp_path / "c")
+        compile_functions([f], {"f": {"x"}}, "badcc", cache_dir=tmp_path / "c")
     assert not (tmp_path / "c" / "lib").exists() or _lib_dirs(tmp_path / "c") == []  # nothing half-built
 
 
 _REUSE = textwrap.dedent("""
     import sys, casadi as ca, numpy as np
-    from gidsym.compiled import build as c_build
+    from gidsym.compiled.functions import compile_functions
     x = ca.SX.sym("x", 3)
     f = ca.Function("heal", [x], [ca.sin(x) * x[0]], ["x"], ["y"])
-    lib = c_build.compile_functions([f], {"heal": {"x"}}, "heallib", cache_dir=sys.argv[1])
+    lib = compile_functions([f], {"heal": {"x"}}, "heallib", cache_dir=sys.argv[1])
     y = lib.call("heal", 2, {"x": [[1.0, 2.0, 3.0], [0.5, 0.0, -1.0]]})["y"]
     assert np.allclose(y[0], np.sin([1.0, 2.0, 3.0])), y
     print(lib.path, lib.built.cached)
@@ -251,7 +253,7 @@ def test_compiler_that_writes_no_library(tmp_path):
     f, _ = _functions()
     for _ in range(2):  # and the cache is not poisoned: the same error again, nothing stored
         with pytest.raises(CompilerError, match=r"'/bin/true' exited 0 but wrote no library libnolib\.so"):
-            c_build.compile_functions([f], {"f": {"x"}}, "nolib", cache_dir=tmp_path, cc="/bin/true")
+            compile_functions([f], {"f": {"x"}}, "nolib", cache_dir=tmp_path, cc="/bin/true")
         assert _lib_dirs(tmp_path) == []
 
 
@@ -268,23 +270,23 @@ def test_cc_may_carry_arguments(tmp_path, monkeypatch):
     f = ca.Function("h", [x], [x * 2], ["x"], ["y"])
     cc = _wrapper(tmp_path / "wrapcc", "wrapcc 1.0 (gcc)", need_arg="--marker")
     monkeypatch.setenv("CC", f"{cc} --marker")  # e.g. CC="ccache gcc" or CC="gcc -m64"
-    lib = c_build.compile_functions([f], {"h": {"x"}}, "ccargs", cache_dir=tmp_path / "c")
+    lib = compile_functions([f], {"h": {"x"}}, "ccargs", cache_dir=tmp_path / "c")
     assert np.array_equal(lib.call("h", 1, {"x": [[1.0, 2.0]]})["y"], [[2.0, 4.0]])
     assert lib.built.manifest["compiler"] == f"{cc} --marker"
-    plain = c_build.compile_functions([f], {"h": {"x"}}, "ccargs", cache_dir=tmp_path / "c", cc="gcc -O0")
+    plain = compile_functions([f], {"h": {"x"}}, "ccargs", cache_dir=tmp_path / "c", cc="gcc -O0")
     assert plain.path != lib.path  # the arguments are part of the cache key
     monkeypatch.setenv("CC", "'unbalanced")
     with pytest.raises(CompilerError, match="cannot split it into words"):
-        c_build.compile_functions([f], {"h": {"x"}}, "ccargs", cache_dir=tmp_path / "c")
+        compile_functions([f], {"h": {"x"}}, "ccargs", cache_dir=tmp_path / "c")
 
 
 def test_compiler_version_is_part_of_the_cache_key(tmp_path):
     x = ca.SX.sym("x", 2)
     f = ca.Function("h", [x], [x * 2], ["x"], ["y"])
     cc = tmp_path / "vcc"
-    a = c_build.compile_functions([f], {"h": {"x"}}, "vkey", cache_dir=tmp_path / "c", cc=_wrapper(cc, "vcc 1.0"))
+    a = compile_functions([f], {"h": {"x"}}, "vkey", cache_dir=tmp_path / "c", cc=_wrapper(cc, "vcc 1.0"))
     _wrapper(cc, "vcc 2.0")  # the same path, upgraded
     os.utime(cc, (1e9, 1e9))  # a new modification time: find_compiler asks for the version again
-    b = c_build.compile_functions([f], {"h": {"x"}}, "vkey", cache_dir=tmp_path / "c", cc=str(cc))
+    b = compile_functions([f], {"h": {"x"}}, "vkey", cache_dir=tmp_path / "c", cc=str(cc))
     assert b.path != a.path and not b.built.cached
     assert a.built.manifest["compiler_version"] == "vcc 1.0" and b.built.manifest["compiler_version"] == "vcc 2.0"

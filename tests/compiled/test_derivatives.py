@@ -9,12 +9,13 @@ import gidsym
 from gidsym.reference.cases import batch_inputs, random_tree, smooth_motion
 from gidsym import CompilerError
 from gidsym.derivatives import jacobians as dv
-from gidsym.compiled import build as c_build
+from gidsym.compiled import cache as c_cache
+from gidsym.compiled.toolchain import find_compiler
 from gidsym.compiled import derivatives as c_derivatives
-from gidsym.codegen import emit as c_emit
+from gidsym.codegen import casadi_c
 
 try:
-    c_build.find_compiler()
+    find_compiler()
     HAVE_CC = True
 except CompilerError:  # pragma: no cover - CI has gcc
     HAVE_CC = False
@@ -25,13 +26,13 @@ pytestmark = pytest.mark.skipif(not HAVE_CC, reason="no C compiler (gcc or $CC) 
 @pytest.fixture(scope="module", autouse=True)
 def private_cache(tmp_path_factory):
     """Build into a fresh cache: the test compiles, it does not reuse a user's libraries."""
-    old = os.environ.get(c_build.ENV_CACHE_DIR)
-    os.environ[c_build.ENV_CACHE_DIR] = str(tmp_path_factory.mktemp("gidsym-cache"))
+    old = os.environ.get(c_cache.ENV_CACHE_DIR)
+    os.environ[c_cache.ENV_CACHE_DIR] = str(tmp_path_factory.mktemp("gidsym-cache"))
     yield
     if old is None:
-        del os.environ[c_build.ENV_CACHE_DIR]
+        del os.environ[c_cache.ENV_CACHE_DIR]
     else:
-        os.environ[c_build.ENV_CACHE_DIR] = old
+        os.environ[c_cache.ENV_CACHE_DIR] = old
 
 
 def _last_threads(fname):
@@ -112,7 +113,7 @@ def test_repeated_calls_do_not_reserialise_the_function(rng, monkeypatch):
     inp = batch_inputs(smooth_motion(chain, 3, rng))
     first = gidsym.jacobian(chain, "gravity", backend="c", **inp)["J"]
     calls = []
-    real = c_emit.source_hash
-    monkeypatch.setattr(c_emit, "source_hash", lambda fs: calls.append(fs) or real(fs))
+    real = casadi_c.source_hash
+    monkeypatch.setattr(casadi_c, "source_hash", lambda fs: calls.append(fs) or real(fs))
     again = gidsym.jacobian(chain, "gravity", backend="c", **inp)["J"]
     assert calls == [] and np.array_equal(first, again)

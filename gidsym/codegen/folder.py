@@ -1,0 +1,152 @@
+"""The standalone folder of a chain: its sources as text and the one function that writes it.
+
+:func:`folder_sources` gives ``{filename: text}``: the chain's model library
+(:func:`gidsym.codegen.library.model_library_sources`: ``NAME.h``, ``NAME.c``, ``NAME_batch.c``),
+``example.c`` with its input ``example_input.csv`` (:func:`example_inputs`: deterministic valid
+frames, :func:`example_csv`), a ``Makefile``, a ``CMakeLists.txt`` and a ``README.md``. Every file
+says in its first lines that gidsym generated it (:data:`GENERATED_MARK`), from which template,
+with the chain's hash. :func:`write_folder` writes them into a folder (each file atomically),
+refusing a folder of someone else's files and removing files it generated there before that
+this chain no longer has. Nothing here compiles.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Tuple, Union
+
+import numpy as np
+
+from .._fs import write_atomic
+from ..core import spatial
+from ..core.signature import Signature
+from ..errors import InputError
+from ..model.chain import Chain
+from .library import chain_context, chain_origin, check_c_name, model_library_sources
+from .templates import render
+
+#: Number of frames in the example input of a standalone folder.
+EXAMPLE_FRAMES = 4
+
+
+def example_inputs(chain: Chain, entry: str = "quaternion", T: int = EXAMPLE_FRAMES) -> Dict[str, np.ndarray]:
+    """Deterministic batch inputs for the example program (not a motion: random but valid
+    states, unit quaternions with consistent derivatives), rounded to 9 significant digits."""
+    rng = np.random.default_rng(2004)
+    n = chain.n
+    q = rng.normal(size=(T, n, 4))
+    q /= np.linalg.norm(q, axis=-1, keepdims=True)
+    omega = rng.uniform(-3, 3, (T, n, 3))
+    alpha = rng.uniform(-20, 20, (T, n, 3))
+    Q: Tuple[Any, ...] = tuple(q[..., k] for k in range(4))
+    W: Tuple[Any, ...] = (0.0 * omega[..., 0],) + tuple(omega[..., k] for k in range(3))
+    A: Tuple[Any, ...] = (0.0 * alpha[..., 0],) + tuple(alpha[..., k] for k in range(3))
+    qd: Tuple[Any, ...] = tuple(0.5 * x for x in spatial.quat_mul(W, Q))
+    qdd = tuple(0.5 * (a + b) for a, b in zip(spatial.quat_mul(A, Q), spatial.quat_mul(W, qd)))
+    arrays: Dict[str, np.ndarray] = {
+        "p": rng.uniform(-1, 1, (T, n, 3)),
+        "q": q,
+    }
+    if entry == "quaternion":
+        arrays.update(pddot=rng.uniform(-10, 10, (T, n, 3)), qdot=np.stack(qd, -1), qddot=np.stack(qdd, -1))
+    else:
+        arrays.update(omega=omega, alpha=alpha, acom=rng.uniform(-10, 10, (T, n, 3)))
+    for load in chain.loads:
+        arrays[f"cop_{load}"] = rng.uniform(-0.5, 0.5, (T, 3))
+        arrays[f"grf_{load}"] = rng.uniform(-100, 100, (T, 3)) + np.array([0.0, 0.0, 700.0])
+        arrays[f"grm_{load}"] = rng.uniform(-5, 5, (T, 3))
+    out = {k: np.array([[float(f"{x:.9g}") for x in row] for row in v.reshape(T, -1)]).reshape(v.shape)
+           for k, v in arrays.items()}
+    out["gravity"] = np.array([0.0, 0.0, -9.81])
+    return out
+
+
+def example_csv(chain: Chain, entry: str, origin: str) -> Tuple[str, List[str]]:
+    """The example input as CSV text (a ``#`` banner, a header, one row per frame: the per-frame
+    slots in slot order, then the gravity) and its column names."""
+    sig = Signature(chain, entry=entry)
+    data = example_inputs(chain, entry)
+    cols: List[str] = []
+    blocks = []
+    for s in sig.inputs:
+        if s.per_frame:
+            cols += s.component_names(chain)
+            blocks.append(data[s.name].reshape(EXAMPLE_FRAMES, -1))
+    cols += ["gravity.x", "gravity.y", "gravity.z"]
+    blocks.append(np.tile(data["gravity"], (EXAMPLE_FRAMES, 1)))
+    table = np.concatenate(blocks, axis=1)
+    lines = [
+        "# GENERATED FILE: DO NOT EDIT. Written by gidsym (gidsym/codegen/folder.py, example_csv)",
+        f"# for {origin}.",
+        "# One row per frame: the per-frame inputs in the batch layout of the header, then gravity.",
+        ",".join(cols),
+    ]
+    lines += [",".join(f"{x:.9g}" for x in row) for row in table]
+    return "\n".join(lines) + "\n", cols
+
+
+def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
+                   name: Optional[str] = None) -> Dict[str, str]:
+    """``{filename: text}`` of the standalone folder of a chain (see the module docstring)."""
+    name = check_c_name(chain, name)
+    functions, files = model_library_sources(chain, entry, form, name)
+    origin = chain_origin(chain, entry, form)
+    csv, cols = example_csv(chain, entry, origin)
+    sig = Signature(chain, entry=entry)
+    per_frame = [{"name": s.name, "size": s.size(chain.n)} for s in sig.inputs if s.per_frame]
+    ctx = dict(origin=origin, name=name, chain=chain_context(chain), entry=entry,
+               columns=",".join(cols), n_columns=len(cols), per_frame=per_frame,
+               inputs=[p.name for p in functions[0].inputs], sources=[f"{name}.c", f"{name}_batch.c"])
+    files["example.c"] = render("example.c.j2", **ctx)
+    files["example_input.csv"] = csv
+    files["Makefile"] = render("Makefile.j2", **ctx)
+    files["CMakeLists.txt"] = render("CMakeLists.txt.j2", **ctx)
+    files["README.md"] = render("README.md.j2", functions=[{"name": fn.name, "doc": fn.doc} for fn in functions], **ctx)
+    return dict(sorted(files.items()))
+
+
+#: What the first lines of every file gidsym generates say (the banners of ``templates/``).
+GENERATED_MARK = "GENERATED FILE: DO NOT EDIT. Written by gidsym"
+
+
+def is_generated(path: Path) -> bool:
+    """Whether ``path`` is a file gidsym generated (its banner in the first lines)."""
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(512).decode("utf-8", "replace")
+    except OSError:
+        return False
+    return GENERATED_MARK in head
+
+
+def write_folder(chain: Chain, out_dir: Union[str, Path], entry: str = "quaternion", form: str = "lean",
+         name: Optional[str] = None) -> List[Path]:
+    """Write the standalone folder of ``chain`` into ``out_dir`` (each file atomically).
+
+    ``out_dir`` is created if needed. An existing folder must be empty or one gidsym wrote (it
+    holds files with gidsym's banner): files gidsym generated there before and that this chain
+    does not have (another name, another chain) are removed; other files (build products, the
+    user's) are left alone. A folder of other files only, or a path that is a file, raises
+    :class:`~gidsym.errors.InputError`."""
+    out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"output folder {out}: exists and is not a folder; give a new or empty folder")
+    files = folder_sources(chain, entry, form, name)
+    stale: List[Path] = []
+    if out.is_dir():
+        entries = list(out.iterdir())
+        ours = [p for p in entries if p.is_file() and is_generated(p)]
+        if entries and not ours:
+            raise InputError(
+                f"output folder {out} is not empty and holds no file generated by gidsym "
+                f"({', '.join(sorted(p.name for p in entries)[:5])}{', ...' if len(entries) > 5 else ''}): "
+                f"refusing to write into it; give a new or empty folder"
+            )
+        stale = [p for p in ours if p.name not in files]
+    paths = []
+    for fname, text in files.items():
+        write_atomic(out / fname, text)
+        paths.append(out / fname)
+    for p in stale:  # generated for another chain or name: would mislead (and break make)
+        p.unlink()
+    return paths

@@ -1,0 +1,88 @@
+"""C identifier rules of the generated code: the C keywords, the C library's identifiers, the
+templates' own names and the reserved prefixes, and the checks that refuse a name the C code
+could not carry. Names only: no C text is written here.
+
+:data:`C_KEYWORDS` is the one list of C keywords of gidsym (:mod:`gidsym.model.chain` refuses
+them as segment and load names too).
+"""
+
+from __future__ import annotations
+
+import re
+
+#: The keywords of C99: never an identifier of the emitted code.
+C_KEYWORDS = frozenset(
+    "auto break case char const continue default do double else enum extern float for goto if "
+    "inline int long register restrict return short signed sizeof static struct switch typedef "
+    "union unsigned void volatile while _Bool _Complex _Imaginary".split()
+)
+#: Refused even where a name is not a symbol (a slot): the keywords and ``main``.
+NOT_IDENTIFIERS = C_KEYWORDS | {"main"}
+_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+
+#: Identifiers of the C library the emitted code includes (C99 math.h, stdio.h, stdlib.h,
+#: string.h; POSIX pthread.h with the sched.h and time.h it brings: glibc's declarations under
+#: ``-std=c99``, listed with ``gcc -aux-info``, plus their macros, types and objects). A function
+#: or library of that name would redefine them ("conflicting types for 'sqrt'").
+C_LIBRARY = frozenset("""
+    BUFSIZ CLOCKS_PER_SEC CLOCK_MONOTONIC CLOCK_REALTIME EOF EXIT_FAILURE EXIT_SUCCESS FILE
+    FILENAME_MAX FOPEN_MAX FP_ILOGB0 FP_ILOGBNAN FP_INFINITE FP_NAN FP_NORMAL FP_SUBNORMAL FP_ZERO
+    HUGE_VAL HUGE_VALF HUGE_VALL INFINITY L_tmpnam MATH_ERREXCEPT MATH_ERRNO MB_CUR_MAX NAN NULL
+    RAND_MAX SEEK_CUR SEEK_END SEEK_SET TMP_MAX abort abs acos acosf acosh acoshf acoshl acosl
+    asctime asctime_r asin asinf asinh asinhf asinhl asinl assert atan atan2 atan2f atan2l atanf
+    atanh atanhf atanhl atanl atexit atof atoi atol atoll bsearch calloc cbrt cbrtf cbrtl ceil ceilf
+    ceill clearerr clock clock_getres clock_gettime clock_settime clock_t clockid_t copysign
+    copysignf copysignl cos cosf cosh coshf coshl cosl ctermid ctime ctime_r daylight difftime div
+    div_t double_t erf erfc erfcf erfcl erff erfl errno exit exp exp2 exp2f exp2l expf expl expm1
+    expm1f expm1l fabs fabsf fabsl fclose fdim fdimf fdiml fdopen feof ferror fflush fgetc fgetpos
+    fgets fileno float_t flockfile floor floorf floorl fma fmaf fmal fmax fmaxf fmaxl fmin fminf
+    fminl fmod fmodf fmodl fopen fpclassify fpos_t fprintf fputc fputs fread free freopen frexp
+    frexpf frexpl fscanf fseek fsetpos ftell ftrylockfile funlockfile fwrite getc getc_unlocked
+    getchar getchar_unlocked getenv gets gmtime gmtime_r hypot hypotf hypotl ilogb ilogbf ilogbl
+    isfinite isgreater isgreaterequal isinf isless islessequal islessgreater isnan isnormal
+    isunordered labs ldexp ldexpf ldexpl ldiv ldiv_t lgamma lgammaf lgammal llabs lldiv lldiv_t
+    llrint llrintf llrintl llround llroundf llroundl localtime localtime_r log log10 log10f log10l
+    log1p log1pf log1pl log2 log2f log2l logb logbf logbl logf logl lrint lrintf lrintl lround
+    lroundf lroundl main malloc math_errhandling mblen mbstowcs mbtowc memchr memcmp memcpy memmove
+    memset mktime modf modff modfl nan nanf nanl nanosleep nearbyint nearbyintf nearbyintl nextafter
+    nextafterf nextafterl nexttoward nexttowardf nexttowardl offsetof pclose perror pid_t popen pow
+    powf powl printf ptrdiff_t putc putc_unlocked putchar putchar_unlocked puts qsort rand rand_r
+    realloc remainder remainderf remainderl remove remquo remquof remquol rename rewind rint rintf
+    rintl round roundf roundl scalbln scalblnf scalblnl scalbn scalbnf scalbnl scanf
+    sched_get_priority_max sched_get_priority_min sched_getparam sched_getscheduler sched_param
+    sched_rr_get_interval sched_setparam sched_setscheduler sched_yield setbuf setvbuf sigevent
+    signbit signgam sin sinf sinh sinhf sinhl sinl size_t snprintf sprintf sqrt sqrtf sqrtl srand
+    sscanf stderr stdin stdout strcat strchr strcmp strcoll strcpy strcspn strerror strftime strlen
+    strncat strncmp strncpy strpbrk strrchr strspn strstr strtod strtof strtok strtok_r strtol
+    strtold strtoll strtoul strtoull strxfrm system tan tanf tanh tanhf tanhl tanl tgamma tgammaf
+    tgammal time time_t timer_create timer_delete timer_getoverrun timer_gettime timer_settime
+    timer_t timespec timezone tm tmpfile tmpnam trunc truncf truncl tzname tzset ungetc va_list
+    vfprintf vfscanf vprintf vscanf vsnprintf vsprintf vsscanf wchar_t wcstombs wctomb
+""".split())
+#: Identifiers of the templates' own C code that a function of that name would collide with or
+#: be shadowed by (the locals of the batch drivers, the example program's helpers, its file).
+C_TEMPLATE_NAMES = frozenset("main read_line segment_names expected_header N_COLUMNS arg res t t0 t1 in out "
+                             "iw w mem example".split())
+#: Prefixes of identifiers of CasADi's runtime, gidsym's templates and POSIX threads.
+C_RESERVED_PREFIXES = ("casadi_", "gidsym_", "pthread_", "PTHREAD_", "__")
+
+
+def check_identifier(kind: str, name: str, symbol: bool = True, error: type = ValueError) -> str:
+    """``name`` if it is a C identifier and, for a ``symbol`` (a function or library prefix),
+    none of the C library's or the emitted code's own identifiers; else ``error`` naming
+    ``kind`` (e.g. the chain file field it comes from) and why."""
+    if not isinstance(name, str) or not _IDENT.match(name) or name in NOT_IDENTIFIERS:
+        raise error(f"{kind} {name!r}: expected a C identifier (letters, digits, _; not a C keyword)")
+    if symbol:
+        why = None
+        if name in C_LIBRARY:
+            why = ("is an identifier of the C library the generated code includes "
+                   "(math.h, stdio.h, stdlib.h, string.h, pthread.h)")
+        elif name in C_TEMPLATE_NAMES:
+            why = "is a name of the generated code itself (batch drivers, example program)"
+        elif name.startswith(C_RESERVED_PREFIXES):
+            why = ("starts with a prefix reserved for CasADi's, gidsym's and POSIX threads' symbols "
+                   f"({', '.join(C_RESERVED_PREFIXES)})")
+        if why:
+            raise error(f"{kind} {name!r} {why}: the C code would not build; choose another name")
+    return name
