@@ -103,7 +103,7 @@ def test_native_build_rounds_like_the_default_on_every_frame():
     """march="native" (8-frame vectors on AVX-512) and simd=False (the whole-chain code) give
     the same bits on every frame, the tail frames of the vector path included. This case hit a
     1-ulp difference in F_scs when gcc's SLP vectoriser fused operations of the scalar
-    whole-chain code under -march (c_build adds -fno-tree-slp-vectorize there)."""
+    whole-chain code under -march (gidsym.compiled.toolchain adds -fno-tree-slp-vectorize there)."""
     from gidsym.reference.cases import batch_inputs, random_chain, smooth_motion
 
     chain = random_chain(1, np.random.default_rng(301))
