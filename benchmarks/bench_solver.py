@@ -12,11 +12,11 @@ C-contiguous float64, so N = 1e6 streams from memory. Columns (ns per frame, bes
 * ``C 1t``, ``C 2t``: ``solver(**arrays, threads=k)``, the whole call a user makes (validation
   by gidsym.backends.batch.prepare, the quaternion check in C, output allocation);
 * ``C 1t native``, ``C 2t native``: the same built with ``march="native"``: with AVX the
-  per-segment kernels over vectors of 8 (AVX-512) or 4 frames (gidsym/backends/c_lanes.py);
+  per-segment kernels over vectors of 8 (AVX-512) or 4 frames (gidsym/codegen/simd.py);
 * ``kernel``: the compiled batch loop alone (preallocated outputs, no validation, 1 thread);
 * ``C blocked``, ``C blocked native``: ``solver.run_blocked(blocked, out=previous)`` on data
   already packed by ``solver.pack`` (the optional blocked layout of
-  gidsym/backends/c_blocked.py, vectors of frames read and written contiguously; packing, done
+  gidsym/compiled/blocked.py, vectors of frames read and written contiguously; packing, done
   once, and unpacking are NOT timed; 1 thread), the default and the ``march="native"`` build;
 * ``CasADi VM``: ``f.map(N)`` (constants not repeated) evaluated through ``Function.buffer()``
   on the same memory (zero-copy; building the map is not timed);

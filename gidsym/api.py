@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Dict
+from typing import Any, Dict
 
 import numpy as np
 
@@ -45,7 +45,8 @@ def evaluate(
     if backend == "c":
         from .compiled.solver import compile as compile_solver
 
-        return compile_solver(chain, entry=entry, form=form)(scs=scs, **arrays)
+        named: Dict[str, Any] = dict(arrays)  # validated by the solver, whatever their type
+        return compile_solver(chain, entry=entry, form=form)(scs=scs, **named)
     batch = prepare(chain, arrays, entry=entry)
     if backend == "numpy":
         from .backends import numpy_ref

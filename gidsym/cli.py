@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING, List, Optional, Tuple
+from typing import TYPE_CHECKING, Any, Dict, List, Optional, Tuple
 
 import numpy as np
 
@@ -49,7 +49,7 @@ def _peaks_per_kg(result: Result) -> List[str]:
 
 #: The demo's trial: one synthetic gait cycle with 0.5 s recorded before and after it, so that
 #: the filter's edge effects fall outside the cycle (as in a lab trial).
-DEMO_TRIAL = dict(margin_s=0.5)
+DEMO_MARGIN_S = 0.5
 
 
 def _demo_backend(requested: Optional[str], chain: Chain) -> Tuple[str, str]:
@@ -83,7 +83,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
     from .lab.process import chain_for, process
     from .lab.synthetic import gait, gait_result
 
-    trial = gait(**DEMO_TRIAL)
+    trial = gait(margin_s=DEMO_MARGIN_S)
     backend, why = _demo_backend(args.backend, chain_for(trial))
     res = process(trial, backend=backend)
     std = {k: runner._std_value(v) for k, v in runner.parse_uncertainty(args.uncertainty or [])}
@@ -101,7 +101,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
     for line in _peaks_per_kg(res):
         print(line)
     print("self-check against the same trial's exact (analytic) derivatives, over the gait cycle:")
-    exact = gait_result(**DEMO_TRIAL)
+    exact = gait_result(margin_s=DEMO_MARGIN_S)
     sel = outputs.cycle_frames(res)
     m = trial.body_mass
     Mp, Me = (r.joint_wrench("jcs")["M"][sel] / m for r in (res, exact))
@@ -109,7 +109,8 @@ def cmd_demo(args: argparse.Namespace) -> int:
         d, peak = np.abs(Mp[:, i] - Me[:, i]).max(), np.abs(Me[:, i]).max()
         print(f"  {j:6s} max |M processed − M exact| = {d:.4f} N·m/kg ({100 * d / peak:.2f} % of its peak "
               f"{peak:.3f} N·m/kg)")
-    ref = evaluate(res.chain, "numpy", entry=res.entry, **res.inputs)
+    inputs: Dict[str, Any] = dict(res.inputs)
+    ref = evaluate(res.chain, "numpy", entry=res.entry, **inputs)
     diff = max(float(np.nanmax(np.abs(ref[k] - getattr(res, k)))) for k in ("F", "M"))
     print(f"  backend {backend} vs the numpy reference on the same inputs: max |difference| = {diff:.3g} (N, N·m)")
     if unc is not None:
@@ -124,13 +125,14 @@ def cmd_info(args: argparse.Namespace) -> int:
 
     chain = _chain(args)
     model = SymbolicModel(chain)
-    f = model.function()
+    model.function()  # builds the CasADi function: a chain that cannot be built fails here
     print(f"chain {chain.name!r}: {chain.n} segments, loads {dict((k, chain.names[v]) for k, v in chain.loads.items())}")
     for i, nm in enumerate(chain.names):
         print(f"  {i:2d} {nm:12s} parent {chain.parent_name(i) or '(root)'}")
     print("inputs:")
     for s in model.signature().inputs:
-        print(f"  {s.name:10s} {s.rows}x{s.cols(chain.n):<3d} batch {s.batch_shape():12s} {s.frame:9s} {s.unit:8s} {s.description}")
+        print(f"  {s.name:10s} {s.rows}x{s.cols(chain.n):<3d} batch {s.batch_shape():12s} {s.frame:9s} {s.unit:8s} "
+              f"{s.description}")
     print("outputs:")
     for s in model.signature().outputs:
         print(f"  {s.name:10s} {s.rows}x{s.cols(chain.n):<3d} {s.frame:9s} {s.unit:8s} {s.description}")

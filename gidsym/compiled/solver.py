@@ -54,7 +54,7 @@ from ..codegen.templates import templates_dir
 from ..core.signature import Signature
 from ..errors import InputError
 from ..model.chain import Chain
-from . import blocked as c_blocked
+from . import blocked as blocked_layout
 from .blocked import Blocked
 from .cache import BuiltLibrary, build_library, cache_root, recipe, recipe_lookup, recipe_record
 from .library import CompiledLibrary, functions_manifest, load_or_rebuild
@@ -146,19 +146,19 @@ class Solver:
         per-frame slots ``(B, S, W)``, ``W = self.lanes``, ``B = ceil(T / W)``. Done once;
         then :meth:`run_blocked` reads contiguous vectors of frames."""
         batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=True)
-        return c_blocked.pack_batch(batch, self.lanes)
+        return blocked_layout.pack_batch(batch, self.lanes)
 
     def run_blocked(self, blocked: Blocked, threads: int = 1, scs: bool = False,
                     out: Optional[Blocked] = None) -> Blocked:
         """Evaluate packed inputs (:meth:`pack`): a :class:`~gidsym.compiled.blocked.Blocked`
         of ``F``, ``M`` (and ``F_scs``, ``M_scs`` when ``scs``), each ``(B, 3 n, W)``, ICS (SCS),
         bitwise identical to :meth:`__call__`'s. ``out``: a previous result to write into."""
-        return c_blocked.run(self.library, self.name, self._inputs, self.chain.n, blocked, threads=threads, scs=scs,
+        return blocked_layout.run(self.library, self.name, self._inputs, self.chain.n, blocked, threads=threads, scs=scs,
                              out=out)
 
     def unpack(self, result: Blocked) -> Dict[str, np.ndarray]:
         """:meth:`run_blocked`'s result as ``{name: (T, n, 3)}`` arrays, as :meth:`__call__` returns."""
-        return c_blocked.unpack(self.chain.n, result)
+        return blocked_layout.unpack(self.chain.n, result)
 
 
 def build_solver_library(

@@ -12,7 +12,7 @@ import pytest
 
 import gidsym
 from gidsym.reference.cases import batch_inputs, random_chain, random_tree, rel_err, smooth_motion
-from gidsym.codegen import simd as c_lanes
+from gidsym.codegen import simd
 
 
 def _cpuinfo():
@@ -70,18 +70,18 @@ def test_short_batches_and_offsets(pairs):
 
 
 def test_kernels_are_printed_from_the_model():
-    fns = c_lanes.step_functions("quaternion", "lean")
+    fns = simd.step_functions("quaternion", "lean")
     assert [str(x) for x in fns["step"].name_in()] == ["p", "pddot", "q", "qdot", "qddot", "mass", "com",
                                                         "inertia", "gravity", "Fd", "Md"]
-    code = c_lanes.lane_code(fns["step"], "k")
+    code = simd.lane_code(fns["step"], "k")
     assert code.count("r[") == 6 and "static void k(" in code
-    motion = c_lanes.step_functions("motion", "lean")["step"]
+    motion = simd.step_functions("motion", "lean")["step"]
     assert "omega" in motion.name_in()
     import casadi as ca
 
     x = ca.SX.sym("x")
     with pytest.raises(NotImplementedError, match="not printed over lanes"):
-        c_lanes.lane_code(ca.Function("g", [x], [ca.sin(x)]), "g")
+        simd.lane_code(ca.Function("g", [x], [ca.sin(x)]), "g")
 
 
 def test_motion_entry_lanes(pairs):
