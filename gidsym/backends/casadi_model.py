@@ -34,6 +34,7 @@ class SymbolicModel:
         self.chain = chain
         self.form = form
         self.entry = entry
+        self._functions: Dict[Tuple[str, str, str, bool, str | None, bool], ca.Function] = {}
 
     def signature(self, bsp: str = "input", scs: bool = False) -> Signature:
         return Signature(self.chain, entry=self.entry, bsp=bsp, scs=scs)
@@ -64,15 +65,18 @@ class SymbolicModel:
         their entries for non-free segments are then unused). ``scs``: also output
         ``F_scs``, ``M_scs``. ``cse``: CasADi's common subexpression elimination.
         """
-        ins, outs, sig = self.expressions(bsp, scs)
-        return ca.Function(
-            name or self.chain.name,
-            ins,
-            outs,
-            [s.name for s in sig.inputs],
-            [s.name for s in sig.outputs],
-            {"cse": cse},
-        )
+        key = (self.form, self.entry, bsp, scs, name, cse)
+        if key not in self._functions:  # built once per model and options (a deep chain takes a while)
+            ins, outs, sig = self.expressions(bsp, scs)
+            self._functions[key] = ca.Function(
+                name or self.chain.name,
+                ins,
+                outs,
+                [s.name for s in sig.inputs],
+                [s.name for s in sig.outputs],
+                {"cse": cse},
+            )
+        return self._functions[key]
 
     def operation_count(self, bsp: str = "input", scs: bool = False) -> int:
         """Arithmetic operations of the function after CSE (inputs, outputs, constants excluded)."""

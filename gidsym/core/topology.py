@@ -36,15 +36,22 @@ class Topology:
         the order of the operations of every model built from it.
         """
         n = len(parent)
-        children = tuple(tuple(j for j in range(n) if parent[j] == i) for i in range(n))
+        kids: List[List[int]] = [[] for _ in range(n)]
+        for j, p in enumerate(parent):
+            if p >= 0:
+                kids[p].append(j)  # j increasing: each list is sorted
+        children = tuple(tuple(k) for k in kids)
+        # iterative post-order (a chain of thousands of segments exceeds Python's recursion limit)
         order: List[int] = []
-
-        def visit(i: int) -> None:
-            for j in children[i]:
-                visit(j)
-            order.append(i)
-
-        visit(list(parent).index(-1))
+        stack: List[Tuple[int, int]] = [(list(parent).index(-1), 0)]
+        while stack:
+            i, k = stack[-1]
+            if k < len(children[i]):
+                stack[-1] = (i, k + 1)
+                stack.append((children[i][k], 0))
+            else:
+                stack.pop()
+                order.append(i)
         return cls(tuple(parent), children, tuple(order), tuple(tuple(lds) for lds in segment_loads))
 
     @property

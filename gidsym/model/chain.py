@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+import numbers
 import re
 import tomllib
 from dataclasses import dataclass, field, replace
@@ -58,24 +59,40 @@ def check_name(kind: str, name: object, where: str = "") -> str:
 
 
 def check_mass(value: object, what: str, allow_zero: bool = False) -> float:
+    """One real, finite mass in kg (> 0, or ≥ 0 with ``allow_zero``), as a Python float.
+
+    Refused (rather than converted with a changed meaning): booleans, complex numbers (numpy's
+    would keep their real part), strings, masked arrays (their mask would be ignored) and arrays
+    of more than one value."""
     if isinstance(value, (bool, np.bool_)):
-        raise ChainError(f"{what}: expected a number (kg), got the boolean {value!r}")
+        raise ChainError(f"{what}: expected a number (kg), got the boolean {_shown(value)}")
+    if isinstance(value, np.ma.MaskedArray):
+        raise ChainError(f"{what}: masked arrays are not accepted (the mask would be ignored); give a number (kg)")
+    if isinstance(value, (complex, np.complexfloating)):
+        raise ChainError(f"{what}: expected a real number (kg), got a complex number {_shown(value)}")
+    if isinstance(value, np.ndarray):
+        if value.shape != ():
+            raise ChainError(f"{what}: expected one number (kg), got an array of shape {value.shape}")
+        if value.dtype.kind not in "iuf":
+            raise ChainError(f"{what}: expected a real number (kg), got a {value.dtype} array {_shown(value)}")
+    elif not isinstance(value, numbers.Real):
+        raise ChainError(f"{what}: expected a number (kg), got {_shown(value)}")
     try:
-        m = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise ChainError(f"{what}: expected a number (kg), got {value!r}") from None
+        m = float(value)
+    except (TypeError, ValueError, OverflowError):
+        raise ChainError(f"{what}: expected a number (kg), got {_shown(value)}") from None
     if not math.isfinite(m) or m < 0 or (m == 0 and not allow_zero):
         bound = "≥ 0" if allow_zero else "> 0"
-        raise ChainError(f"{what}: expected a finite mass {bound} kg, got {value!r}")
+        raise ChainError(f"{what}: expected a finite mass {bound} kg, got {_shown(value)}")
     return m
 
 
 def check_vector3(value: object, what: str) -> Vector3:
-    arr = np.asarray(value, dtype=float) if _is_numeric_seq(value) else None
+    arr = _real_array(value, what)
     if arr is None or arr.shape != (3,):
-        raise ChainError(f"{what}: expected 3 numbers (x, y, z in m, SCS), got {value!r}")
+        raise ChainError(f"{what}: expected 3 numbers (real: x, y, z in m, SCS), got {_shown(value)}")
     if not np.all(np.isfinite(arr)):
-        raise ChainError(f"{what}: expected finite numbers, got {value!r}")
+        raise ChainError(f"{what}: expected finite numbers, got {_shown(value)}")
     return (float(arr[0]), float(arr[1]), float(arr[2]))
 
 
@@ -83,38 +100,68 @@ def check_inertia(value: object, what: str) -> Tensor3:
     """A symmetric, physical 3×3 inertia tensor (kg·m², at the centre of mass, SCS).
 
     Physical: principal moments ≥ 0 satisfying the triangle inequality ``I1 + I2 ≥ I3``
-    (a real mass distribution), to a relative tolerance of ``INERTIA_RTOL``.
+    (a real mass distribution), to a relative tolerance of ``INERTIA_RTOL``. The check is made
+    on the tensor divided by its largest entry, so it holds at any magnitude; a tensor whose
+    entries overflow float64 arithmetic when summed (|I| near 1e308) is refused.
     """
-    arr = np.asarray(value, dtype=float) if _is_numeric_seq(value) else None
+    arr = _real_array(value, what)
     if arr is None or arr.shape != (3, 3):
-        raise ChainError(f"{what}: expected a 3×3 tensor (kg·m², SCS, at the CoM), got {value!r}")
+        raise ChainError(f"{what}: expected a 3×3 tensor of real numbers (kg·m², SCS, at the CoM), got {_shown(value)}")
     if not np.all(np.isfinite(arr)):
         raise ChainError(f"{what}: expected finite numbers, got {arr.tolist()}")
-    scale_ = max(float(np.max(np.abs(arr))), 1e-300)
-    asym = float(np.max(np.abs(arr - arr.T)))
-    if asym > INERTIA_RTOL * scale_:
+    with np.errstate(over="ignore"):
+        total = 2.0 * float(np.sum(np.abs(arr)))
+    if not math.isfinite(total):
         raise ChainError(
-            f"{what}: the tensor is not symmetric (max |I - Iᵀ| = {asym:.3g} kg·m²); "
+            f"{what}: entries too large (largest |I| = {float(np.max(np.abs(arr))):.3g} kg·m²): the model's sums "
+            "overflow float64; give the tensor in kg·m²"
+        )
+    scale_ = float(np.max(np.abs(arr)))
+    unit = arr / scale_ if scale_ > 0 else arr
+    asym = float(np.max(np.abs(unit - unit.T)))
+    if asym > INERTIA_RTOL:
+        raise ChainError(
+            f"{what}: the tensor is not symmetric (max |I - Iᵀ| = {asym * scale_:.3g} kg·m²); "
             "give the full symmetric tensor, products of inertia as tensor elements"
         )
-    principal = np.sort(np.linalg.eigvalsh(0.5 * (arr + arr.T)))
-    tol = INERTIA_RTOL * scale_
+    try:
+        principal = np.sort(np.linalg.eigvalsh(0.5 * (unit + unit.T)))
+    except np.linalg.LinAlgError as e:  # not expected on a finite, normalised tensor
+        raise ChainError(f"{what}: cannot compute the principal moments ({e})") from None
+    tol = INERTIA_RTOL
     if principal[0] < -tol or principal[0] + principal[1] < principal[2] - tol:
         raise ChainError(
             f"{what}: not a physical inertia tensor: principal moments "
-            f"{principal.tolist()} kg·m² must be ≥ 0 and satisfy I1 + I2 ≥ I3"
+            f"{(principal * scale_).tolist()} kg·m² must be ≥ 0 and satisfy I1 + I2 ≥ I3"
         )
     return tuple(tuple(float(x) for x in row) for row in arr)  # type: ignore[return-value]
 
 
-def _is_numeric_seq(value: object) -> bool:
-    """A (nested) sequence of real numbers, booleans excluded."""
+def _shown(value: object) -> str:
+    """``repr(value)`` on one line (numpy prints arrays over several)."""
+    return " ".join(repr(value).split())
+
+
+def _real_array(value: object, what: str) -> np.ndarray | None:
+    """``value`` as a float64 array when it is a (nested) sequence or array of real numbers;
+    ``None`` for anything else (booleans, complex, strings, objects). A masked array, at any
+    level, is refused: its mask would be ignored."""
+    stack, seen = [value], 0
+    while stack and seen < 64:  # a 3×3 tensor has 13 nodes; anything bigger fails the shape check
+        v = stack.pop()
+        seen += 1
+        if isinstance(v, np.ma.MaskedArray):
+            raise ChainError(f"{what}: masked arrays are not accepted (the mask would be ignored); give the values")
+        if isinstance(v, (list, tuple)):
+            stack.extend(v)
     try:
         arr = np.asarray(value)
         items = np.asarray(value, dtype=object).ravel()
-    except (TypeError, ValueError):
-        return False
-    return arr.dtype.kind in "iuf" and not any(isinstance(x, (bool, np.bool_)) for x in items)
+    except (TypeError, ValueError, OverflowError):
+        return None
+    if arr.dtype.kind not in "iuf" or any(isinstance(x, (bool, np.bool_)) for x in items):
+        return None
+    return arr.astype(float)
 
 
 @dataclass(frozen=True)
@@ -190,9 +237,13 @@ class Chain:
             v = getattr(s, f)
             if isinstance(v, str) and v != FREE:
                 raise ChainError(f"{what(f)}: expected a value or {FREE!r}, got {v!r}")
+        if s.loads is not None and not isinstance(s.loads, (list, tuple)):
+            # a set (or a mapping, a string, a number) has no order or is not a list of names at
+            # all; the order of the loads is the order of the inputs (and of the chain's hash)
+            unordered = hasattr(s.loads, "__iter__") and not isinstance(s.loads, (str, bytes))
+            hint = "; the order of the names is the order of the inputs, so a set is not accepted" if unordered else ""
+            raise ChainError(f"{what('loads')}: expected a list or tuple of load names, got {s.loads!r}{hint}")
         loads = None if s.loads is None else tuple(s.loads)
-        if isinstance(s.loads, str):
-            raise ChainError(f"{what('loads')}: expected a list of load names, got {s.loads!r}")
         for ld in loads or ():
             check_name("load", ld, self._where(s.name, "loads"))
         if s.parent is not None:
@@ -227,16 +278,19 @@ class Chain:
                     plist.append(index[s.parent])
             parent = tuple(plist)
             roots = [names[i] for i, p in enumerate(parent) if p < 0]
-            for i in range(len(segs)):  # cycles: follow parents, at most n steps
-                seen, j = [i], parent[i]
-                while j >= 0:
-                    if j in seen:
-                        cyc = " → ".join(names[k] for k in seen[seen.index(j):] + [j])
-                        raise ChainError(
-                            f"{self._where(names[i], 'parent')}cycle in the tree: {cyc}"
-                        )
-                    seen.append(j)
+            # cycles: follow parents, each segment once (0 unseen, 1 on the current path, 2 reaches the root)
+            state = [0] * len(segs)
+            for i in range(len(segs)):
+                path, j = [], i
+                while j >= 0 and state[j] == 0:
+                    state[j] = 1
+                    path.append(j)
                     j = parent[j]
+                if j >= 0 and state[j] == 1:
+                    cyc = " → ".join(names[k] for k in path[path.index(j):] + [j])
+                    raise ChainError(f"{self._where(names[i], 'parent')}cycle in the tree: {cyc}")
+                for k in path:
+                    state[k] = 2
             if len(roots) != 1:
                 where = self._where(roots[-1], "name") if roots else ""
                 raise ChainError(
@@ -369,10 +423,10 @@ class Chain:
         """Read a chain file (TOML); errors name the file and line of the offending field."""
         path = Path(path)
         try:
-            text = path.read_text()
+            data = path.read_bytes()
         except OSError as e:
             raise ChainError(f"{path}: cannot read chain file: {e.strerror}") from None
-        return cls.from_toml(text, str(path))
+        return cls.from_toml(_utf8(data, path), str(path))
 
     @classmethod
     def from_toml(cls, text: str, filename: str = "<string>") -> "Chain":
@@ -422,6 +476,23 @@ class Chain:
         if (-1, "name") in source:
             by_name[("", "chain")] = source[(-1, "name")]
         return cls(segments, name=doc.get("name", "chain"), source=by_name)
+
+
+def _utf8(data: bytes, path: Path) -> str:
+    """The text of a chain file, which must be UTF-8 (TOML's encoding; a UTF-8 byte order mark is
+    allowed); otherwise a ChainError naming the first undecodable byte's line and column."""
+    if data.startswith(b"\xef\xbb\xbf"):
+        data = data[3:]
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = data.count(b"\n", 0, e.start) + 1
+        column = e.start - (data.rfind(b"\n", 0, e.start) + 1) + 1
+        guess = " (it looks like UTF-16)" if data[:2] in (b"\xff\xfe", b"\xfe\xff") else ""
+        raise ChainError(
+            f"{path}: not UTF-8 text{guess}: byte 0x{data[e.start]:02x} at line {line}, column {column} "
+            f"(offset {e.start}); a chain file must be UTF-8: convert it (e.g. iconv -f latin1 -t utf-8)"
+        ) from None
 
 
 def _toml_str(s: str) -> str:
