@@ -67,12 +67,35 @@ class Batch:
 
 
 def _as_float(name: str, value: object) -> np.ndarray:
-    if isinstance(value, np.ma.MaskedArray):
-        raise InputError(f"input {name!r}: masked arrays are not accepted; mark missing frames with NaN")
-    arr = np.asarray(value)
+    """``value`` as a float64 array. Refused rather than converted with a changed meaning:
+    masked arrays (their mask would be ignored), complex (numpy keeps the real part), boolean,
+    object, string and other non-real dtypes, also as the items of a (nested) list."""
+    if not isinstance(value, np.ndarray) or isinstance(value, np.ma.MaskedArray):
+        _check_items(name, value)
+    try:
+        arr = np.asarray(value)
+    except (TypeError, ValueError) as e:
+        raise InputError(f"input {name!r}: expected a float array, got {type(value).__name__} ({e})") from None
     if arr.dtype.kind not in "iuf":
         raise InputError(f"input {name!r}: expected a float array, got dtype {arr.dtype}")
     return arr.astype(np.float64, copy=False)
+
+
+def _check_items(name: str, value: object) -> None:
+    """Refuse masked arrays and booleans, complex numbers or strings anywhere in a nested list
+    (numpy would convert ``[True, 0.5]`` or ``[masked_array, ...]`` to plain floats)."""
+    stack = [value]
+    while stack:
+        v = stack.pop()
+        if isinstance(v, np.ma.MaskedArray):
+            raise InputError(f"input {name!r}: masked arrays are not accepted; mark missing frames with NaN")
+        if isinstance(v, np.ndarray):
+            if v.dtype.kind not in "iuf":
+                raise InputError(f"input {name!r}: expected a float array, got an item of dtype {v.dtype}")
+        elif isinstance(v, (list, tuple)):
+            stack.extend(v)
+        elif isinstance(v, (bool, np.bool_, complex, np.complexfloating, str, bytes)):
+            raise InputError(f"input {name!r}: expected real numbers, got the item {v!r} ({type(v).__name__})")
 
 
 def prepare(
@@ -161,7 +184,8 @@ def check_quaternions(chain: Chain, q: np.ndarray) -> None:
 
 
 def _check_quaternions(chain: Chain, q: np.ndarray) -> None:
-    norm = np.linalg.norm(q, axis=-1)
+    with np.errstate(all="ignore"):  # 1e300 overflows to inf: refused below, silently (as every backend)
+        norm = np.linalg.norm(q, axis=-1)
     bad = np.abs(norm - 1.0) > QUAT_NORM_TOL  # NaN frames compare False: missing data passes
     if np.any(bad):
         t, i = np.argwhere(bad)[0]

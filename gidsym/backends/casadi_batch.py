@@ -4,10 +4,15 @@ from __future__ import annotations
 
 from typing import Dict
 
+import casadi as ca
 import numpy as np
 
 from .batch import Batch
 from .casadi_model import cached_function
+
+#: Frames per call of the CasADi virtual machine: its arguments and results are copied into
+#: CasADi matrices, so one call over 10⁶ frames held several GB; chunks bound that memory.
+CHUNK_FRAMES = 65536
 
 
 def slot_args(batch: Batch) -> Dict[str, np.ndarray]:
@@ -20,9 +25,23 @@ def slot_args(batch: Batch) -> Dict[str, np.ndarray]:
 
 
 def evaluate(batch: Batch, form: str = "lean", scs: bool = False) -> Dict[str, np.ndarray]:
-    """Wrenches ``F``, ``M`` (T, n, 3), ICS (and ``F_scs``, ``M_scs`` in each SCS)."""
+    """Wrenches ``F``, ``M`` (T, n, 3), ICS (and ``F_scs``, ``M_scs`` in each SCS).
+
+    Frames are evaluated :data:`CHUNK_FRAMES` at a time (each frame is independent: the result
+    is bitwise the one of a single ``map(T)``, at a bounded memory)."""
     sig = batch.signature
     f = cached_function(sig.chain, form, sig.entry, "input", scs)
-    res = f.map(batch.T)(**slot_args(batch))
-    n = sig.chain.n
-    return {k: np.asarray(v).T.reshape(batch.T, n, 3).copy() for k, v in res.items()}
+    n, T = sig.chain.n, batch.T
+    args = slot_args(batch)
+    cols = {slot.name: slot.cols(n) for slot in sig.inputs if slot.per_frame}
+    out = {name: np.empty((T, n, 3)) for name in f.name_out()}
+    maps: Dict[int, ca.Function] = {}
+    step = max(1, int(CHUNK_FRAMES))
+    for t0 in range(0, T, step):
+        k = min(step, T - t0)
+        if k not in maps:
+            maps[k] = f.map(k)
+        chunk = {name: a[:, t0 * cols[name]:(t0 + k) * cols[name]] if name in cols else a for name, a in args.items()}
+        for name, v in maps[k](**chunk).items():
+            out[name][t0:t0 + k] = np.asarray(v).T.reshape(k, n, 3)
+    return out

@@ -40,7 +40,8 @@ def stack(vectors: Sequence[Vec3], T: int) -> np.ndarray:
 def evaluate(batch: Batch, form: str = "lean", scs: bool = False) -> Dict[str, np.ndarray]:
     """Wrenches ``F``, ``M`` (T, n, 3), ICS (and ``F_scs``, ``M_scs`` in each SCS)."""
     segs, loads, gravity = segment_inputs(batch.signature, accessors(batch))
-    with np.errstate(invalid="ignore"):
+    # IEEE results (inf, NaN) without warnings, as the C and CasADi backends give them
+    with np.errstate(all="ignore"):
         wrenches = tree_wrenches(batch.signature.chain.topology, segs, loads, gravity, form)
         out = {"F": stack([F for F, _ in wrenches], batch.T), "M": stack([M for _, M in wrenches], batch.T)}
         if scs:
