@@ -28,7 +28,7 @@ from typing import Any, Tuple, Union
 
 import numpy as np
 
-from ..errors import DataError
+from ..errors import ChainError, DataError
 from ..model.chain import Chain, Segment
 from .frames import frame_from_natural
 from .notes import info
@@ -152,7 +152,12 @@ def read_dumas_mat(folder: Union[str, Path], rate: float = 100.0, limb: str | No
                             f"{m.shape}, {c.shape}, {I.shape}")
         segments.append(Segment(names[j], mass=float(m[0]), com=tuple(c), inertia=tuple(map(tuple, I)),  # type: ignore[arg-type]
                                 loads=(spec.load,) if j == 0 else ()))
-    chain = Chain(segments, name=f"dumas_{limb}_limb")
+    try:
+        chain = Chain(segments, name=f"dumas_{limb}_limb")
+    except ChainError as e:  # the BSPs are the file's: name it and the struct's index
+        bad = [j for j, nm in enumerate(names) if f"segment {nm!r}" in str(e)]
+        where = f"Segment({bad[0] + 2}) ({names[bad[0]]})" if bad else "Segment"
+        raise ChainError(f"{seg_path}: {where}: {e}") from None
     load = Load(cop=q[0][:, 3:6].copy(), grf=-F0[:, 0, :].T, grm=-M0[:, 0, :].T, segment=names[0])
     on = np.flatnonzero(np.linalg.norm(load.grf, axis=1) > contact_n)
     strike, off = spec.events
