@@ -144,8 +144,11 @@ def cmd_info(args: argparse.Namespace) -> int:
 
 def cmd_run(args: argparse.Namespace) -> int:
     """Process a trial (or a folder of trials) and write CSV, .sto and PNG outputs."""
+    from ._fs import recover
     from .lab import runner
 
+    for note in recover(args.out):  # a write into it that was killed: completed or rolled back first
+        print(f"gidsym: note: {note}", file=sys.stderr)
     paths = runner.find_trials(Path(args.trial))
     opts = runner.RunOptions(out=args.out, chain_file=args.chain, preset=args.preset, frame=args.frame,
                              projection=args.projection, derivatives=args.derivatives, cutoff_hz=args.cutoff,

@@ -61,11 +61,11 @@ def test_write_files_rolls_back_on_failure(tmp_path, monkeypatch):
     calls = []
     real = _fs.write_temp
 
-    def failing(path, data):
+    def failing(path, data, **kw):
         calls.append(path)
         if len(calls) == 3:
             raise OSError(28, "No space left on device")
-        return real(path, data)
+        return real(path, data, **kw)
 
     monkeypatch.setattr(_fs, "write_temp", failing)
     (tmp_path / "keep.txt").write_text("x")
