@@ -15,7 +15,8 @@ the time column first.
 
 Nothing is half written: all contents are rendered before the first file is written, every
 file goes to a temporary name, then all are renamed into place; if anything fails the old
-files are restored (:func:`write_files`).
+files are restored, and a write killed midway is rolled back by the next write into the
+folder (:func:`gidsym._fs.write_files` and its journal).
 """
 
 from __future__ import annotations

@@ -6,23 +6,29 @@ or folders is a set of trials. Each trial is processed by ``gidsym.process`` wit
 given, then :func:`gidsym.lab.files.write_outputs` writes ``STEM.csv``, ``STEM.sto``,
 ``STEM_notes.txt`` (every note, NaN frames per joint), ``STEM_moments.png`` and
 ``STEM_power.png`` into the output folder, ``STEM`` being the file's
-stem and the side (``walk_right``) or the folder's name (:func:`trial_stem`; two trials of one
+stem and the side (``walk_right``) or the folder's real name (:func:`trial_stem`; two trials of one
 stem are refused before anything is written). A trial that fails is reported with its reason and the others go
 on; nothing of a failed trial is left half written.
+
+Every trial runs in a worker process (:func:`run_many`, also with one job): a reader or a
+compiled library that crashes the process (a damaged C3D file can segfault ezc3d) ends that
+trial only, reported as ``crashed: signal 11 in the C3D reader``; a new worker takes the rest.
 """
 
 from __future__ import annotations
 
+import multiprocessing
 import os
+import signal
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
-from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
+from multiprocessing.connection import Connection, wait
 from pathlib import Path
-from typing import Any, Dict, List, Optional, TextIO, Tuple, Union
+from typing import Any, Callable, Dict, List, Optional, TextIO, Tuple, Union
 
-from ..errors import GidsymError
+from .._fs import recover
+from ..errors import DataError, GidsymError
 from ..model.chain import Chain
 from .c3d import read_c3d
 from .files import nan_summary, table, write_outputs
@@ -61,7 +67,8 @@ def parse_uncertainty(specs: List[str]) -> Tuple[Tuple[str, str], ...]:
     """``["mass=10%,com=0.02", "inertia=20%"]`` → ``(("mass", "10%"), ("com", "0.02"),
     ("inertia", "20%"))``: ``NAME=STD`` items, comma-separated, names as :func:`gidsym.propagate`
     takes them, ``STD`` a number in the input's unit or a percentage. A malformed item raises
-    :class:`GidsymError`; the names are checked against each trial's chain."""
+    :class:`GidsymError`, and so does a name given twice (``mass=10%,mass=5%``); the names are
+    checked against each trial's chain."""
     out: List[Tuple[str, str]] = []
     for spec in specs:
         for item in filter(None, (x.strip() for x in spec.split(","))):
@@ -76,6 +83,10 @@ def parse_uncertainty(specs: List[str]) -> Tuple[Tuple[str, str], ...]:
             if not ok:
                 raise GidsymError(f"--uncertainty {item!r}: expected NAME=STD, e.g. mass=10% or com=0.02 "
                                   "(names as gidsym.propagate takes them: mass, com, inertia, bsp, foot.mass, cop...)")
+            earlier = next((v for n, v in out if n == name), None)
+            if earlier is not None:
+                raise GidsymError(f"--uncertainty: parameter {name!r} given twice ({earlier} and {value}): "
+                                  "give each name once")
             out.append((name, value))
     return tuple(out)
 
@@ -113,23 +124,30 @@ def find_trials(path: Path) -> List[Path]:
         if path.suffix.lower() == ".c3d":
             return [path]
         if path.suffix.lower() == ".mat" and is_dumas_folder(path.parent):
-            return [path.parent]
+            return [_named(path.parent)]
         raise GidsymError(f"trial {str(path)!r}: expected a .c3d file or a folder of Dumas's toolbox "
                           f"(with {DUMAS_MARK}), or a folder of such trials")
     if is_dumas_folder(path):
-        return [path]
+        return [_named(path)]
     found = sorted(p for p in path.iterdir() if (p.is_file() and p.suffix.lower() == ".c3d") or is_dumas_folder(p))
     if not found:
         raise GidsymError(f"folder {str(path)!r} holds no trial: no .c3d file and no folder with {DUMAS_MARK}")
     return found
 
 
+def _named(folder: Path) -> Path:
+    """``folder`` itself, or resolved when its path does not end with its name (``.``, ``..``,
+    ``sub/..``): a trial folder's name is its stem and the trial's name."""
+    return folder.resolve() if folder.name in ("", ".", "..") else folder
+
+
 def trial_stem(path: Path, side: Optional[str] = None) -> str:
     """The output stem of a trial: ``NAME_SIDE`` for a C3D file (``walk_right``: one file gives
-    a trial per leg), the folder's name for a Dumas folder (it has one side)."""
+    a trial per leg), the folder's real name for a Dumas folder (it has one side; ``.`` is
+    the folder's own name)."""
     if path.suffix.lower() == ".c3d":
         return f"{path.stem}_{side or 'right'}"
-    return path.name
+    return _named(path).name
 
 
 def trial_stems(paths: List[Path], side: Optional[str] = None) -> List[str]:
@@ -148,10 +166,17 @@ def trial_stems(paths: List[Path], side: Optional[str] = None) -> List[str]:
 
 def read_trial(path: Path, side: Optional[str] = None) -> Trial:
     """Read one trial: ``gidsym.read_c3d`` for a ``.c3d`` file (the ``side`` leg, default the
-    right), ``gidsym.read_dumas_mat`` for a Dumas toolbox folder."""
+    right), ``gidsym.read_dumas_mat`` for a Dumas toolbox folder, which holds one side: a
+    ``side`` it does not hold raises :class:`DataError` naming the folder and both sides (its
+    gait cycle, in the plots, is that side's)."""
     if path.suffix.lower() == ".c3d":
         return read_c3d(str(path), side=side or "right")
-    return read_dumas_mat(str(path))
+    trial = read_dumas_mat(str(_named(path)))
+    if side is not None and trial.side is not None and side != trial.side:
+        raise DataError(f"{path}: --side {side} was asked, but this toolbox folder holds the {trial.side} "
+                        f"{'upper' if 'handrim' in trial.loads else 'lower'} limb (its events: "
+                        f"{', '.join(sorted(trial.events)) or 'none'}); give --side {trial.side} or none")
+    return trial
 
 
 def user_chain(opts: RunOptions) -> Optional[Chain]:
@@ -182,18 +207,35 @@ def process_trial(trial: Trial, opts: RunOptions, chain: Optional[Chain] = None)
     return process(trial, chain=trial_chain(trial, opts, chain), **kw)
 
 
-def run_trial(path: str, opts: RunOptions, stem: Optional[str] = None) -> TrialReport:
+#: The steps of a trial, as a crash report names them (:func:`run_trial`'s ``stage``).
+STAGE_READ, STAGE_PROCESS, STAGE_WRITE = "read", "process", "write"
+
+
+def stage_text(path: str, stage: str) -> str:
+    """Where a trial's process died: ``in the C3D reader``, ``while processing``..."""
+    if stage == STAGE_READ:
+        return "in the C3D reader" if Path(path).suffix.lower() == ".c3d" else "in the toolbox (.mat) reader"
+    return {STAGE_PROCESS: "while processing", STAGE_WRITE: "while writing the outputs"}.get(stage, "while starting")
+
+
+def run_trial(path: str, opts: RunOptions, stem: Optional[str] = None,
+              stage: Optional[Callable[[str], None]] = None) -> TrialReport:
     """Read, process and write one trial (outputs ``stem``, default :func:`trial_stem`); errors
-    are caught and reported, never raised."""
+    are caught and reported, never raised. ``stage`` is called with each step begun
+    (:data:`STAGE_READ`...)."""
     p = Path(path)
     rep = TrialReport(path=path, stem=stem or trial_stem(p, opts.side))
     t0 = time.perf_counter()
+    step = stage or (lambda s: None)
     try:
+        step(STAGE_READ)
         trial = read_trial(p, opts.side)
+        step(STAGE_PROCESS)
         result = process_trial(trial, opts, user_chain(opts))
         unc = None
         if opts.uncertainty:
             unc = result.propagate(std={k: _std_value(v) for k, v in opts.uncertainty})
+        step(STAGE_WRITE)
         files = write_outputs(result, opts.out, stem=rep.stem, frame=opts.frame, projection=opts.projection,
                                      uncertainty=unc, plots=opts.plots, side=opts.side)
         rep.files = [str(f) for f in files]
@@ -236,45 +278,144 @@ class Progress:
 
 def run_many(paths: List[Path], opts: RunOptions, jobs: int = 1,
              progress: Optional[Progress] = None) -> List[TrialReport]:
-    """Run every trial, in ``jobs`` worker processes when ``jobs > 1``; reports in input order."""
-    reports: Dict[str, TrialReport] = {}
+    """Run every trial in ``jobs`` worker processes (one with ``jobs <= 1``), each taking the
+    next trial when done; reports in input order. A worker that dies (a reader or a compiled
+    library crashing, out of memory, killed) fails its trial only, reported with the signal
+    and the step (``crashed: signal 11 in the C3D reader``); its interrupted writes are rolled
+    back (:func:`gidsym._fs.recover`) and a new worker takes the remaining trials."""
     stems = dict(zip(map(str, paths), trial_stems(paths, opts.side)))
-    if jobs <= 1 or len(paths) <= 1:
-        for p in paths:
-            rep = run_trial(str(p), opts, stems[str(p)])
-            reports[str(p)] = rep
-            if progress:
-                progress.step(f"{rep.stem} {'failed' if rep.error else 'done'}")
-    else:
-        lost: List[str] = []  # trials whose worker pool broke (a worker died): re-run one by one
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
-            futs = {pool.submit(run_trial, str(p), opts, stems[str(p)]): str(p) for p in paths}
-            for f in as_completed(futs):
-                try:
-                    rep = f.result()
-                except BrokenProcessPool:
-                    lost.append(futs[f])
+    reports: Dict[str, TrialReport] = {}
+    todo = [str(p) for p in paths]
+    ctx = multiprocessing.get_context()
+    workers: List[_Worker] = []
+
+    def done(rep: TrialReport) -> None:
+        reports[rep.path] = rep
+        if progress:
+            progress.step(f"{rep.stem} {'failed' if rep.error else 'done'}")
+
+    def give(w: _Worker) -> None:
+        if todo:
+            w.assign(todo.pop(0), stems)
+        else:
+            w.stop()
+            workers.remove(w)
+
+    try:
+        for _ in range(min(max(1, jobs), len(todo))):
+            workers.append(_Worker(ctx, opts))
+        for w in list(workers):
+            give(w)
+        while workers:
+            for conn in wait([w.conn for w in workers]):
+                w = next(x for x in workers if x.conn is conn)
+                rep = w.receive()
+                if rep is None:  # a stage message
                     continue
-                reports[futs[f]] = rep
-                if progress:
-                    progress.step(f"{rep.stem} {'failed' if rep.error else 'done'}")
-        for path in sorted(lost, key=list(map(str, paths)).index):
-            rep = _run_isolated(path, opts, stems[path])
-            reports[path] = rep
-            if progress:
-                progress.step(f"{rep.stem} {'failed' if rep.error else 'done'}")
+                done(rep)
+                if w.dead:
+                    workers.remove(w)
+                    if todo:
+                        workers.append(_Worker(ctx, opts))
+                        give(workers[-1])
+                else:
+                    give(w)
+    finally:
+        for w in workers:
+            w.kill()
     return [reports[str(p)] for p in paths]
 
 
-def _run_isolated(path: str, opts: RunOptions, stem: str) -> TrialReport:
-    """:func:`run_trial` in a worker process of its own: a trial whose worker dies (a crash in
-    a reader or a compiled library, out of memory) is reported as that trial's error."""
-    with ProcessPoolExecutor(max_workers=1) as pool:
+def _worker_main(conn: Connection, opts: RunOptions, parent: int) -> None:
+    """A worker process: runs the trials it is sent (``(path, stem)``, ``None`` to stop) and
+    sends back each step begun and the report; exits when its parent is gone."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    while True:
+        while not conn.poll(1.0):
+            if os.getppid() != parent:
+                return
+        task = conn.recv()
+        if task is None:
+            return
+        path, stem = task
+        rep = run_trial(path, opts, stem, stage=lambda s: conn.send(("stage", s)))
+        conn.send(("report", rep))
+
+
+class _Worker:
+    """One worker process of :func:`run_many` and the trial it is on."""
+
+    def __init__(self, ctx: Any, opts: RunOptions) -> None:
+        self.opts = opts
+        self.conn, child = ctx.Pipe()
+        self.proc = ctx.Process(target=_worker_main, args=(child, opts, os.getpid()))  # not a daemon: a trial
+        # may start processes of its own; killed by run_many when done, and exits when its parent is gone
+        self.proc.start()
+        child.close()
+        self.path: Optional[str] = None
+        self.stem = ""
+        self.stage = ""
+        self.dead = False
+
+    def assign(self, path: str, stems: Dict[str, str]) -> None:
+        self.path, self.stem, self.stage = path, stems[path], ""
         try:
-            return pool.submit(run_trial, path, opts, stem).result()
-        except BrokenProcessPool as e:
-            return TrialReport(path=path, stem=stem, error=f"the worker process died while processing this trial "
-                                                           f"(BrokenProcessPool: {e}); no output written")
+            self.conn.send((path, self.stem))
+        except OSError:  # died while idle: receive() reports it
+            pass
+
+    def receive(self) -> Optional[TrialReport]:
+        """The report of the current trial when it is done (or the worker died), else None."""
+        assert self.path is not None
+        try:
+            kind, value = self.conn.recv()
+        except (EOFError, OSError):
+            return self._died()
+        if kind == "stage":
+            self.stage = value
+            return None
+        self.path = None
+        return value
+
+    def _died(self) -> TrialReport:
+        assert self.path is not None
+        self.dead = True
+        self.proc.join(5.0)
+        code = self.proc.exitcode
+        name = ""
+        if code is not None and code < 0:
+            how = f"signal {-code}"
+            try:
+                name = f" ({signal.Signals(-code).name})"
+            except ValueError:
+                pass
+        else:
+            how = f"exit code {code}"
+        tail = "no output of this trial written"
+        if self.stage == STAGE_WRITE:
+            try:
+                if recover(self.opts.out):
+                    tail = "its interrupted write rolled back (the earlier outputs, if any, as they were)"
+            except GidsymError as e:
+                tail = f"its outputs could not be restored: {e}"
+        rep = TrialReport(path=self.path, stem=self.stem,
+                          error=f"crashed: {how} {stage_text(self.path, self.stage)}{name}; {tail}")
+        self.path = None
+        return rep
+
+    def stop(self) -> None:
+        try:
+            self.conn.send(None)
+        except OSError:
+            pass
+        self.proc.join(5.0)
+        self.kill()
+
+    def kill(self) -> None:
+        if self.proc.is_alive():
+            self.proc.kill()
+            self.proc.join()
+        self.conn.close()
 
 
 def _with_path(path: str, message: str) -> str:

@@ -215,12 +215,21 @@ def test_demo_default_backend_says_which(tmp_path, capsys, monkeypatch):
 
 
 # ---------------------------------------------------------------------------------- run
-def _stand_ins(monkeypatch, calls, bad=(), trial=None, die=()):
+#: gidsym run reads and processes every trial in a worker process: the stand-in readers reach it by fork only
+fork_only = pytest.mark.skipif(multiprocessing.get_start_method() != "fork",
+                               reason="the stand-in readers reach worker processes by fork only")
+
+
+def _stand_ins(monkeypatch, calls, bad=(), trial=None, die=(), log=None):
     """gidsym.read_c3d / read_dumas_mat (as gidsym run calls them) replaced by the synthetic trial (60 kg); the real
-    gidsym.process runs on it. Trials named in ``bad`` fail to read; in ``die``, kill their process."""
+    gidsym.process runs on it. Trials named in ``bad`` fail to read; in ``die``, kill their process. Each call is
+    appended to ``calls`` and, as a line, to the file ``log`` (gidsym run reads in worker processes)."""
 
     def read(path, side="right"):
         calls.append(("read", Path(path).name, side))
+        if log is not None:
+            with open(log, "a") as f:
+                f.write(f"read {Path(path).name} {side}\n")
         if Path(path).stem in die:
             import os
 
@@ -233,16 +242,17 @@ def _stand_ins(monkeypatch, calls, bad=(), trial=None, die=()):
     monkeypatch.setattr(runner, "read_dumas_mat", lambda path: read(path))
 
 
+@fork_only
 def test_run_one_c3d_with_options(tmp_path, monkeypatch, capsys):
-    calls = []
-    _stand_ins(monkeypatch, calls)
+    log = tmp_path / "calls.log"
+    _stand_ins(monkeypatch, [], log=log)
     trial = tmp_path / "walk.c3d"
     trial.write_bytes(b"")
     out = tmp_path / "out"
     rc = cli.main(["run", "--preset", "lower_limb", str(trial), "-o", str(out), "--frame", "proximal",
                    "--derivatives", "filter-then-differentiate", "--cutoff", "8", "--backend", "casadi"])
     assert rc == 0, capsys.readouterr().err
-    assert calls == [("read", "walk.c3d", "right")]
+    assert log.read_text() == "read walk.c3d right\n"
     assert sorted(p.name for p in out.iterdir()) == ["walk_right.csv", "walk_right.sto", "walk_right_moments.png",
                                                         "walk_right_notes.txt", "walk_right_power.png"]
     labels, data = export.read_csv(out / "walk_right.csv")
@@ -256,6 +266,7 @@ def test_run_one_c3d_with_options(tmp_path, monkeypatch, capsys):
     assert "right gait cycle 0.000-1.000 s" in capsys.readouterr().out
 
 
+@fork_only
 def test_run_with_uncertainty_bands(tmp_path, monkeypatch, capsys):
     """--uncertainty end to end on the synthetic trial: the _std columns are Result.propagate's
     (gidsym.propagate on the processed inputs), > 0, and in the JCS they are the exact
@@ -346,12 +357,13 @@ def test_run_parallel_survives_a_dead_worker(tmp_path, monkeypatch, capsys):
     rc = cli.main(["run", "--preset", "lower_limb", str(trials), "-o", str(out), "--jobs", "2", "--no-plots"])
     cap = capsys.readouterr()
     assert rc == 1
-    assert "crash.c3d: the worker process died while processing this trial" in cap.err
+    assert "crash.c3d: crashed: exit code 3 in the C3D reader; no output of this trial written" in cap.err
     assert "2 of 3 trials processed" in cap.out
     assert sorted(p.name for p in out.iterdir()) == [f"{s}{x}" for s in ("a_right", "b_right")
                                                      for x in (".csv", ".sto", "_notes.txt")]
 
 
+@fork_only
 def test_run_errors_are_clear(tmp_path, monkeypatch, capsys):
     assert cli.main(["run", "--preset", "lower_limb", str(tmp_path / "nope.c3d"), "-o", str(tmp_path / "o")]) == 2
     assert "does not exist" in capsys.readouterr().err
