@@ -19,6 +19,8 @@ next :func:`write_files` into that folder, or :func:`recover` (``gidsym run`` ca
 output folder first), settles: an uncommitted one is rolled back (each backup renamed over its
 file, each file that had none and was placed removed), a committed one completed (its backups
 removed). Until then the folder may show some new files beside old ones; never a missing one.
+On a file system without ``flock`` a journal found by :func:`write_files` may be another
+process's live write: it is left to :func:`recover`.
 """
 
 from __future__ import annotations
@@ -94,7 +96,9 @@ def write_files(out_dir: Union[str, Path], files: Dict[str, bytes]) -> List[Path
     set: the folder holds either the whole new set or the old files as they were, also when
     the process is killed at any step (the journal: module docstring). First settles what an
     interrupted write left in the folder (:func:`recover`) and removes temporaries of these
-    names (``.NAME.*``) that no journal lists. On a failure (a full disk, a rename refused) the
+    names (``.NAME.*``) that no journal lists (both only when the folder could be locked: on a
+    file system without ``flock`` they are left to :func:`recover`, which ``gidsym run`` calls
+    before its writes begin). On a failure (a full disk, a rename refused) the
     old files are restored and a :class:`GidsymError` names the file, the folder and the
     reason. Returns the paths written."""
     out = Path(out_dir)
@@ -106,13 +110,15 @@ def write_files(out_dir: Union[str, Path], files: Dict[str, bytes]) -> List[Path
         raise GidsymError(f"cannot create the output folder {str(out)!r}: {e.strerror or e}") from e
     if not out.is_dir():
         raise GidsymError(f"output path {str(out)!r} exists and is not a folder")
-    with _folder_lock(out) as dir_fd:
-        _recover_locked(out, dir_fd)
+    with _folder_lock(out) as lock:
+        if lock.locked:  # without the lock, a journal may be a live write of another process: left alone
+            _recover_locked(out, lock.fd)
         for name in files:
             if (out / name).is_dir() and not (out / name).is_symlink():
                 raise GidsymError(f"cannot write {name!r} in the output folder {str(out)!r}: it is a folder")
-            _clean_stale(out, name)
-        _write_set(out, files, dir_fd)
+            if lock.locked:
+                _clean_stale(out, name)
+        _write_set(out, files, lock.fd)
     return [out / n for n in files]
 
 
@@ -125,8 +131,8 @@ def recover(out_dir: Union[str, Path]) -> List[str]:
     if not out.is_dir() or not any(out.glob(f"{glob_escape(JOURNAL_PREFIX)}*")) and not any(
             out.glob(f".{glob_escape(JOURNAL_PREFIX)}*")):
         return []
-    with _folder_lock(out) as dir_fd:
-        return _recover_locked(out, dir_fd)
+    with _folder_lock(out) as lock:  # settled even without a lock (a file system without flock)
+        return _recover_locked(out, lock.fd)
 
 
 def _check_name(name: str, out: Path) -> None:
@@ -135,27 +141,35 @@ def _check_name(name: str, out: Path) -> None:
                           "(no folder part)")
 
 
+class _Lock:
+    """The folder's descriptor (``fd``, for ``fsync``; None if it cannot be opened) and whether
+    the exclusive lock is held (``locked``)."""
+
+    def __init__(self, fd: Optional[int], locked: bool) -> None:
+        self.fd, self.locked = fd, locked
+
+
 @contextmanager
-def _folder_lock(out: Path) -> Iterator[Optional[int]]:
+def _folder_lock(out: Path) -> Iterator[_Lock]:
     """An exclusive ``flock`` on the folder itself (writes and recoveries of one folder take
-    turns, across processes; released when the process dies); yields the folder's descriptor
-    (for ``fsync``), None where folders cannot be opened or locked."""
+    turns, across processes; released when the process dies)."""
     try:
         import fcntl
     except ImportError:  # not a POSIX system
-        yield None
+        yield _Lock(None, False)
         return
     try:
         fd = os.open(out, os.O_RDONLY)
     except OSError:
-        yield None
+        yield _Lock(None, False)
         return
     try:
         try:
             fcntl.flock(fd, fcntl.LOCK_EX)
-        except OSError:  # a file system without flock: no lock
-            pass
-        yield fd
+            locked = True
+        except OSError:  # a file system without flock
+            locked = False
+        yield _Lock(fd, locked)
     finally:
         os.close(fd)
 

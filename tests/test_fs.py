@@ -178,16 +178,20 @@ def test_a_second_interrupted_write_never_loses_the_old_files(tmp_path, monkeypa
             shutil.rmtree(folder)
 
 
-def test_recovery_says_what_it_did_and_a_damaged_journal_is_named(tmp_path):
-    # the first step that leaves a mixed set (t.csv new, the others old) until the recovery
+def _mixed_folder(tmp_path: Path) -> Path:
+    """A folder of OLD whose write of NEW was killed at the first step that leaves a mixed set
+    until the recovery (t.csv new, the others old)."""
     for k in range(1, 40):
         folder = tmp_path / f"k{k}"
         _setup(folder)
         _write_killed_at(folder, NEW, k)
         if _visible(folder).get("t.csv") == NEW["t.csv"] and _visible(folder).get("t.sto") == OLD["t.sto"]:
-            break
-    else:
-        pytest.fail("no step leaves a mixed set before recovery")
+            return folder
+    pytest.fail("no step leaves a mixed set before recovery")
+
+
+def test_recovery_says_what_it_did_and_a_damaged_journal_is_named(tmp_path):
+    folder = _mixed_folder(tmp_path)
     notes = _fs.recover(folder)
     assert len(notes) == 1 and "rolled back an interrupted write" in notes[0] and "t.csv" in notes[0]
     assert str(folder) in notes[0]
@@ -219,3 +223,22 @@ def test_write_files_refuses_names_that_are_not_plain_file_names(tmp_path):
     with pytest.raises(GidsymError, match=r"'x.csv'.*is a folder"):
         _fs.write_files(tmp_path, {"x.csv": b"1", "y.csv": b"2"})
     assert sorted(p.name for p in tmp_path.iterdir()) == ["x.csv"]
+
+
+def test_without_flock_a_write_leaves_other_journals_to_recover(tmp_path, monkeypatch):
+    """On a file system without flock a journal found may be another process's live write:
+    write_files leaves it; recover (gidsym run calls it before its writes) settles it."""
+    import fcntl
+
+    folder = _mixed_folder(tmp_path)
+    journal = [h for h in _hidden(folder) if h.startswith(_fs.JOURNAL_PREFIX)]
+    assert len(journal) == 1
+
+    def no_flock(fd, op):
+        raise OSError(errno.ENOLCK, "No locks available")
+
+    monkeypatch.setattr(fcntl, "flock", no_flock)
+    _fs.write_files(folder, {"other.csv": b"x"})
+    assert [h for h in _hidden(folder) if h.startswith(_fs.JOURNAL_PREFIX)] == journal
+    assert "rolled back" in _fs.recover(folder)[0]
+    assert _visible(folder) == {**OLD, "other.csv": b"x"} and _hidden(folder) == []
