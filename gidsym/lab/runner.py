@@ -287,6 +287,8 @@ def run_many(paths: List[Path], opts: RunOptions, jobs: int = 1,
     reports: Dict[str, TrialReport] = {}
     todo = [str(p) for p in paths]
     ctx = multiprocessing.get_context()
+    if ctx.get_start_method() == "fork" and len(todo) > 1:
+        _preload(opts.plots)  # once here, not in every worker (and in the one replacing a crashed worker)
     workers: List[_Worker] = []
 
     def done(rep: TrialReport) -> None:
@@ -324,6 +326,19 @@ def run_many(paths: List[Path], opts: RunOptions, jobs: int = 1,
         for w in workers:
             w.kill()
     return [reports[str(p)] for p in paths]
+
+
+def _preload(plots: bool) -> None:
+    """Import the modules the readers, the filters and the plots import lazily (scipy.signal
+    takes seconds): forked workers inherit them."""
+    import importlib
+
+    for name in ("scipy.signal", "scipy.interpolate", "scipy.io", "ezc3d") + (
+            ("matplotlib.figure", "matplotlib.backends.backend_agg") if plots else ()):
+        try:
+            importlib.import_module(name)
+        except ImportError:  # the trial that needs it says so
+            pass
 
 
 def _worker_main(conn: Connection, opts: RunOptions, parent: int) -> None:
