@@ -59,12 +59,14 @@ def _demo_backend(requested: Optional[str], chain: Chain) -> Tuple[str, str]:
     if requested:
         return requested, "as asked"
     from .compiled.solver import compile as compile_solver
-    from .errors import CompilerError
+    from .errors import CacheError, CompilerError
 
     try:
         compile_solver(chain, entry="motion")
     except (CompilerError, OSError) as e:
         first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+        if isinstance(e, CacheError):  # the compiler may well work: the cache is the problem
+            return "casadi", f"the compiled-library cache cannot be used ({first})"
         return "casadi", f"no working C compiler ({first})"
     return "c", "compiled C (a compiler works here)"
 

@@ -19,6 +19,12 @@ class CompilerError(GidsymError, RuntimeError):
     """The C compiler is missing or failed; the message says what to install or shows its log."""
 
 
+class CacheError(CompilerError):
+    """The compiled-library cache cannot be used (not a folder, not writable, no home folder
+    for it): the compiler may work; the message names the cache path and says how to choose
+    another (``GIDSYM_CACHE_DIR``)."""
+
+
 class DataError(GidsymError, ValueError):
     """A trial file or trial data cannot be used (unreadable, truncated, missing field, no
     force plates, mismatched rates...); the message names the file, field and frames."""

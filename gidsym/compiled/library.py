@@ -30,12 +30,15 @@ Outputs are fresh arrays; :meth:`CompiledLibrary.call_arrays` is the zero-alloca
 caller passes the output arrays). :func:`functions_manifest` is what the cache stores beside a
 library for this module to call it without CasADi objects (ports with their shapes, sparsity
 patterns); :func:`load` loads a library once per process and :func:`load_or_rebuild` is the
-one place a cached library that does not load is rebuilt (once).
+one place a cached library that does not load is rebuilt (once; one just built that does not
+load is a :class:`~gidsym.errors.CompilerError`).
 """
 
 from __future__ import annotations
 
 import ctypes
+import logging
+import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Dict, List, Mapping, Optional, Sequence, Tuple
@@ -46,8 +49,11 @@ import numpy as np
 from ..backends.batch import QUAT_NORM_TOL as _QUAT_NORM_TOL
 from ..codegen.library import CFunction, Port
 from ..core.signature import Slot
-from ..errors import InputError
+from ..errors import CompilerError, InputError
 from .cache import BuiltLibrary
+from .toolchain import INSTALL_HINT
+
+log = logging.getLogger("gidsym.cache")
 
 
 def _port_json(p: Port) -> Dict[str, object]:
@@ -99,15 +105,23 @@ class CompiledLibrary:
         self.built = built
         self.path = built.library
         man = built.manifest
-        self.name = str(man["name"])
         self._fns: Dict[str, _Fn] = {}
-        functions = man["functions"]
-        assert isinstance(functions, list), "manifest: 'functions' is a list"
-        for i, f in enumerate(functions):
-            self._fns[f["name"]] = _Fn(i, f["name"], tuple(_port(p) for p in f["inputs"]),
-                                       tuple(_port(p) for p in f["outputs"]), f["sparsity_out"])
+        try:
+            self.name = str(man["name"])
+            functions = man["functions"]
+            if not isinstance(functions, list) or not functions:
+                raise TypeError("'functions' is not a list of functions")
+            for i, f in enumerate(functions):
+                self._fns[str(f["name"])] = _Fn(i, str(f["name"]), tuple(_port(p) for p in f["inputs"]),
+                                                tuple(_port(p) for p in f["outputs"]), dict(f["sparsity_out"]))
+        except (KeyError, TypeError, ValueError, AttributeError) as e:
+            raise LibraryDamaged(f"{built.folder / 'manifest.json'}: not a manifest of this library ({e!r})") from None
         self._lib = ctypes.CDLL(str(self.path))
-        run = getattr(self._lib, f"{self.name}_run")
+        try:
+            run = getattr(self._lib, f"{self.name}_run")
+        except AttributeError:
+            _unload(self._lib)
+            raise LibraryDamaged(f"{self.path} has no function {self.name}_run (another library?)") from None
         run.restype = ctypes.c_int
         run.argtypes = [ctypes.c_int, ctypes.c_longlong, ctypes.POINTER(_c_ptrs), ctypes.POINTER(_c_ptrs),
                         ctypes.c_int, _c_ptrs, ctypes.c_longlong, ctypes.c_double,
@@ -303,6 +317,21 @@ def _tol() -> float:
     return _QUAT_NORM_TOL
 
 
+class LibraryDamaged(Exception):
+    """A library or its manifest is not what :class:`CompiledLibrary` expects (a cache miss)."""
+
+
+def _unload(lib: ctypes.CDLL) -> None:
+    """dlclose a library that will not be used: a rebuilt file at the same path is then
+    loaded afresh (dlopen reuses a loaded library of the same path)."""
+    try:
+        import _ctypes
+
+        _ctypes.dlclose(lib._handle)
+    except (ImportError, AttributeError, OSError):  # pragma: no cover - not POSIX
+        pass
+
+
 _LOADED: Dict[Path, CompiledLibrary] = {}
 
 
@@ -315,11 +344,26 @@ def load(built: BuiltLibrary) -> CompiledLibrary:
 
 def load_or_rebuild(build: Callable[[bool], BuiltLibrary]) -> CompiledLibrary:
     """:func:`load` the library ``build(force=False)`` gives; a cached library that fails to
-    load (a truncated or foreign file) is a cache miss: ``build(force=True)`` rebuilds it, once."""
+    load (a file or manifest damaged in a way its checksums did not show) is a cache miss:
+    ``build(force=True)`` rebuilds it, once, with a warning. A library just built that does not
+    load raises :class:`~gidsym.errors.CompilerError` naming the compiler and the file."""
     built = build(False)
     try:
         return load(built)
-    except OSError:
+    except (OSError, LibraryDamaged) as e:
         if not built.cached:
-            raise
-    return load(build(True))
+            raise _not_loadable(built, e) from None
+        log.warning("gidsym cache: %s does not load (%s): rebuilding it", built.library, e)
+    built = build(True)
+    try:
+        return load(built)
+    except (OSError, LibraryDamaged) as e:
+        raise _not_loadable(built, e) from None
+
+
+def _not_loadable(built: BuiltLibrary, err: Exception) -> CompilerError:
+    compiler = built.manifest.get("compiler", "?")
+    return CompilerError(
+        f"the library {str(built.library)!r} that C compiler {compiler!r} just built does not load ({err}); "
+        f"is it a C compiler for this machine (CC={os.environ.get('CC', '<unset>')})? {INSTALL_HINT}"
+    )
