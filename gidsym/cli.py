@@ -66,7 +66,7 @@ def _demo_backend(requested: Optional[str], chain: Chain) -> Tuple[str, str]:
     except (CompilerError, OSError) as e:
         first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         if isinstance(e, CacheError):  # the compiler may well work: the cache is the problem
-            return "casadi", f"the compiled-library cache cannot be used ({first})"
+            return "casadi", first  # "the compiled-library cache '...' cannot be used: ..."
         return "casadi", f"no working C compiler ({first})"
     return "c", "compiled C (a compiler works here)"
 

@@ -158,8 +158,14 @@ def test_no_entry_without_its_record_is_used_in_process(tmp_path):
     assert man["library_size"] == lib.path.stat().st_size
     assert man["library_sha256"] == c_cache.file_sha256(lib.path)
     assert c_cache.check_entry(lib.built.folder, lib.path) == (man, "")
-    _flip_bit(lib.path, 0.9)
-    assert "SHA-256" in c_cache.check_entry(lib.built.folder, lib.path)[1]
+    copy = tmp_path / "copy" / lib.built.folder.name  # not the loaded file: rewriting it would crash this process
+    shutil.copytree(lib.built.folder, copy)
+    assert c_cache.check_entry(copy, copy / lib.path.name) == (man, "")
+    _flip_bit(copy / lib.path.name, 0.9)
+    assert "SHA-256" in c_cache.check_entry(copy, copy / lib.path.name)[1]
+    shutil.copyfile(lib.path, copy / lib.path.name)
+    (copy / "manifest.json").write_text((copy / "manifest.json").read_text().replace('"lanes": false', '"lanes": true'))
+    assert "own checksum" in c_cache.check_entry(copy, copy / lib.path.name)[1]
     assert c_cache.check_entry(tmp_path / "lib" / "nope", tmp_path / "lib" / "nope" / "x.so") == (None, "")
 
 
@@ -260,7 +266,7 @@ def test_demo_names_the_cache_not_the_compiler(tmp_path, monkeypatch):
     c_solver._SOLVERS.clear()
     backend, why = cli._demo_backend(None, _small_chain())
     assert backend == "casadi"
-    assert why.startswith("the compiled-library cache cannot be used (the compiled-library cache")
+    assert why.startswith(f"the compiled-library cache '{blocker}' (GIDSYM_CACHE_DIR={blocker}) cannot be used: ")
     assert "GIDSYM_CACHE_DIR" in why and "no working C compiler" not in why
 
 
