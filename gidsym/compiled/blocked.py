@@ -88,7 +88,7 @@ def pack_batch(batch: Batch, lanes: int) -> Blocked:
         if name in batch.frames:
             arrays[name] = _to_blocks(a, T, lanes)
         else:
-            arrays[name] = np.ascontiguousarray(a, dtype=np.float64).ravel()
+            arrays[name] = np.require(a, np.float64, ["C", "A"]).ravel()  # "A": C reads aligned doubles
     return Blocked(T, lanes, arrays)
 
 
@@ -115,7 +115,7 @@ def run(library: CompiledLibrary, name: str, slots: Sequence[Slot], n: int, bloc
         if not (isinstance(a, np.ndarray) and a.dtype == np.float64 and a.flags.c_contiguous and a.size == size):
             raise InputError(f"blocked[{s.name!r}]: expected a C-contiguous float64 array of {size} values "
                              "(use solver.pack)")
-        ins.append(a)
+        ins.append(np.require(a, requirements=["A"]))  # misaligned data (hand-made Blocked): copied
     names = output_names(scs)
     given = dict(out.arrays) if out is not None else {}
     outs: List[np.ndarray] = []

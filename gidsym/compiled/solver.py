@@ -18,7 +18,8 @@ out) and the threaded runner, built by :mod:`gidsym.compiled.cache` (gcc, conten
 and loaded by :mod:`gidsym.compiled.library`.
 
 Zero copy: per-frame batch arrays ``(T, n, rows)`` that are C-contiguous float64 are exactly
-the ``T`` column-major ``rows × n`` blocks the C code reads; anything else is converted once.
+the ``T`` column-major ``rows × n`` blocks the C code reads; anything else (another dtype or
+layout, or data not aligned to 8 bytes, e.g. ``np.frombuffer`` at an odd offset) is converted once.
 Outputs are written by the C code straight into the returned ``(T, n, 3)`` arrays. The
 quaternion norm check of the batch interface runs in C, block by block while the frames are
 in cache (numpy's check alone would cost several times the evaluation); when it finds a bad
@@ -109,8 +110,17 @@ class Solver:
         batch interface (see :func:`gidsym.evaluate`). ``threads``: an integer >= 1. ``out``:
         arrays to write the results into (C-contiguous float64 (T, n, 3), e.g. reused from the
         previous call of a stream of equal-length batches: it saves allocating and the
-        operating system's zeroing of fresh memory); results not in ``out`` are allocated."""
+        operating system's zeroing of fresh memory); results not in ``out`` are allocated. An
+        ``out`` array that shares memory with another output or with an input raises
+        :class:`~gidsym.errors.InputError` naming both."""
         batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=False)
+        if out:
+            given = {k: v for k, v in arrays.items() if isinstance(v, np.ndarray)}
+            for nm, a in out.items():
+                for k, v in given.items():
+                    if isinstance(a, np.ndarray) and _overlap(a, v):
+                        raise InputError(f"out[{nm!r}] shares memory with input {k!r}: an output must not overlap "
+                                         "an input (it would be overwritten while it is read); pass a separate array")
         return self.evaluate_batch(batch, threads=threads, scs=scs, out=out)
 
     def evaluate_batch(
@@ -118,14 +128,16 @@ class Solver:
     ) -> Dict[str, np.ndarray]:
         """Evaluate a validated :class:`~gidsym.backends.batch.Batch` (quaternions checked here)."""
         n, T = self.chain.n, batch.T
-        inputs: List[Optional[np.ndarray]] = [np.ascontiguousarray(batch.slot(s.name), dtype=np.float64)
+        # "A": the C code (and its SIMD lanes) reads doubles at their natural alignment; a
+        # misaligned view (np.frombuffer at an odd offset...) is copied, anything aligned is not
+        inputs: List[Optional[np.ndarray]] = [np.require(batch.slot(s.name), np.float64, ["C", "A"])
                                               for s in self._inputs]
         names = ["F", "M"] + (["F_scs", "M_scs"] if scs else [])
         out = dict(out or {})
         unknown = sorted(set(out) - set(names))
         if unknown:
             raise InputError(f"out: unknown output(s) {unknown}; the outputs are {names}")
-        outputs = []
+        outputs, results = [], []
         for nm in names:
             a = out.get(nm)
             if a is None:
@@ -133,12 +145,24 @@ class Solver:
             elif not (isinstance(a, np.ndarray) and a.shape == (T, n, 3) and a.dtype == np.float64
                       and a.flags.c_contiguous and a.flags.writeable):
                 raise InputError(f"out[{nm!r}]: expected a writeable C-contiguous float64 array of shape ({T}, {n}, 3)")
-            outputs.append(a)
+            for other, b in zip(names, results):
+                if _overlap(a, b):
+                    raise InputError(f"out[{nm!r}] and out[{other!r}] share memory: each output needs its own array")
+            for s, b in zip(self._inputs, inputs):
+                if b is not None and _overlap(a, b):
+                    raise InputError(f"out[{nm!r}] shares memory with input {s.name!r}: an output must not overlap "
+                                     "an input (it would be overwritten while it is read); pass a separate array")
+            results.append(a)
+            # a misaligned output is written through an aligned buffer, copied into it afterwards
+            outputs.append(a if a.flags.aligned else np.empty((T, n, 3)))
         fname = self.name + ("_scs" if scs else "")
         bad, _ = self.library.call_arrays(fname, T, inputs, outputs, threads, quaternions=inputs[self._q_index])
         if bad >= 0:
             check_quaternions(self.chain, batch.frames["q"])  # raises the batch interface's message
-        return dict(zip(names, outputs))
+        for a, b in zip(results, outputs):
+            if a is not b:
+                a[...] = b
+        return dict(zip(names, results))
 
     def pack(self, **arrays: object) -> Blocked:
         """The batch interface's ``arrays`` (validated as :meth:`__call__` does, quaternions
@@ -159,6 +183,20 @@ class Solver:
     def unpack(self, result: Blocked) -> Dict[str, np.ndarray]:
         """:meth:`run_blocked`'s result as ``{name: (T, n, 3)}`` arrays, as :meth:`__call__` returns."""
         return blocked_layout.unpack(self.chain.n, result)
+
+
+#: numpy's "too hard to decide" error of shares_memory (np.exceptions since numpy 1.25)
+_TOO_HARD = getattr(getattr(np, "exceptions", np), "TooHardError")
+
+
+def _overlap(a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether two arrays share memory (exactly; too hard to tell counts as sharing)."""
+    if not np.may_share_memory(a, b):
+        return False
+    try:
+        return bool(np.shares_memory(a, b, max_work=10**6))
+    except _TOO_HARD:
+        return True
 
 
 def build_solver_library(

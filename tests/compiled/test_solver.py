@@ -286,3 +286,68 @@ def test_evaluate_c_honours_form(rng):
     ref = gidsym.evaluate(chain, "numpy", form="paper", **inp)
     assert rel_err(paper["M"], ref["M"]) < 1e-12
     assert not np.array_equal(paper["M"], lean["M"])
+
+
+def test_aliased_outputs_are_refused(chains, solvers, motions):
+    """issue 10 item 7: an output array shared by two outputs, overlapping views, or an output
+    that is (or overlaps) an input gave wrong results silently; now an InputError naming both."""
+    solver, inp, n = solvers["chain2"], motions["chain2"], chains["chain2"].n
+    ref = solver(scs=True, **inp)
+    A = np.empty((64, n, 3))
+    with pytest.raises(InputError, match=r"out\['M'\] and out\['F'\] share memory"):
+        solver(out={"F": A, "M": A}, **inp)
+    big = np.empty((65, n, 3))  # two views one frame apart
+    with pytest.raises(InputError, match=r"out\['M'\] and out\['F'\] share memory"):
+        solver(out={"F": big[:64], "M": big[1:]}, **inp)
+    with pytest.raises(InputError, match=r"out\['F_scs'\] and out\['M'\] share memory"):
+        solver(scs=True, out={"M": big[:64], "F_scs": big[1:]}, **inp)
+    p = inp["p"].copy()
+    with pytest.raises(InputError, match=r"out\['F'\] shares memory with input 'p'"):
+        solver(out={"F": p}, **dict(inp, p=p))
+    both = np.concatenate([inp["pddot"], np.empty((64, n, 3))], axis=0)  # an output right after an input
+    with pytest.raises(InputError, match=r"out\['M'\] shares memory with input 'pddot'"):
+        solver(out={"M": both[32:96]}, **dict(inp, pddot=both[:64]))
+    # disjoint halves of one buffer are fine, and give the same bits
+    buf = np.empty((2, 64, n, 3))
+    res = solver(scs=True, out={"F": buf[0], "M": buf[1]}, **inp)
+    assert np.array_equal(res["F"], ref["F"]) and np.array_equal(res["M"], ref["M"])
+
+
+def _misaligned(a):
+    """A copy of ``a`` whose data starts 1 byte past an 8-byte boundary (read-only, as
+    np.frombuffer on bytes gives it), and a writeable misaligned array of the same shape."""
+    a = np.ascontiguousarray(a, dtype=np.float64)
+    raw = b"\0" + a.tobytes()
+    out = np.frombuffer(raw, dtype=np.float64, offset=1).reshape(a.shape)
+    assert not out.flags.aligned
+    return out
+
+
+def test_misaligned_inputs_and_outputs_give_the_aligned_bits(chains, solvers, motions, monkeypatch):
+    """issue 10 item 21: misaligned float64 inputs were passed zero-copy to the SIMD lanes
+    (a misaligned load, UBSan); now they are copied, and a misaligned out= array is filled
+    through an aligned buffer. Results equal the aligned call bitwise (x86-64 tolerates the
+    misaligned loads: the pointers reaching C are checked too)."""
+    seen = []
+    for key in ("chain5", "lower_limb"):
+        lib = solvers[key].library
+        real = lib.call_arrays
+
+        def spy(fname, T, inputs, outputs, *args, _real=real, **kw):
+            seen.append([a.ctypes.data % 8 for a in list(inputs) + list(outputs) if a is not None])
+            return _real(fname, T, inputs, outputs, *args, **kw)
+
+        monkeypatch.setattr(lib, "call_arrays", spy)
+    for key in ("chain5", "lower_limb"):
+        solver, inp, n = solvers[key], motions[key], chains[key].n
+        ref = solver(scs=True, **inp)
+        mis = {k: _misaligned(v) if isinstance(v, np.ndarray) and v.dtype == np.float64 else v for k, v in inp.items()}
+        res = solver(scs=True, **mis)
+        for k in ref:
+            assert np.array_equal(res[k], ref[k]), (key, k)
+        buf = bytearray(64 * n * 3 * 8 + 1)
+        F = np.frombuffer(buf, dtype=np.float64, offset=1, count=64 * n * 3).reshape(64, n, 3)
+        assert not F.flags.aligned and F.flags.writeable
+        res = solver(out={"F": F}, **mis)
+        assert res["F"] is F and np.array_equal(F, ref["F"]) and np.array_equal(res["M"], ref["M"])
+    assert len(seen) == 6 and all(off == 0 for call in seen for off in call), seen
