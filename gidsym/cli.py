@@ -167,10 +167,15 @@ def cmd_generate(args: argparse.Namespace) -> int:
     from .codegen.folder import write_folder
 
     chain = _chain(args)
-    paths = write_folder(chain, args.output, entry=args.entry, form=args.form, name=args.name)
+    written = write_folder(chain, args.output, entry=args.entry, form=args.form, name=args.name)
     print(f"gidsym generate: chain {chain.name!r} ({chain.n} segments, entry {args.entry!r}) -> {args.output}/")
-    for p in paths:
+    for p in written.paths:
         print(f"  {p.name}")
+    for p in written.removed:
+        print(f"  removed {p.name} (written by gidsym before, not part of this folder now)")
+    for p in written.kept:
+        print(f"  kept {p.name}: gidsym wrote it before and it is not part of this folder now, but it was "
+              "edited since, so it is yours now (delete it if it is not needed)")
     print(f"build and run the example: make -C {args.output} run")
     return 0
 

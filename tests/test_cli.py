@@ -8,7 +8,7 @@ from gidsym.cli import main
 def test_generate_preset_and_chain_file(tmp_path, capsys):
     assert main(["generate", "--preset", "upper_limb", "-o", str(tmp_path / "ul")]) == 0
     expected = c_folder.folder_sources(gidsym.upper_limb())
-    assert {p.name: p.read_text() for p in (tmp_path / "ul").iterdir()} == expected
+    assert {p.name: p.read_text() for p in (tmp_path / "ul").iterdir() if p.name != c_folder.MANIFEST} == expected
     chain = gidsym.Chain([gidsym.Segment("a", mass=2.0, com=(0, -0.1, 0), inertia=[[0.02, 0, 0], [0, 0.01, 0], [0, 0, 0.02]])],
                          name="onebody")
     chain.save(tmp_path / "one.toml")
@@ -51,8 +51,50 @@ def test_regenerate_removes_stale_generated_files(tmp_path, capsys):
     (out / "example").write_bytes(b"\x7fELF a build product")  # no banner: kept
     assert main(["generate", "--preset", "lower_limb", "-o", str(out)]) == 0
     names = {p.name for p in out.iterdir()}
-    assert names == set(c_folder.folder_sources(gidsym.lower_limb())) | {"notes.txt", "example"}
+    assert names == set(c_folder.folder_sources(gidsym.lower_limb())) | {"notes.txt", "example", c_folder.MANIFEST}
     assert not any(n.startswith("old_leg") for n in names)
+    assert "removed old_leg.c (written by gidsym before" in capsys.readouterr().out
+
+
+def test_regenerate_keeps_copies_and_edited_files(tmp_path, capsys):
+    """issue 10 item 1: regenerating removed every file whose first 512 bytes carry gidsym's
+    banner (a renamed copy of example.c being edited, lower_limb_tuned.c), silently. Now only
+    files the manifest lists, unedited, are replaced or removed, and the user is told."""
+    out = tmp_path / "leg"
+    assert main(["generate", "--preset", "lower_limb", "-o", str(out)]) == 0
+    example = (out / "example.c").read_text()
+    (out / "my_driver.c").write_text(example.replace("int main", "/* mine */ int main"))
+    (out / "lower_limb_tuned.c").write_text((out / "lower_limb.c").read_text() + "/* tuned */\n")
+    (out / "copy_of_header.h").write_bytes((out / "lower_limb.h").read_bytes())  # an identical copy: still not ours
+    capsys.readouterr()
+    for _ in range(2):  # the same chain, then another C name: the copies survive both
+        assert main(["generate", "--preset", "lower_limb", "-o", str(out)]) == 0
+    assert main(["generate", "--preset", "lower_limb", "--name", "leg2", "-o", str(out)]) == 0
+    printed = capsys.readouterr().out
+    names = {p.name for p in out.iterdir()}
+    assert {"my_driver.c", "lower_limb_tuned.c", "copy_of_header.h"} <= names
+    assert "/* mine */" in (out / "my_driver.c").read_text()
+    assert "removed lower_limb.c" in printed and "removed lower_limb.h" in printed
+    assert not {"lower_limb.c", "lower_limb.h", "lower_limb_batch.c"} & names
+    # a stale generated file the user edited is kept (and said so); an edited file of the set is
+    # not overwritten: an error naming it, nothing written
+    (out / "leg2_batch.c").write_text((out / "leg2_batch.c").read_text() + "/* edited */\n")
+    assert main(["generate", "--preset", "lower_limb", "-o", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "kept leg2_batch.c: gidsym wrote it before" in printed and "removed leg2.c" in printed
+    assert "/* edited */" in (out / "leg2_batch.c").read_text()
+    (out / "Makefile").write_text((out / "Makefile").read_text() + "# my flags\n")
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    assert main(["generate", "--preset", "lower_limb", "--name", "leg3", "-o", str(out)]) == 2
+    assert "refusing to overwrite Makefile (edited since gidsym wrote it)" in capsys.readouterr().err
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    # a user's file under a name gidsym writes (no manifest entry, no banner) is not overwritten
+    other = tmp_path / "other"
+    assert main(["generate", "--preset", "lower_limb", "-o", str(other)]) == 0
+    (other / "leg3.h").write_text("my own header\n")
+    assert main(["generate", "--preset", "lower_limb", "--name", "leg3", "-o", str(other)]) == 2
+    assert "refusing to overwrite leg3.h (not written by gidsym)" in capsys.readouterr().err
+    assert (other / "leg3.h").read_text() == "my own header\n"
 
 
 def test_info_prints_the_signature(capsys):

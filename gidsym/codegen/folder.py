@@ -5,15 +5,19 @@
 ``example.c`` with its input ``example_input.csv`` (:func:`example_inputs`: deterministic valid
 frames, :func:`example_csv`), a ``Makefile``, a ``CMakeLists.txt`` and a ``README.md``. Every file
 says in its first lines that gidsym generated it (:data:`GENERATED_MARK`), from which template,
-with the chain's hash. :func:`write_folder` writes them into a folder (each file atomically),
-refusing a folder of someone else's files and removing files it generated there before that
-this chain no longer has. Nothing here compiles.
+with the chain's hash. :func:`write_folder` writes them into a folder (each file atomically)
+with a manifest of what it wrote (:data:`MANIFEST`), refusing a folder of someone else's
+files, and replaces or removes only files the manifest lists and that are unedited since.
+Nothing here compiles.
 """
 
 from __future__ import annotations
 
+import hashlib
+import json
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Tuple, Union
+from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -108,9 +112,13 @@ def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
 #: What the first lines of every file gidsym generates say (the banners of ``templates/``).
 GENERATED_MARK = "GENERATED FILE: DO NOT EDIT. Written by gidsym"
 
+#: The record, inside a standalone folder, of the files gidsym wrote there (name → SHA-256).
+MANIFEST = ".gidsym-manifest.json"
+
 
 def is_generated(path: Path) -> bool:
-    """Whether ``path`` is a file gidsym generated (its banner in the first lines)."""
+    """Whether ``path`` carries gidsym's banner in its first lines (a file gidsym generated,
+    or a copy of one: only the :data:`MANIFEST` says which files gidsym wrote under their names)."""
     try:
         with open(path, "rb") as fh:
             head = fh.read(512).decode("utf-8", "replace")
@@ -119,34 +127,123 @@ def is_generated(path: Path) -> bool:
     return GENERATED_MARK in head
 
 
-def write_folder(chain: Chain, out_dir: Union[str, Path], entry: str = "quaternion", form: str = "lean",
-         name: Optional[str] = None) -> List[Path]:
-    """Write the standalone folder of ``chain`` into ``out_dir`` (each file atomically).
+def _sha256(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
 
-    ``out_dir`` is created if needed. An existing folder must be empty or one gidsym wrote (it
-    holds files with gidsym's banner): files gidsym generated there before and that this chain
-    does not have (another name, another chain) are removed; other files (build products, the
-    user's) are left alone. A folder of other files only, or a path that is a file, raises
+
+def _file_sha256(path: Path) -> Optional[str]:
+    try:
+        return _sha256(path.read_bytes()) if path.is_file() else None
+    except OSError:
+        return None
+
+
+def read_manifest(folder: Path) -> Dict[str, List[str]]:
+    """``{file name: [SHA-256 of the content(s) gidsym wrote]}`` of a standalone folder (empty
+    when it has no readable manifest: a folder written before manifests, or none). A second
+    hash is the content of a regeneration that was interrupted."""
+    try:
+        data = json.loads((folder / MANIFEST).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    files = data.get("files") if isinstance(data, dict) else None
+    if not isinstance(files, dict):
+        return {}
+    out: Dict[str, List[str]] = {}
+    for name, h in files.items():
+        hashes = h if isinstance(h, list) else [h]
+        if isinstance(name, str) and "/" not in name and name not in ("", ".", "..") and all(isinstance(x, str) for x in hashes):
+            out[name] = list(hashes)
+    return out
+
+
+def _write_manifest(folder: Path, files: Mapping[str, Sequence[str]]) -> None:
+    body = {"gidsym": "the files gidsym wrote in this folder under their own names (name: sha256); "
+                      "gidsym generate replaces or removes only these, and only unedited",
+            "files": {k: (list(v) if len(v) > 1 else v[0]) for k, v in sorted(files.items())}}
+    write_atomic(folder / MANIFEST, json.dumps(body, indent=1) + "\n")
+
+
+@dataclass
+class Written:
+    """What :func:`write_folder` did: the files written (``paths``), the stale files it removed
+    (``removed``: written by gidsym before, not generated now, unedited) and those it kept
+    (``kept``: stale but edited since gidsym wrote them, now the user's)."""
+
+    paths: List[Path] = field(default_factory=list)
+    removed: List[Path] = field(default_factory=list)
+    kept: List[Path] = field(default_factory=list)
+
+    def __iter__(self) -> Iterator[Path]:
+        return iter(self.paths)
+
+
+def write_folder(chain: Chain, out_dir: Union[str, Path], entry: str = "quaternion", form: str = "lean",
+         name: Optional[str] = None) -> Written:
+    """Write the standalone folder of ``chain`` into ``out_dir`` (each file atomically) and the
+    :data:`MANIFEST` of what it wrote.
+
+    ``out_dir`` is created if needed. An existing folder must be empty or one gidsym wrote (a
+    manifest, or files with gidsym's banner). Only files gidsym wrote under their own names
+    (listed in the manifest) are replaced or removed, and only when unedited since:
+
+    * a file of this folder's set is replaced if the manifest records its content, or (a folder
+      written before manifests) it has gidsym's banner; a file of that name that gidsym did not
+      write, or that was edited since, raises :class:`~gidsym.errors.InputError` naming it,
+      before anything is written;
+    * a file the manifest lists that this chain does not have (another name, another chain) is
+      removed if unedited, else kept (``Written.kept``) and dropped from the manifest;
+    * every other file (build products, the user's, copies of generated files under other
+      names) is left alone.
+
+    A folder of other files only, or a path that is a file, raises
     :class:`~gidsym.errors.InputError`."""
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise InputError(f"output folder {out}: exists and is not a folder; give a new or empty folder")
     files = folder_sources(chain, entry, form, name)
-    stale: List[Path] = []
+    new = {fname: _sha256(text.encode()) for fname, text in files.items()}
+    recorded = read_manifest(out) if out.is_dir() else {}
     if out.is_dir():
-        entries = list(out.iterdir())
-        ours = [p for p in entries if p.is_file() and is_generated(p)]
-        if entries and not ours:
+        entries = [p for p in out.iterdir() if p.name != MANIFEST]
+        if entries and not recorded and not any(p.is_file() and is_generated(p) for p in entries):
             raise InputError(
                 f"output folder {out} is not empty and holds no file generated by gidsym "
                 f"({', '.join(sorted(p.name for p in entries)[:5])}{', ...' if len(entries) > 5 else ''}): "
                 f"refusing to write into it; give a new or empty folder"
             )
-        stale = [p for p in ours if p.name not in files]
-    paths = []
+    blocked = []
+    for fname in files:
+        target = out / fname
+        if not target.exists() and not target.is_symlink():
+            continue
+        h = _file_sha256(target) if not target.is_symlink() else None
+        if h is not None and (h == new[fname] or h in recorded.get(fname, ())):
+            continue
+        if h is not None and fname not in recorded and not recorded and is_generated(target):
+            continue  # a folder written before manifests: its generated files
+        why = "edited since gidsym wrote it" if fname in recorded else "not written by gidsym"
+        blocked.append(f"{fname} ({why})")
+    if blocked:
+        raise InputError(f"output folder {out}: refusing to overwrite {', '.join(blocked)}; move or delete "
+                         "it (a file gidsym generates is regenerated from the chain file, not edited), then regenerate")
+    # record the new contents first: a regeneration killed half way leaves files the next one replaces
+    pending = {k: list(dict.fromkeys(v + [new[k]] if k in new else v)) for k, v in recorded.items()}
+    pending.update({k: [h] for k, h in new.items() if k not in recorded})
+    out.mkdir(parents=True, exist_ok=True)
+    _write_manifest(out, pending)
+    result = Written()
     for fname, text in files.items():
         write_atomic(out / fname, text)
-        paths.append(out / fname)
-    for p in stale:  # generated for another chain or name: would mislead (and break make)
-        p.unlink()
-    return paths
+        result.paths.append(out / fname)
+    for fname in sorted(set(recorded) - set(files)):  # generated for another chain or name
+        p = out / fname
+        if p.is_symlink() or not p.is_file():
+            continue
+        if _file_sha256(p) in recorded[fname]:
+            p.unlink()
+            result.removed.append(p)
+        else:
+            result.kept.append(p)
+    _write_manifest(out, {k: [h] for k, h in new.items()})
+    return result
