@@ -14,187 +14,225 @@
 
 #include "lower_limb.h"
 
-static const char* const expected_header = "foot.p.x,foot.p.y,foot.p.z,shank.p.x,shank.p.y,shank.p.z,thigh.p.x,thigh.p.y,thigh.p.z,foot.pddot.x,foot.pddot.y,foot.pddot.z,shank.pddot.x,shank.pddot.y,shank.pddot.z,thigh.pddot.x,thigh.pddot.y,thigh.pddot.z,foot.q.s,foot.q.x,foot.q.y,foot.q.z,shank.q.s,shank.q.x,shank.q.y,shank.q.z,thigh.q.s,thigh.q.x,thigh.q.y,thigh.q.z,foot.qdot.s,foot.qdot.x,foot.qdot.y,foot.qdot.z,shank.qdot.s,shank.qdot.x,shank.qdot.y,shank.qdot.z,thigh.qdot.s,thigh.qdot.x,thigh.qdot.y,thigh.qdot.z,foot.qddot.s,foot.qddot.x,foot.qddot.y,foot.qddot.z,shank.qddot.s,shank.qddot.x,shank.qddot.y,shank.qddot.z,thigh.qddot.s,thigh.qddot.x,thigh.qddot.y,thigh.qddot.z,ground.cop.x,ground.cop.y,ground.cop.z,ground.grf.x,ground.grf.y,ground.grf.z,ground.grm.x,ground.grm.y,ground.grm.z,gravity.x,gravity.y,gravity.z";
-#define N_COLUMNS 66
+/* The example's own names carry the prefix gidsym_ (GIDSYM_ for macros): only the names of
+ * lower_limb.h can meet the chain's names. */
+static const char* const gidsym_expected_header = "foot.p.x,foot.p.y,foot.p.z,shank.p.x,shank.p.y,shank.p.z,thigh.p.x,thigh.p.y,thigh.p.z,foot.pddot.x,foot.pddot.y,foot.pddot.z,shank.pddot.x,shank.pddot.y,shank.pddot.z,thigh.pddot.x,thigh.pddot.y,thigh.pddot.z,foot.q.s,foot.q.x,foot.q.y,foot.q.z,shank.q.s,shank.q.x,shank.q.y,shank.q.z,thigh.q.s,thigh.q.x,thigh.q.y,thigh.q.z,foot.qdot.s,foot.qdot.x,foot.qdot.y,foot.qdot.z,shank.qdot.s,shank.qdot.x,shank.qdot.y,shank.qdot.z,thigh.qdot.s,thigh.qdot.x,thigh.qdot.y,thigh.qdot.z,foot.qddot.s,foot.qddot.x,foot.qddot.y,foot.qddot.z,shank.qddot.s,shank.qddot.x,shank.qddot.y,shank.qddot.z,thigh.qddot.s,thigh.qddot.x,thigh.qddot.y,thigh.qddot.z,ground.cop.x,ground.cop.y,ground.cop.z,ground.grf.x,ground.grf.y,ground.grf.z,ground.grm.x,ground.grm.y,ground.grm.z,gravity.x,gravity.y,gravity.z";
+#define GIDSYM_N_COLUMNS 66
 
-static const char* const segment_names[3] = {
+static const char* const gidsym_segment_names[3] = {
   "foot",
   "shank",
   "thigh"
 };
 
-/* Read one line (without its newline) into *buf, growing it; returns 0 at end of file. */
-static int read_line(FILE* f, char** buf, size_t* cap) {
-  size_t len = 0;
+/* Read one line (without its newline) into *buf, growing it, its length (NUL bytes included)
+ * in *len; returns 1, 0 at end of file, -1 out of memory. */
+static int gidsym_read_line(FILE* f, char** buf, size_t* cap, size_t* len) {
   int c;
+  *len = 0;
   while ((c = getc(f)) != EOF && c != '\n') {
-    if (len + 2 > *cap) {
+    if (*len + 2 > *cap) {
       size_t ncap = *cap ? 2 * *cap : 1024;
       char* nbuf = (char*)realloc(*buf, ncap);
       if (!nbuf) return -1;
       *buf = nbuf;
       *cap = ncap;
     }
-    (*buf)[len++] = (char)c;
+    (*buf)[(*len)++] = (char)c;
   }
-  if (c == EOF && len == 0) return 0;
+  if (c == EOF && *len == 0) return 0;
   if (!*buf) {
     *buf = (char*)malloc(1);
     if (!*buf) return -1;
     *cap = 1;
   }
-  if (len > 0 && (*buf)[len - 1] == '\r') len--;
-  (*buf)[len] = 0;
+  if (*len > 0 && (*buf)[*len - 1] == '\r') (*len)--;
+  (*buf)[*len] = 0;
   return 1;
+}
+
+/* The number of comma-separated fields of a line of len bytes. */
+static long gidsym_fields(const char* line, size_t len) {
+  long n = 1;
+  size_t k;
+  for (k = 0; k < len; ++k) n += line[k] == ',';
+  return n;
+}
+
+/* Parse a data row of len bytes into row[0 .. GIDSYM_N_COLUMNS - 1]: exactly GIDSYM_N_COLUMNS
+ * numbers separated by commas, nothing else (no NUL byte, no extra value). Returns 0, or the
+ * 1-based column of the first field that is not a number. */
+static int gidsym_parse_row(char* line, size_t len, double* row) {
+  char* p = line;
+  char* end;
+  int i;
+  for (i = 0; i < GIDSYM_N_COLUMNS; ++i) {
+    row[i] = strtod(p, &end);
+    if (end == p || *end != (i == GIDSYM_N_COLUMNS - 1 ? 0 : ',')) return i + 1;
+    p = end + 1;
+  }
+  return (size_t)(end - line) == len ? 0 : GIDSYM_N_COLUMNS;
 }
 
 int main(int argc, char** argv) {
   const char* path = argc > 1 ? argv[1] : "example_input.csv";
-  FILE* f = fopen(path, "r");
+  FILE* f = 0;
   char* line = 0;
-  size_t cap = 0;
+  size_t cap = 0, len = 0;
   double* rows = 0;
   casadi_int T = 0, rows_cap = 0, t;
-  int have_header = 0, r, i, status = 0;
-  double* in_p;
-  double* in_pddot;
-  double* in_q;
-  double* in_qdot;
-  double* in_qddot;
-  double* in_cop_ground;
-  double* in_grf_ground;
-  double* in_grm_ground;
+  long line_no = 0;
+  int have_header = 0, r = 0, i, status = 1;
+  double* gidsym_in_p = 0;
+  double* gidsym_in_pddot = 0;
+  double* gidsym_in_q = 0;
+  double* gidsym_in_qdot = 0;
+  double* gidsym_in_qddot = 0;
+  double* gidsym_in_cop_ground = 0;
+  double* gidsym_in_grf_ground = 0;
+  double* gidsym_in_grm_ground = 0;
   double gravity[3];
-  double *F, *M;
+  double *F = 0, *M = 0;
   const double* in[lower_limb_N_IN];
   double* out[lower_limb_N_OUT];
   casadi_int sz_iw, sz_w;
-  casadi_int* iw;
-  double* w;
+  casadi_int* iw = 0;
+  double* w = 0;
 
+  f = fopen(path, "r");
   if (!f) {
     fprintf(stderr, "example: cannot open %s\n", path);
-    return 1;
+    goto done;
   }
-  while ((r = read_line(f, &line, &cap)) == 1) {
-    char* p = line;
-    if (line[0] == '#' || line[0] == 0) continue;
+  while ((r = gidsym_read_line(f, &line, &cap, &len)) == 1) {
+    int bad;
+    line_no++;
+    if (line[0] == '#' || len == 0) continue;
     if (!have_header) {
-      if (strcmp(line, expected_header) != 0) {
-        fprintf(stderr, "example: %s: unexpected header; expected\n%s\n", path, expected_header);
-        return 1;
+      if (strlen(line) != len || strcmp(line, gidsym_expected_header) != 0) {
+        fprintf(stderr, "example: %s: line %ld: unexpected header; expected\n%s\n", path, line_no,
+                gidsym_expected_header);
+        goto done;
       }
       have_header = 1;
       continue;
     }
     if (T == rows_cap) {
       casadi_int ncap = rows_cap ? 2 * rows_cap : 16;
-      double* nrows = (double*)realloc(rows, sizeof(double) * (size_t)(ncap * N_COLUMNS));
-      if (!nrows) return 1;
+      double* nrows = (double*)realloc(rows, sizeof(double) * (size_t)(ncap * GIDSYM_N_COLUMNS));
+      if (!nrows) {
+        fprintf(stderr, "example: out of memory\n");
+        goto done;
+      }
       rows = nrows;
       rows_cap = ncap;
     }
-    for (i = 0; i < N_COLUMNS; ++i) {
-      char* end;
-      rows[T * N_COLUMNS + i] = strtod(p, &end);
-      if (end == p || (*end != ',' && *end != 0) || (*end == 0 && i != N_COLUMNS - 1)) {
-        fprintf(stderr, "example: %s: data row %lld, column %d: expected %d numbers\n",
-                path, (long long)T + 1, i + 1, N_COLUMNS);
-        return 1;
-      }
-      p = *end ? end + 1 : end;
+    bad = gidsym_parse_row(line, len, rows + T * GIDSYM_N_COLUMNS);
+    if (bad) {
+      long found = gidsym_fields(line, len);
+      if (found != GIDSYM_N_COLUMNS)
+        fprintf(stderr, "example: %s: line %ld: expected %d values, found %ld\n", path, line_no,
+                GIDSYM_N_COLUMNS, found);
+      else if (strlen(line) != len)
+        fprintf(stderr, "example: %s: line %ld: a NUL byte in the row (expected %d numbers)\n", path,
+                line_no, GIDSYM_N_COLUMNS);
+      else
+        fprintf(stderr, "example: %s: line %ld, column %d: not a number (expected %d numbers)\n", path,
+                line_no, bad, GIDSYM_N_COLUMNS);
+      goto done;
     }
     T++;
   }
-  fclose(f);
-  free(line);
-  if (r < 0 || T == 0) {
+  if (r < 0) {
+    fprintf(stderr, "example: out of memory\n");
+    goto done;
+  }
+  if (T == 0) {
     fprintf(stderr, "example: %s: no frames read\n", path);
-    return 1;
+    goto done;
   }
 
   /* scatter the rows into the batch layout: one array per per-frame slot, frame outermost */
-  in_p = (double*)malloc(sizeof(double) * (size_t)(T * 9));
-  if (!in_p) return 1;
-  in_pddot = (double*)malloc(sizeof(double) * (size_t)(T * 9));
-  if (!in_pddot) return 1;
-  in_q = (double*)malloc(sizeof(double) * (size_t)(T * 12));
-  if (!in_q) return 1;
-  in_qdot = (double*)malloc(sizeof(double) * (size_t)(T * 12));
-  if (!in_qdot) return 1;
-  in_qddot = (double*)malloc(sizeof(double) * (size_t)(T * 12));
-  if (!in_qddot) return 1;
-  in_cop_ground = (double*)malloc(sizeof(double) * (size_t)(T * 3));
-  if (!in_cop_ground) return 1;
-  in_grf_ground = (double*)malloc(sizeof(double) * (size_t)(T * 3));
-  if (!in_grf_ground) return 1;
-  in_grm_ground = (double*)malloc(sizeof(double) * (size_t)(T * 3));
-  if (!in_grm_ground) return 1;
-  for (t = 0; t < T; ++t) {
-    const double* row = rows + t * N_COLUMNS;
-    memcpy(in_p + t * 9, row, sizeof(double) * 9);
-    row += 9;
-    memcpy(in_pddot + t * 9, row, sizeof(double) * 9);
-    row += 9;
-    memcpy(in_q + t * 12, row, sizeof(double) * 12);
-    row += 12;
-    memcpy(in_qdot + t * 12, row, sizeof(double) * 12);
-    row += 12;
-    memcpy(in_qddot + t * 12, row, sizeof(double) * 12);
-    row += 12;
-    memcpy(in_cop_ground + t * 3, row, sizeof(double) * 3);
-    row += 3;
-    memcpy(in_grf_ground + t * 3, row, sizeof(double) * 3);
-    row += 3;
-    memcpy(in_grm_ground + t * 3, row, sizeof(double) * 3);
-    row += 3;
-    if (t == 0) memcpy(gravity, row, sizeof gravity);
-  }
-
-  in[lower_limb_IN_p] = in_p;
-  in[lower_limb_IN_pddot] = in_pddot;
-  in[lower_limb_IN_q] = in_q;
-  in[lower_limb_IN_qdot] = in_qdot;
-  in[lower_limb_IN_qddot] = in_qddot;
-  in[lower_limb_IN_gravity] = gravity;
-  in[lower_limb_IN_mass] = lower_limb_default_mass;
-  in[lower_limb_IN_com] = lower_limb_default_com;
-  in[lower_limb_IN_inertia] = lower_limb_default_inertia;
-  in[lower_limb_IN_cop_ground] = in_cop_ground;
-  in[lower_limb_IN_grf_ground] = in_grf_ground;
-  in[lower_limb_IN_grm_ground] = in_grm_ground;
+  gidsym_in_p = (double*)malloc(sizeof(double) * (size_t)(T * 9));
+  gidsym_in_pddot = (double*)malloc(sizeof(double) * (size_t)(T * 9));
+  gidsym_in_q = (double*)malloc(sizeof(double) * (size_t)(T * 12));
+  gidsym_in_qdot = (double*)malloc(sizeof(double) * (size_t)(T * 12));
+  gidsym_in_qddot = (double*)malloc(sizeof(double) * (size_t)(T * 12));
+  gidsym_in_cop_ground = (double*)malloc(sizeof(double) * (size_t)(T * 3));
+  gidsym_in_grf_ground = (double*)malloc(sizeof(double) * (size_t)(T * 3));
+  gidsym_in_grm_ground = (double*)malloc(sizeof(double) * (size_t)(T * 3));
   F = (double*)malloc(sizeof(double) * (size_t)(T * lower_limb_SIZE_OUT_F));
   M = (double*)malloc(sizeof(double) * (size_t)(T * lower_limb_SIZE_OUT_M));
   lower_limb_batch_work(&sz_iw, &sz_w);
   iw = (casadi_int*)malloc(sizeof(casadi_int) * (size_t)(sz_iw > 0 ? sz_iw : 1));
   w = (double*)malloc(sizeof(double) * (size_t)(sz_w > 0 ? sz_w : 1));
-  if (!F || !M || !iw || !w) return 1;
+  if (!F || !M || !iw || !w || !gidsym_in_p || !gidsym_in_pddot || !gidsym_in_q || !gidsym_in_qdot || !gidsym_in_qddot || !gidsym_in_cop_ground || !gidsym_in_grf_ground || !gidsym_in_grm_ground) {
+    fprintf(stderr, "example: out of memory\n");
+    goto done;
+  }
+  for (t = 0; t < T; ++t) {
+    const double* row = rows + t * GIDSYM_N_COLUMNS;
+    memcpy(gidsym_in_p + t * 9, row, sizeof(double) * 9);
+    row += 9;
+    memcpy(gidsym_in_pddot + t * 9, row, sizeof(double) * 9);
+    row += 9;
+    memcpy(gidsym_in_q + t * 12, row, sizeof(double) * 12);
+    row += 12;
+    memcpy(gidsym_in_qdot + t * 12, row, sizeof(double) * 12);
+    row += 12;
+    memcpy(gidsym_in_qddot + t * 12, row, sizeof(double) * 12);
+    row += 12;
+    memcpy(gidsym_in_cop_ground + t * 3, row, sizeof(double) * 3);
+    row += 3;
+    memcpy(gidsym_in_grf_ground + t * 3, row, sizeof(double) * 3);
+    row += 3;
+    memcpy(gidsym_in_grm_ground + t * 3, row, sizeof(double) * 3);
+    row += 3;
+    if (t == 0) memcpy(gravity, row, sizeof gravity);
+  }
+
+  in[lower_limb_IN_p] = gidsym_in_p;
+  in[lower_limb_IN_pddot] = gidsym_in_pddot;
+  in[lower_limb_IN_q] = gidsym_in_q;
+  in[lower_limb_IN_qdot] = gidsym_in_qdot;
+  in[lower_limb_IN_qddot] = gidsym_in_qddot;
+  in[lower_limb_IN_gravity] = gravity;
+  in[lower_limb_IN_mass] = lower_limb_default_mass;
+  in[lower_limb_IN_com] = lower_limb_default_com;
+  in[lower_limb_IN_inertia] = lower_limb_default_inertia;
+  in[lower_limb_IN_cop_ground] = gidsym_in_cop_ground;
+  in[lower_limb_IN_grf_ground] = gidsym_in_grf_ground;
+  in[lower_limb_IN_grm_ground] = gidsym_in_grm_ground;
   out[lower_limb_OUT_F] = F;
   out[lower_limb_OUT_M] = M;
 
   if (lower_limb_batch(0, T, in, out, iw, w) != 0) {
     fprintf(stderr, "example: lower_limb_batch failed\n");
-    status = 1;
-  } else {
-    printf("frame,segment,F.x,F.y,F.z,M.x,M.y,M.z\n");
-    for (t = 0; t < T; ++t) {
-      for (i = 0; i < lower_limb_N_SEGMENTS; ++i) {
-        const double* a = F + t * lower_limb_SIZE_OUT_F + 3 * i;
-        const double* b = M + t * lower_limb_SIZE_OUT_M + 3 * i;
-        printf("%lld,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", (long long)t, segment_names[i],
-               a[0], a[1], a[2], b[0], b[1], b[2]);
-      }
+    goto done;
+  }
+  printf("frame,segment,F.x,F.y,F.z,M.x,M.y,M.z\n");
+  for (t = 0; t < T; ++t) {
+    for (i = 0; i < lower_limb_N_SEGMENTS; ++i) {
+      const double* a = F + t * lower_limb_SIZE_OUT_F + 3 * i;
+      const double* b = M + t * lower_limb_SIZE_OUT_M + 3 * i;
+      printf("%lld,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", (long long)t, gidsym_segment_names[i],
+             a[0], a[1], a[2], b[0], b[1], b[2]);
     }
   }
-  free(in_p);
-  free(in_pddot);
-  free(in_q);
-  free(in_qdot);
-  free(in_qddot);
-  free(in_cop_ground);
-  free(in_grf_ground);
-  free(in_grm_ground);
+  status = 0;
+
+  done: /* every exit: free what was allocated */
+  if (f) fclose(f);
+  free(line);
   free(rows);
+  free(gidsym_in_p);
+  free(gidsym_in_pddot);
+  free(gidsym_in_q);
+  free(gidsym_in_qdot);
+  free(gidsym_in_qddot);
+  free(gidsym_in_cop_ground);
+  free(gidsym_in_grf_ground);
+  free(gidsym_in_grm_ground);
   free(F);
   free(M);
   free(iw);

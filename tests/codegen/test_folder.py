@@ -243,3 +243,64 @@ def test_example_of_a_chain_with_free_bsps_says_so(tmp_path):
     res = subprocess.run(["./example", "example_input.csv"], cwd=tmp_path, capture_output=True, text=True)
     assert res.returncode == 2 and res.stdout == ""
     assert "declares free body segment parameters (a.mass, b.com, b.inertia)" in res.stderr
+
+
+def _asan_works(folder):
+    """Whether gcc's -fsanitize=address (with LeakSanitizer) links and runs here."""
+    probe = folder / "asan_probe.c"
+    probe.write_text("#include <stdlib.h>\nint main(void) { free(malloc(8)); return 0; }\n")
+    cc = shutil.which("cc") or shutil.which("gcc")
+    if cc is None:
+        return False
+    res = subprocess.run([cc, "-fsanitize=address", "-o", "asan_probe", "asan_probe.c"], cwd=folder, capture_output=True)
+    ok = res.returncode == 0 and subprocess.run(["./asan_probe"], cwd=folder, capture_output=True).returncode == 0
+    for p in ("asan_probe.c", "asan_probe"):
+        (folder / p).unlink(missing_ok=True)
+    return ok
+
+
+def test_example_refuses_rows_of_the_wrong_length_and_frees_on_every_exit(tmp_path):
+    """issue 10 item 9: rows with 67 or 68 numbers, or a NUL after a full row, were read as if
+    they had the expected count (columns shifted, exit 0); 10 of 13 error exits leaked. Now each
+    bad row is refused naming the line and the counts (exit 1), and every exit frees (checked
+    with LeakSanitizer where -fsanitize=address works)."""
+    chain = gidsym.lower_limb()
+    c_folder.write_folder(chain, tmp_path)
+    asan = _asan_works(tmp_path)
+    _make(tmp_path, SANITIZE if asan else STRICT, "-fsanitize=address,undefined" if asan else "")
+    text = (tmp_path / "example_input.csv").read_text()
+    lines = text.splitlines()
+    header_at = next(i for i, ln in enumerate(lines) if not ln.startswith("#"))
+    n_cols = len(lines[header_at].split(","))
+    row = header_at + 1  # the first data row, line row + 1 of the file
+
+    def with_row(new):
+        out = list(lines)
+        out[row] = new
+        return "\n".join(out) + "\n"
+
+    cases = {
+        "extra1": (with_row(lines[row] + ",1.5"), rf"line {row + 1}: expected {n_cols} values, found {n_cols + 1}"),
+        "extra2": (with_row(lines[row] + ",1.5,2"), rf"line {row + 1}: expected {n_cols} values, found {n_cols + 2}"),
+        "short": (with_row(lines[row].rsplit(",", 1)[0]), rf"line {row + 1}: expected {n_cols} values, found {n_cols - 1}"),
+        "trailing_comma": (with_row(lines[row] + ","), rf"line {row + 1}: expected {n_cols} values, found {n_cols + 1}"),
+        "nul": (with_row(lines[row] + "\0"), rf"line {row + 1}: a NUL byte in the row"),
+        "nul_then_values": (with_row(lines[row] + "\0" + ",3,4"), rf"line {row + 1}: expected {n_cols} values, found {n_cols + 2}"),
+        "not_a_number": (with_row(lines[row].replace(",", ",x", 1)), rf"line {row + 1}, column 2: not a number"),
+        "header": (text.replace(lines[header_at], lines[header_at] + ",extra"), rf"line {header_at + 1}: unexpected header"),
+        "no_frames": ("\n".join(lines[:row]) + "\n", r"no frames read"),
+        "empty": ("", r"no frames read"),
+    }
+    for key, (content, message) in cases.items():
+        (tmp_path / f"{key}.csv").write_bytes(content.encode())
+        res = subprocess.run(["./example", f"{key}.csv"], cwd=tmp_path, capture_output=True, text=True)
+        assert res.returncode == 1 and res.stdout == "", (key, res.returncode, res.stdout[:200])
+        assert re.search(message, res.stderr), (key, res.stderr)
+        assert "LeakSanitizer" not in res.stderr and "ERROR" not in res.stderr, (key, res.stderr)
+    res = subprocess.run(["./example", "missing.csv"], cwd=tmp_path, capture_output=True, text=True)
+    assert res.returncode == 1 and "cannot open missing.csv" in res.stderr and "LeakSanitizer" not in res.stderr
+    # the valid file is still read, and a full row stays a full row
+    assert _run_example(tmp_path, "./example").count("\n") == 1 + c_folder.EXAMPLE_FRAMES * chain.n
+    if not asan:
+        pytest.skip("gcc's -fsanitize=address does not work here: the leak check of the error exits was not run "
+                    "(the messages and exit codes were)")
