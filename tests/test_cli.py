@@ -110,3 +110,19 @@ def test_info_prints_the_signature(capsys):
         assert f"  {s.name:10s} {s.rows}x{s.cols(chain.n):<3d}" in out, s.name
     ops = gidsym.build(chain).operation_count()
     assert f"operations: {ops} ({ops / chain.n:.0f} per segment)" in out
+
+
+def test_generate_long_names_one_line_error(tmp_path, capsys):
+    """issue 10 item 12: a 246-character chain name made `gidsym generate` print a traceback;
+    now one line naming the file, line and the maximum (exit 2), and the same for --name."""
+    good = 'mass = 1.0\ncom = [0.0, 0.0, 0.0]\ninertia = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\n'
+    path = tmp_path / "long.toml"
+    path.write_text(f'name = "{"c" * 246}"\n[[segment]]\nname = "a"\n' + good)
+    assert main(["generate", str(path), "-o", str(tmp_path / "x")]) == 2
+    err = capsys.readouterr().err
+    assert "long.toml:1: chain name" in err and "(246 characters): too long, at most 64" in err
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1
+    assert main(["generate", "--preset", "lower_limb", "--name", "n" * 300, "-o", str(tmp_path / "y")]) == 2
+    err = capsys.readouterr().err
+    assert "C name (name= / --name) 'nnnn" in err and "(300 characters): too long, at most 64" in err
+    assert not (tmp_path / "x").exists() and not (tmp_path / "y").exists()

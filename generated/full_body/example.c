@@ -16,8 +16,60 @@
 
 /* The example's own names carry the prefix gidsym_ (GIDSYM_ for macros): only the names of
  * full_body.h can meet the chain's names. */
-static const char* const gidsym_expected_header = "r_foot.p.x,r_foot.p.y,r_foot.p.z,r_shank.p.x,r_shank.p.y,r_shank.p.z,r_thigh.p.x,r_thigh.p.y,r_thigh.p.z,l_foot.p.x,l_foot.p.y,l_foot.p.z,l_shank.p.x,l_shank.p.y,l_shank.p.z,l_thigh.p.x,l_thigh.p.y,l_thigh.p.z,r_hand.p.x,r_hand.p.y,r_hand.p.z,r_forearm.p.x,r_forearm.p.y,r_forearm.p.z,r_arm.p.x,r_arm.p.y,r_arm.p.z,l_hand.p.x,l_hand.p.y,l_hand.p.z,l_forearm.p.x,l_forearm.p.y,l_forearm.p.z,l_arm.p.x,l_arm.p.y,l_arm.p.z,head.p.x,head.p.y,head.p.z,torso.p.x,torso.p.y,torso.p.z,pelvis.p.x,pelvis.p.y,pelvis.p.z,r_foot.pddot.x,r_foot.pddot.y,r_foot.pddot.z,r_shank.pddot.x,r_shank.pddot.y,r_shank.pddot.z,r_thigh.pddot.x,r_thigh.pddot.y,r_thigh.pddot.z,l_foot.pddot.x,l_foot.pddot.y,l_foot.pddot.z,l_shank.pddot.x,l_shank.pddot.y,l_shank.pddot.z,l_thigh.pddot.x,l_thigh.pddot.y,l_thigh.pddot.z,r_hand.pddot.x,r_hand.pddot.y,r_hand.pddot.z,r_forearm.pddot.x,r_forearm.pddot.y,r_forearm.pddot.z,r_arm.pddot.x,r_arm.pddot.y,r_arm.pddot.z,l_hand.pddot.x,l_hand.pddot.y,l_hand.pddot.z,l_forearm.pddot.x,l_forearm.pddot.y,l_forearm.pddot.z,l_arm.pddot.x,l_arm.pddot.y,l_arm.pddot.z,head.pddot.x,head.pddot.y,head.pddot.z,torso.pddot.x,torso.pddot.y,torso.pddot.z,pelvis.pddot.x,pelvis.pddot.y,pelvis.pddot.z,r_foot.q.s,r_foot.q.x,r_foot.q.y,r_foot.q.z,r_shank.q.s,r_shank.q.x,r_shank.q.y,r_shank.q.z,r_thigh.q.s,r_thigh.q.x,r_thigh.q.y,r_thigh.q.z,l_foot.q.s,l_foot.q.x,l_foot.q.y,l_foot.q.z,l_shank.q.s,l_shank.q.x,l_shank.q.y,l_shank.q.z,l_thigh.q.s,l_thigh.q.x,l_thigh.q.y,l_thigh.q.z,r_hand.q.s,r_hand.q.x,r_hand.q.y,r_hand.q.z,r_forearm.q.s,r_forearm.q.x,r_forearm.q.y,r_forearm.q.z,r_arm.q.s,r_arm.q.x,r_arm.q.y,r_arm.q.z,l_hand.q.s,l_hand.q.x,l_hand.q.y,l_hand.q.z,l_forearm.q.s,l_forearm.q.x,l_forearm.q.y,l_forearm.q.z,l_arm.q.s,l_arm.q.x,l_arm.q.y,l_arm.q.z,head.q.s,head.q.x,head.q.y,head.q.z,torso.q.s,torso.q.x,torso.q.y,torso.q.z,pelvis.q.s,pelvis.q.x,pelvis.q.y,pelvis.q.z,r_foot.qdot.s,r_foot.qdot.x,r_foot.qdot.y,r_foot.qdot.z,r_shank.qdot.s,r_shank.qdot.x,r_shank.qdot.y,r_shank.qdot.z,r_thigh.qdot.s,r_thigh.qdot.x,r_thigh.qdot.y,r_thigh.qdot.z,l_foot.qdot.s,l_foot.qdot.x,l_foot.qdot.y,l_foot.qdot.z,l_shank.qdot.s,l_shank.qdot.x,l_shank.qdot.y,l_shank.qdot.z,l_thigh.qdot.s,l_thigh.qdot.x,l_thigh.qdot.y,l_thigh.qdot.z,r_hand.qdot.s,r_hand.qdot.x,r_hand.qdot.y,r_hand.qdot.z,r_forearm.qdot.s,r_forearm.qdot.x,r_forearm.qdot.y,r_forearm.qdot.z,r_arm.qdot.s,r_arm.qdot.x,r_arm.qdot.y,r_arm.qdot.z,l_hand.qdot.s,l_hand.qdot.x,l_hand.qdot.y,l_hand.qdot.z,l_forearm.qdot.s,l_forearm.qdot.x,l_forearm.qdot.y,l_forearm.qdot.z,l_arm.qdot.s,l_arm.qdot.x,l_arm.qdot.y,l_arm.qdot.z,head.qdot.s,head.qdot.x,head.qdot.y,head.qdot.z,torso.qdot.s,torso.qdot.x,torso.qdot.y,torso.qdot.z,pelvis.qdot.s,pelvis.qdot.x,pelvis.qdot.y,pelvis.qdot.z,r_foot.qddot.s,r_foot.qddot.x,r_foot.qddot.y,r_foot.qddot.z,r_shank.qddot.s,r_shank.qddot.x,r_shank.qddot.y,r_shank.qddot.z,r_thigh.qddot.s,r_thigh.qddot.x,r_thigh.qddot.y,r_thigh.qddot.z,l_foot.qddot.s,l_foot.qddot.x,l_foot.qddot.y,l_foot.qddot.z,l_shank.qddot.s,l_shank.qddot.x,l_shank.qddot.y,l_shank.qddot.z,l_thigh.qddot.s,l_thigh.qddot.x,l_thigh.qddot.y,l_thigh.qddot.z,r_hand.qddot.s,r_hand.qddot.x,r_hand.qddot.y,r_hand.qddot.z,r_forearm.qddot.s,r_forearm.qddot.x,r_forearm.qddot.y,r_forearm.qddot.z,r_arm.qddot.s,r_arm.qddot.x,r_arm.qddot.y,r_arm.qddot.z,l_hand.qddot.s,l_hand.qddot.x,l_hand.qddot.y,l_hand.qddot.z,l_forearm.qddot.s,l_forearm.qddot.x,l_forearm.qddot.y,l_forearm.qddot.z,l_arm.qddot.s,l_arm.qddot.x,l_arm.qddot.y,l_arm.qddot.z,head.qddot.s,head.qddot.x,head.qddot.y,head.qddot.z,torso.qddot.s,torso.qddot.x,torso.qddot.y,torso.qddot.z,pelvis.qddot.s,pelvis.qddot.x,pelvis.qddot.y,pelvis.qddot.z,plate_r.cop.x,plate_r.cop.y,plate_r.cop.z,plate_r.grf.x,plate_r.grf.y,plate_r.grf.z,plate_r.grm.x,plate_r.grm.y,plate_r.grm.z,plate_l.cop.x,plate_l.cop.y,plate_l.cop.z,plate_l.grf.x,plate_l.grf.y,plate_l.grf.z,plate_l.grm.x,plate_l.grm.y,plate_l.grm.z,gravity.x,gravity.y,gravity.z";
+/* The expected header: these column names, separated by commas (an array, not one string:
+ * ISO C99 compilers need not support string literals over 4095 characters). */
 #define GIDSYM_N_COLUMNS 291
+static const char* const gidsym_columns[GIDSYM_N_COLUMNS] = {
+  "r_foot.p.x", "r_foot.p.y", "r_foot.p.z", "r_shank.p.x", "r_shank.p.y", "r_shank.p.z",
+  "r_thigh.p.x", "r_thigh.p.y", "r_thigh.p.z", "l_foot.p.x", "l_foot.p.y", "l_foot.p.z",
+  "l_shank.p.x", "l_shank.p.y", "l_shank.p.z", "l_thigh.p.x", "l_thigh.p.y", "l_thigh.p.z",
+  "r_hand.p.x", "r_hand.p.y", "r_hand.p.z", "r_forearm.p.x", "r_forearm.p.y", "r_forearm.p.z",
+  "r_arm.p.x", "r_arm.p.y", "r_arm.p.z", "l_hand.p.x", "l_hand.p.y", "l_hand.p.z",
+  "l_forearm.p.x", "l_forearm.p.y", "l_forearm.p.z", "l_arm.p.x", "l_arm.p.y", "l_arm.p.z",
+  "head.p.x", "head.p.y", "head.p.z", "torso.p.x", "torso.p.y", "torso.p.z",
+  "pelvis.p.x", "pelvis.p.y", "pelvis.p.z", "r_foot.pddot.x", "r_foot.pddot.y", "r_foot.pddot.z",
+  "r_shank.pddot.x", "r_shank.pddot.y", "r_shank.pddot.z", "r_thigh.pddot.x", "r_thigh.pddot.y", "r_thigh.pddot.z",
+  "l_foot.pddot.x", "l_foot.pddot.y", "l_foot.pddot.z", "l_shank.pddot.x", "l_shank.pddot.y", "l_shank.pddot.z",
+  "l_thigh.pddot.x", "l_thigh.pddot.y", "l_thigh.pddot.z", "r_hand.pddot.x", "r_hand.pddot.y", "r_hand.pddot.z",
+  "r_forearm.pddot.x", "r_forearm.pddot.y", "r_forearm.pddot.z", "r_arm.pddot.x", "r_arm.pddot.y", "r_arm.pddot.z",
+  "l_hand.pddot.x", "l_hand.pddot.y", "l_hand.pddot.z", "l_forearm.pddot.x", "l_forearm.pddot.y", "l_forearm.pddot.z",
+  "l_arm.pddot.x", "l_arm.pddot.y", "l_arm.pddot.z", "head.pddot.x", "head.pddot.y", "head.pddot.z",
+  "torso.pddot.x", "torso.pddot.y", "torso.pddot.z", "pelvis.pddot.x", "pelvis.pddot.y", "pelvis.pddot.z",
+  "r_foot.q.s", "r_foot.q.x", "r_foot.q.y", "r_foot.q.z", "r_shank.q.s", "r_shank.q.x",
+  "r_shank.q.y", "r_shank.q.z", "r_thigh.q.s", "r_thigh.q.x", "r_thigh.q.y", "r_thigh.q.z",
+  "l_foot.q.s", "l_foot.q.x", "l_foot.q.y", "l_foot.q.z", "l_shank.q.s", "l_shank.q.x",
+  "l_shank.q.y", "l_shank.q.z", "l_thigh.q.s", "l_thigh.q.x", "l_thigh.q.y", "l_thigh.q.z",
+  "r_hand.q.s", "r_hand.q.x", "r_hand.q.y", "r_hand.q.z", "r_forearm.q.s", "r_forearm.q.x",
+  "r_forearm.q.y", "r_forearm.q.z", "r_arm.q.s", "r_arm.q.x", "r_arm.q.y", "r_arm.q.z",
+  "l_hand.q.s", "l_hand.q.x", "l_hand.q.y", "l_hand.q.z", "l_forearm.q.s", "l_forearm.q.x",
+  "l_forearm.q.y", "l_forearm.q.z", "l_arm.q.s", "l_arm.q.x", "l_arm.q.y", "l_arm.q.z",
+  "head.q.s", "head.q.x", "head.q.y", "head.q.z", "torso.q.s", "torso.q.x",
+  "torso.q.y", "torso.q.z", "pelvis.q.s", "pelvis.q.x", "pelvis.q.y", "pelvis.q.z",
+  "r_foot.qdot.s", "r_foot.qdot.x", "r_foot.qdot.y", "r_foot.qdot.z", "r_shank.qdot.s", "r_shank.qdot.x",
+  "r_shank.qdot.y", "r_shank.qdot.z", "r_thigh.qdot.s", "r_thigh.qdot.x", "r_thigh.qdot.y", "r_thigh.qdot.z",
+  "l_foot.qdot.s", "l_foot.qdot.x", "l_foot.qdot.y", "l_foot.qdot.z", "l_shank.qdot.s", "l_shank.qdot.x",
+  "l_shank.qdot.y", "l_shank.qdot.z", "l_thigh.qdot.s", "l_thigh.qdot.x", "l_thigh.qdot.y", "l_thigh.qdot.z",
+  "r_hand.qdot.s", "r_hand.qdot.x", "r_hand.qdot.y", "r_hand.qdot.z", "r_forearm.qdot.s", "r_forearm.qdot.x",
+  "r_forearm.qdot.y", "r_forearm.qdot.z", "r_arm.qdot.s", "r_arm.qdot.x", "r_arm.qdot.y", "r_arm.qdot.z",
+  "l_hand.qdot.s", "l_hand.qdot.x", "l_hand.qdot.y", "l_hand.qdot.z", "l_forearm.qdot.s", "l_forearm.qdot.x",
+  "l_forearm.qdot.y", "l_forearm.qdot.z", "l_arm.qdot.s", "l_arm.qdot.x", "l_arm.qdot.y", "l_arm.qdot.z",
+  "head.qdot.s", "head.qdot.x", "head.qdot.y", "head.qdot.z", "torso.qdot.s", "torso.qdot.x",
+  "torso.qdot.y", "torso.qdot.z", "pelvis.qdot.s", "pelvis.qdot.x", "pelvis.qdot.y", "pelvis.qdot.z",
+  "r_foot.qddot.s", "r_foot.qddot.x", "r_foot.qddot.y", "r_foot.qddot.z", "r_shank.qddot.s", "r_shank.qddot.x",
+  "r_shank.qddot.y", "r_shank.qddot.z", "r_thigh.qddot.s", "r_thigh.qddot.x", "r_thigh.qddot.y", "r_thigh.qddot.z",
+  "l_foot.qddot.s", "l_foot.qddot.x", "l_foot.qddot.y", "l_foot.qddot.z", "l_shank.qddot.s", "l_shank.qddot.x",
+  "l_shank.qddot.y", "l_shank.qddot.z", "l_thigh.qddot.s", "l_thigh.qddot.x", "l_thigh.qddot.y", "l_thigh.qddot.z",
+  "r_hand.qddot.s", "r_hand.qddot.x", "r_hand.qddot.y", "r_hand.qddot.z", "r_forearm.qddot.s", "r_forearm.qddot.x",
+  "r_forearm.qddot.y", "r_forearm.qddot.z", "r_arm.qddot.s", "r_arm.qddot.x", "r_arm.qddot.y", "r_arm.qddot.z",
+  "l_hand.qddot.s", "l_hand.qddot.x", "l_hand.qddot.y", "l_hand.qddot.z", "l_forearm.qddot.s", "l_forearm.qddot.x",
+  "l_forearm.qddot.y", "l_forearm.qddot.z", "l_arm.qddot.s", "l_arm.qddot.x", "l_arm.qddot.y", "l_arm.qddot.z",
+  "head.qddot.s", "head.qddot.x", "head.qddot.y", "head.qddot.z", "torso.qddot.s", "torso.qddot.x",
+  "torso.qddot.y", "torso.qddot.z", "pelvis.qddot.s", "pelvis.qddot.x", "pelvis.qddot.y", "pelvis.qddot.z",
+  "plate_r.cop.x", "plate_r.cop.y", "plate_r.cop.z", "plate_r.grf.x", "plate_r.grf.y", "plate_r.grf.z",
+  "plate_r.grm.x", "plate_r.grm.y", "plate_r.grm.z", "plate_l.cop.x", "plate_l.cop.y", "plate_l.cop.z",
+  "plate_l.grf.x", "plate_l.grf.y", "plate_l.grf.z", "plate_l.grm.x", "plate_l.grm.y", "plate_l.grm.z",
+  "gravity.x", "gravity.y", "gravity.z"
+};
 
 static const char* const gidsym_segment_names[15] = {
   "r_foot",
@@ -61,6 +113,22 @@ static int gidsym_read_line(FILE* f, char** buf, size_t* cap, size_t* len) {
   if (*len > 0 && (*buf)[*len - 1] == '\r') (*len)--;
   (*buf)[*len] = 0;
   return 1;
+}
+
+/* 1 when the line (len bytes) is exactly the expected header. */
+static int gidsym_is_header(const char* line, size_t len) {
+  size_t pos = 0, n;
+  int i;
+  for (i = 0; i < GIDSYM_N_COLUMNS; ++i) {
+    if (i > 0) {
+      if (pos >= len || line[pos] != ',') return 0;
+      pos++;
+    }
+    n = strlen(gidsym_columns[i]);
+    if (pos + n > len || memcmp(line + pos, gidsym_columns[i], n) != 0) return 0;
+    pos += n;
+  }
+  return pos == len;
 }
 
 /* The number of comma-separated fields of a line of len bytes. */
@@ -124,9 +192,10 @@ int main(int argc, char** argv) {
     line_no++;
     if (line[0] == '#' || len == 0) continue;
     if (!have_header) {
-      if (strlen(line) != len || strcmp(line, gidsym_expected_header) != 0) {
-        fprintf(stderr, "example: %s: line %ld: unexpected header; expected\n%s\n", path, line_no,
-                gidsym_expected_header);
+      if (!gidsym_is_header(line, len)) {
+        fprintf(stderr, "example: %s: line %ld: unexpected header; expected\n", path, line_no);
+        for (i = 0; i < GIDSYM_N_COLUMNS; ++i) fprintf(stderr, "%s%s", i ? "," : "", gidsym_columns[i]);
+        fprintf(stderr, "\n");
         goto done;
       }
       have_header = 1;

@@ -16,8 +16,22 @@
 
 /* The example's own names carry the prefix gidsym_ (GIDSYM_ for macros): only the names of
  * lower_limb.h can meet the chain's names. */
-static const char* const gidsym_expected_header = "foot.p.x,foot.p.y,foot.p.z,shank.p.x,shank.p.y,shank.p.z,thigh.p.x,thigh.p.y,thigh.p.z,foot.pddot.x,foot.pddot.y,foot.pddot.z,shank.pddot.x,shank.pddot.y,shank.pddot.z,thigh.pddot.x,thigh.pddot.y,thigh.pddot.z,foot.q.s,foot.q.x,foot.q.y,foot.q.z,shank.q.s,shank.q.x,shank.q.y,shank.q.z,thigh.q.s,thigh.q.x,thigh.q.y,thigh.q.z,foot.qdot.s,foot.qdot.x,foot.qdot.y,foot.qdot.z,shank.qdot.s,shank.qdot.x,shank.qdot.y,shank.qdot.z,thigh.qdot.s,thigh.qdot.x,thigh.qdot.y,thigh.qdot.z,foot.qddot.s,foot.qddot.x,foot.qddot.y,foot.qddot.z,shank.qddot.s,shank.qddot.x,shank.qddot.y,shank.qddot.z,thigh.qddot.s,thigh.qddot.x,thigh.qddot.y,thigh.qddot.z,ground.cop.x,ground.cop.y,ground.cop.z,ground.grf.x,ground.grf.y,ground.grf.z,ground.grm.x,ground.grm.y,ground.grm.z,gravity.x,gravity.y,gravity.z";
+/* The expected header: these column names, separated by commas (an array, not one string:
+ * ISO C99 compilers need not support string literals over 4095 characters). */
 #define GIDSYM_N_COLUMNS 66
+static const char* const gidsym_columns[GIDSYM_N_COLUMNS] = {
+  "foot.p.x", "foot.p.y", "foot.p.z", "shank.p.x", "shank.p.y", "shank.p.z",
+  "thigh.p.x", "thigh.p.y", "thigh.p.z", "foot.pddot.x", "foot.pddot.y", "foot.pddot.z",
+  "shank.pddot.x", "shank.pddot.y", "shank.pddot.z", "thigh.pddot.x", "thigh.pddot.y", "thigh.pddot.z",
+  "foot.q.s", "foot.q.x", "foot.q.y", "foot.q.z", "shank.q.s", "shank.q.x",
+  "shank.q.y", "shank.q.z", "thigh.q.s", "thigh.q.x", "thigh.q.y", "thigh.q.z",
+  "foot.qdot.s", "foot.qdot.x", "foot.qdot.y", "foot.qdot.z", "shank.qdot.s", "shank.qdot.x",
+  "shank.qdot.y", "shank.qdot.z", "thigh.qdot.s", "thigh.qdot.x", "thigh.qdot.y", "thigh.qdot.z",
+  "foot.qddot.s", "foot.qddot.x", "foot.qddot.y", "foot.qddot.z", "shank.qddot.s", "shank.qddot.x",
+  "shank.qddot.y", "shank.qddot.z", "thigh.qddot.s", "thigh.qddot.x", "thigh.qddot.y", "thigh.qddot.z",
+  "ground.cop.x", "ground.cop.y", "ground.cop.z", "ground.grf.x", "ground.grf.y", "ground.grf.z",
+  "ground.grm.x", "ground.grm.y", "ground.grm.z", "gravity.x", "gravity.y", "gravity.z"
+};
 
 static const char* const gidsym_segment_names[3] = {
   "foot",
@@ -49,6 +63,22 @@ static int gidsym_read_line(FILE* f, char** buf, size_t* cap, size_t* len) {
   if (*len > 0 && (*buf)[*len - 1] == '\r') (*len)--;
   (*buf)[*len] = 0;
   return 1;
+}
+
+/* 1 when the line (len bytes) is exactly the expected header. */
+static int gidsym_is_header(const char* line, size_t len) {
+  size_t pos = 0, n;
+  int i;
+  for (i = 0; i < GIDSYM_N_COLUMNS; ++i) {
+    if (i > 0) {
+      if (pos >= len || line[pos] != ',') return 0;
+      pos++;
+    }
+    n = strlen(gidsym_columns[i]);
+    if (pos + n > len || memcmp(line + pos, gidsym_columns[i], n) != 0) return 0;
+    pos += n;
+  }
+  return pos == len;
 }
 
 /* The number of comma-separated fields of a line of len bytes. */
@@ -109,9 +139,10 @@ int main(int argc, char** argv) {
     line_no++;
     if (line[0] == '#' || len == 0) continue;
     if (!have_header) {
-      if (strlen(line) != len || strcmp(line, gidsym_expected_header) != 0) {
-        fprintf(stderr, "example: %s: line %ld: unexpected header; expected\n%s\n", path, line_no,
-                gidsym_expected_header);
+      if (!gidsym_is_header(line, len)) {
+        fprintf(stderr, "example: %s: line %ld: unexpected header; expected\n", path, line_no);
+        for (i = 0; i < GIDSYM_N_COLUMNS; ++i) fprintf(stderr, "%s%s", i ? "," : "", gidsym_columns[i]);
+        fprintf(stderr, "\n");
         goto done;
       }
       have_header = 1;

@@ -2,7 +2,8 @@
  * for chain 'lower_limb' (canonical chain sha256 cd905ee0aa86b9974bc7e711643ea75be9d7a86171dd22e1c6481ddf189fb795), entry 'quaternion', form 'lean'.
  * Edit the chain file or the template and regenerate (gidsym generate) instead. */
 /* Batch drivers: loop the per-frame functions over frames laid out frame outermost
- * (see lower_limb.h). Re-entrant: no static mutable memory. */
+ * (see lower_limb.h). Re-entrant: no static mutable memory. The drivers' own names (helpers,
+ * parameters, locals) carry the prefix gidsym_: only the names of lower_limb.h meet the chain's. */
 
 #include "lower_limb.h"
 
@@ -23,12 +24,12 @@ const double lower_limb_default_inertia[18] = {
 };
 
 /* 1 when the 3 values at v are all exactly zero (NULL: zeros). */
-static int lower_limb_zero3(const casadi_real* v) {
+static int gidsym_zero3(const casadi_real* v) {
   return !v || (v[0] == 0 && v[1] == 0 && v[2] == 0);
 }
 
 /* 1 when one of the 3 values at v is NaN. */
-static int lower_limb_nan3(const casadi_real* v) {
+static int gidsym_nan3(const casadi_real* v) {
   return v && (v[0] != v[0] || v[1] != v[1] || v[2] != v[2]);
 }
 
@@ -37,40 +38,40 @@ void lower_limb_batch_work(casadi_int* sz_iw, casadi_int* sz_w) {
   if (sz_w) *sz_w = 0;
 }
 
-int lower_limb_batch(casadi_int t0, casadi_int t1, const casadi_real* const* in,
-    casadi_real* const* out, casadi_int* iw, casadi_real* w) {
-  const casadi_real* arg[12];
-  casadi_real* res[2];
-  casadi_int t;
-  arg[0] = 0;
-  arg[1] = 0;
-  arg[2] = 0;
-  arg[3] = 0;
-  arg[4] = 0;
-  arg[5] = in[5];
-  arg[6] = in[6];
-  arg[7] = in[7];
-  arg[8] = in[8];
-  arg[9] = 0;
-  arg[10] = 0;
-  arg[11] = 0;
-  res[0] = 0;
-  res[1] = 0;
-  for (t = t0; t < t1; ++t) {
-    arg[0] = in[0] ? in[0] + t * 9 : 0; /* p */
-    arg[1] = in[1] ? in[1] + t * 9 : 0; /* pddot */
-    arg[2] = in[2] ? in[2] + t * 12 : 0; /* q */
-    arg[3] = in[3] ? in[3] + t * 12 : 0; /* qdot */
-    arg[4] = in[4] ? in[4] + t * 12 : 0; /* qddot */
-    arg[9] = in[9] ? in[9] + t * 3 : 0; /* cop_ground */
-    arg[10] = in[10] ? in[10] + t * 3 : 0; /* grf_ground */
-    arg[11] = in[11] ? in[11] + t * 3 : 0; /* grm_ground */
+int lower_limb_batch(casadi_int gidsym_t0, casadi_int gidsym_t1, const casadi_real* const* gidsym_in,
+    casadi_real* const* gidsym_out, casadi_int* gidsym_iw, casadi_real* gidsym_w) {
+  const casadi_real* gidsym_arg[12];
+  casadi_real* gidsym_res[2];
+  casadi_int gidsym_t;
+  gidsym_arg[0] = 0;
+  gidsym_arg[1] = 0;
+  gidsym_arg[2] = 0;
+  gidsym_arg[3] = 0;
+  gidsym_arg[4] = 0;
+  gidsym_arg[5] = gidsym_in[5];
+  gidsym_arg[6] = gidsym_in[6];
+  gidsym_arg[7] = gidsym_in[7];
+  gidsym_arg[8] = gidsym_in[8];
+  gidsym_arg[9] = 0;
+  gidsym_arg[10] = 0;
+  gidsym_arg[11] = 0;
+  gidsym_res[0] = 0;
+  gidsym_res[1] = 0;
+  for (gidsym_t = gidsym_t0; gidsym_t < gidsym_t1; ++gidsym_t) {
+    gidsym_arg[0] = gidsym_in[0] ? gidsym_in[0] + gidsym_t * 9 : 0; /* p */
+    gidsym_arg[1] = gidsym_in[1] ? gidsym_in[1] + gidsym_t * 9 : 0; /* pddot */
+    gidsym_arg[2] = gidsym_in[2] ? gidsym_in[2] + gidsym_t * 12 : 0; /* q */
+    gidsym_arg[3] = gidsym_in[3] ? gidsym_in[3] + gidsym_t * 12 : 0; /* qdot */
+    gidsym_arg[4] = gidsym_in[4] ? gidsym_in[4] + gidsym_t * 12 : 0; /* qddot */
+    gidsym_arg[9] = gidsym_in[9] ? gidsym_in[9] + gidsym_t * 3 : 0; /* cop_ground */
+    gidsym_arg[10] = gidsym_in[10] ? gidsym_in[10] + gidsym_t * 3 : 0; /* grf_ground */
+    gidsym_arg[11] = gidsym_in[11] ? gidsym_in[11] + gidsym_t * 3 : 0; /* grm_ground */
     /* load ground without force and moment, cop NaN (swing phase): applied at P of foot */
-    if (lower_limb_nan3(arg[9]) && lower_limb_zero3(arg[10]) && lower_limb_zero3(arg[11]))
-      arg[9] = arg[0] ? arg[0] + 0 : 0;
-    res[0] = out[0] ? out[0] + t * 9 : 0; /* F */
-    res[1] = out[1] ? out[1] + t * 9 : 0; /* M */
-    if (lower_limb(arg, res, iw, w, 0)) return 1;
+    if (gidsym_nan3(gidsym_arg[9]) && gidsym_zero3(gidsym_arg[10]) && gidsym_zero3(gidsym_arg[11]))
+      gidsym_arg[9] = gidsym_arg[0] ? gidsym_arg[0] + 0 : 0;
+    gidsym_res[0] = gidsym_out[0] ? gidsym_out[0] + gidsym_t * 9 : 0; /* F */
+    gidsym_res[1] = gidsym_out[1] ? gidsym_out[1] + gidsym_t * 9 : 0; /* M */
+    if (lower_limb(gidsym_arg, gidsym_res, gidsym_iw, gidsym_w, 0)) return 1;
   }
   return 0;
 }
@@ -80,44 +81,44 @@ void lower_limb_scs_batch_work(casadi_int* sz_iw, casadi_int* sz_w) {
   if (sz_w) *sz_w = 0;
 }
 
-int lower_limb_scs_batch(casadi_int t0, casadi_int t1, const casadi_real* const* in,
-    casadi_real* const* out, casadi_int* iw, casadi_real* w) {
-  const casadi_real* arg[12];
-  casadi_real* res[4];
-  casadi_int t;
-  arg[0] = 0;
-  arg[1] = 0;
-  arg[2] = 0;
-  arg[3] = 0;
-  arg[4] = 0;
-  arg[5] = in[5];
-  arg[6] = in[6];
-  arg[7] = in[7];
-  arg[8] = in[8];
-  arg[9] = 0;
-  arg[10] = 0;
-  arg[11] = 0;
-  res[0] = 0;
-  res[1] = 0;
-  res[2] = 0;
-  res[3] = 0;
-  for (t = t0; t < t1; ++t) {
-    arg[0] = in[0] ? in[0] + t * 9 : 0; /* p */
-    arg[1] = in[1] ? in[1] + t * 9 : 0; /* pddot */
-    arg[2] = in[2] ? in[2] + t * 12 : 0; /* q */
-    arg[3] = in[3] ? in[3] + t * 12 : 0; /* qdot */
-    arg[4] = in[4] ? in[4] + t * 12 : 0; /* qddot */
-    arg[9] = in[9] ? in[9] + t * 3 : 0; /* cop_ground */
-    arg[10] = in[10] ? in[10] + t * 3 : 0; /* grf_ground */
-    arg[11] = in[11] ? in[11] + t * 3 : 0; /* grm_ground */
+int lower_limb_scs_batch(casadi_int gidsym_t0, casadi_int gidsym_t1, const casadi_real* const* gidsym_in,
+    casadi_real* const* gidsym_out, casadi_int* gidsym_iw, casadi_real* gidsym_w) {
+  const casadi_real* gidsym_arg[12];
+  casadi_real* gidsym_res[4];
+  casadi_int gidsym_t;
+  gidsym_arg[0] = 0;
+  gidsym_arg[1] = 0;
+  gidsym_arg[2] = 0;
+  gidsym_arg[3] = 0;
+  gidsym_arg[4] = 0;
+  gidsym_arg[5] = gidsym_in[5];
+  gidsym_arg[6] = gidsym_in[6];
+  gidsym_arg[7] = gidsym_in[7];
+  gidsym_arg[8] = gidsym_in[8];
+  gidsym_arg[9] = 0;
+  gidsym_arg[10] = 0;
+  gidsym_arg[11] = 0;
+  gidsym_res[0] = 0;
+  gidsym_res[1] = 0;
+  gidsym_res[2] = 0;
+  gidsym_res[3] = 0;
+  for (gidsym_t = gidsym_t0; gidsym_t < gidsym_t1; ++gidsym_t) {
+    gidsym_arg[0] = gidsym_in[0] ? gidsym_in[0] + gidsym_t * 9 : 0; /* p */
+    gidsym_arg[1] = gidsym_in[1] ? gidsym_in[1] + gidsym_t * 9 : 0; /* pddot */
+    gidsym_arg[2] = gidsym_in[2] ? gidsym_in[2] + gidsym_t * 12 : 0; /* q */
+    gidsym_arg[3] = gidsym_in[3] ? gidsym_in[3] + gidsym_t * 12 : 0; /* qdot */
+    gidsym_arg[4] = gidsym_in[4] ? gidsym_in[4] + gidsym_t * 12 : 0; /* qddot */
+    gidsym_arg[9] = gidsym_in[9] ? gidsym_in[9] + gidsym_t * 3 : 0; /* cop_ground */
+    gidsym_arg[10] = gidsym_in[10] ? gidsym_in[10] + gidsym_t * 3 : 0; /* grf_ground */
+    gidsym_arg[11] = gidsym_in[11] ? gidsym_in[11] + gidsym_t * 3 : 0; /* grm_ground */
     /* load ground without force and moment, cop NaN (swing phase): applied at P of foot */
-    if (lower_limb_nan3(arg[9]) && lower_limb_zero3(arg[10]) && lower_limb_zero3(arg[11]))
-      arg[9] = arg[0] ? arg[0] + 0 : 0;
-    res[0] = out[0] ? out[0] + t * 9 : 0; /* F */
-    res[1] = out[1] ? out[1] + t * 9 : 0; /* M */
-    res[2] = out[2] ? out[2] + t * 9 : 0; /* F_scs */
-    res[3] = out[3] ? out[3] + t * 9 : 0; /* M_scs */
-    if (lower_limb_scs(arg, res, iw, w, 0)) return 1;
+    if (gidsym_nan3(gidsym_arg[9]) && gidsym_zero3(gidsym_arg[10]) && gidsym_zero3(gidsym_arg[11]))
+      gidsym_arg[9] = gidsym_arg[0] ? gidsym_arg[0] + 0 : 0;
+    gidsym_res[0] = gidsym_out[0] ? gidsym_out[0] + gidsym_t * 9 : 0; /* F */
+    gidsym_res[1] = gidsym_out[1] ? gidsym_out[1] + gidsym_t * 9 : 0; /* M */
+    gidsym_res[2] = gidsym_out[2] ? gidsym_out[2] + gidsym_t * 9 : 0; /* F_scs */
+    gidsym_res[3] = gidsym_out[3] ? gidsym_out[3] + gidsym_t * 9 : 0; /* M_scs */
+    if (lower_limb_scs(gidsym_arg, gidsym_res, gidsym_iw, gidsym_w, 0)) return 1;
   }
   return 0;
 }

@@ -16,8 +16,22 @@
 
 /* The example's own names carry the prefix gidsym_ (GIDSYM_ for macros): only the names of
  * upper_limb.h can meet the chain's names. */
-static const char* const gidsym_expected_header = "hand.p.x,hand.p.y,hand.p.z,forearm.p.x,forearm.p.y,forearm.p.z,arm.p.x,arm.p.y,arm.p.z,hand.pddot.x,hand.pddot.y,hand.pddot.z,forearm.pddot.x,forearm.pddot.y,forearm.pddot.z,arm.pddot.x,arm.pddot.y,arm.pddot.z,hand.q.s,hand.q.x,hand.q.y,hand.q.z,forearm.q.s,forearm.q.x,forearm.q.y,forearm.q.z,arm.q.s,arm.q.x,arm.q.y,arm.q.z,hand.qdot.s,hand.qdot.x,hand.qdot.y,hand.qdot.z,forearm.qdot.s,forearm.qdot.x,forearm.qdot.y,forearm.qdot.z,arm.qdot.s,arm.qdot.x,arm.qdot.y,arm.qdot.z,hand.qddot.s,hand.qddot.x,hand.qddot.y,hand.qddot.z,forearm.qddot.s,forearm.qddot.x,forearm.qddot.y,forearm.qddot.z,arm.qddot.s,arm.qddot.x,arm.qddot.y,arm.qddot.z,handrim.cop.x,handrim.cop.y,handrim.cop.z,handrim.grf.x,handrim.grf.y,handrim.grf.z,handrim.grm.x,handrim.grm.y,handrim.grm.z,gravity.x,gravity.y,gravity.z";
+/* The expected header: these column names, separated by commas (an array, not one string:
+ * ISO C99 compilers need not support string literals over 4095 characters). */
 #define GIDSYM_N_COLUMNS 66
+static const char* const gidsym_columns[GIDSYM_N_COLUMNS] = {
+  "hand.p.x", "hand.p.y", "hand.p.z", "forearm.p.x", "forearm.p.y", "forearm.p.z",
+  "arm.p.x", "arm.p.y", "arm.p.z", "hand.pddot.x", "hand.pddot.y", "hand.pddot.z",
+  "forearm.pddot.x", "forearm.pddot.y", "forearm.pddot.z", "arm.pddot.x", "arm.pddot.y", "arm.pddot.z",
+  "hand.q.s", "hand.q.x", "hand.q.y", "hand.q.z", "forearm.q.s", "forearm.q.x",
+  "forearm.q.y", "forearm.q.z", "arm.q.s", "arm.q.x", "arm.q.y", "arm.q.z",
+  "hand.qdot.s", "hand.qdot.x", "hand.qdot.y", "hand.qdot.z", "forearm.qdot.s", "forearm.qdot.x",
+  "forearm.qdot.y", "forearm.qdot.z", "arm.qdot.s", "arm.qdot.x", "arm.qdot.y", "arm.qdot.z",
+  "hand.qddot.s", "hand.qddot.x", "hand.qddot.y", "hand.qddot.z", "forearm.qddot.s", "forearm.qddot.x",
+  "forearm.qddot.y", "forearm.qddot.z", "arm.qddot.s", "arm.qddot.x", "arm.qddot.y", "arm.qddot.z",
+  "handrim.cop.x", "handrim.cop.y", "handrim.cop.z", "handrim.grf.x", "handrim.grf.y", "handrim.grf.z",
+  "handrim.grm.x", "handrim.grm.y", "handrim.grm.z", "gravity.x", "gravity.y", "gravity.z"
+};
 
 static const char* const gidsym_segment_names[3] = {
   "hand",
@@ -49,6 +63,22 @@ static int gidsym_read_line(FILE* f, char** buf, size_t* cap, size_t* len) {
   if (*len > 0 && (*buf)[*len - 1] == '\r') (*len)--;
   (*buf)[*len] = 0;
   return 1;
+}
+
+/* 1 when the line (len bytes) is exactly the expected header. */
+static int gidsym_is_header(const char* line, size_t len) {
+  size_t pos = 0, n;
+  int i;
+  for (i = 0; i < GIDSYM_N_COLUMNS; ++i) {
+    if (i > 0) {
+      if (pos >= len || line[pos] != ',') return 0;
+      pos++;
+    }
+    n = strlen(gidsym_columns[i]);
+    if (pos + n > len || memcmp(line + pos, gidsym_columns[i], n) != 0) return 0;
+    pos += n;
+  }
+  return pos == len;
 }
 
 /* The number of comma-separated fields of a line of len bytes. */
@@ -109,9 +139,10 @@ int main(int argc, char** argv) {
     line_no++;
     if (line[0] == '#' || len == 0) continue;
     if (!have_header) {
-      if (strlen(line) != len || strcmp(line, gidsym_expected_header) != 0) {
-        fprintf(stderr, "example: %s: line %ld: unexpected header; expected\n%s\n", path, line_no,
-                gidsym_expected_header);
+      if (!gidsym_is_header(line, len)) {
+        fprintf(stderr, "example: %s: line %ld: unexpected header; expected\n", path, line_no);
+        for (i = 0; i < GIDSYM_N_COLUMNS; ++i) fprintf(stderr, "%s%s", i ? "," : "", gidsym_columns[i]);
+        fprintf(stderr, "\n");
         goto done;
       }
       have_header = 1;

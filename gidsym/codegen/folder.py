@@ -89,6 +89,13 @@ def example_csv(chain: Chain, entry: str, origin: str) -> Tuple[str, List[str]]:
     return "\n".join(lines) + "\n", cols
 
 
+def _c_string_rows(names: Sequence[str], per_row: int = 6) -> List[str]:
+    """The initialiser lines of a C array of the strings ``names``, ``per_row`` a line."""
+    quoted = [f'"{nm}"' for nm in names]
+    rows = [", ".join(quoted[i:i + per_row]) for i in range(0, len(quoted), per_row)]
+    return [r + ("," if i < len(rows) - 1 else "") for i, r in enumerate(rows)]
+
+
 def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
                    name: Optional[str] = None) -> Dict[str, str]:
     """``{filename: text}`` of the standalone folder of a chain (see the module docstring)."""
@@ -99,7 +106,7 @@ def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
     sig = Signature(chain, entry=entry)
     per_frame = [{"name": s.name, "size": s.size(chain.n)} for s in sig.inputs if s.per_frame]
     ctx = dict(origin=origin, name=name, chain=chain_context(chain), entry=entry,
-               columns=",".join(cols), n_columns=len(cols), per_frame=per_frame,
+               column_rows=_c_string_rows(cols), n_columns=len(cols), per_frame=per_frame,
                inputs=[p.name for p in functions[0].inputs], sources=[f"{name}.c", f"{name}_batch.c"])
     files["example.c"] = render("example.c.j2", **ctx)
     files["example_input.csv"] = csv

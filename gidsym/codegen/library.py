@@ -37,7 +37,7 @@ from ..core.signature import Slot
 from ..core.spatial import sym6_from_matrix
 from ..errors import ChainError
 from ..model.chain import Chain
-from .casadi_c import casadi_code
+from .casadi_c import CASADI_INT, CASADI_REAL, casadi_code
 from .names import check_identifier
 from .templates import render
 
@@ -124,14 +124,18 @@ def c_function(
     return CFunction(f, ins, outs, doc)
 
 
+def c_name_field(chain: Chain, name: Optional[str]) -> str:
+    """Where the C symbol prefix of a chain's code comes from, as errors name it."""
+    if name is None:
+        return (f"{chain._where('', 'chain')}chain name (the chain file's 'name' field; "
+                "pass name= / --name to use another C prefix)")
+    return "C name (name= / --name)"
+
+
 def check_c_name(chain: Chain, name: Optional[str]) -> str:
     """The C symbol prefix of a chain's generated code: ``name``, else the chain's name;
     :class:`~gidsym.errors.ChainError` naming where it comes from when it cannot be one."""
-    if name is None:
-        return check_identifier(
-            "chain name (the chain file's 'name' field; pass name= / --name to use another C prefix)",
-            chain.name, error=ChainError)
-    return check_identifier("C name (name= / --name)", name, error=ChainError)
+    return check_identifier(c_name_field(chain, name), chain.name if name is None else name, error=ChainError)
 
 
 # -- library sources -----------------------------------------------------------------------------
@@ -241,6 +245,8 @@ def threads_source(functions: Sequence[CFunction], name: str, origin: str, lanes
         drivers=[{"name": fn.name, "batch": f"{fn.name}_batch_lanes" if lanes else f"{fn.name}_batch"}
                  for fn in functions],
         lanes_fn=f"{name}_lanes" if lanes else None,
+        casadi_real=CASADI_REAL,
+        casadi_int=CASADI_INT,
     )
 
 

@@ -1,6 +1,6 @@
 """C identifier rules of the generated code: the C keywords, the C library's identifiers, the
-templates' own names and the reserved prefixes, and the checks that refuse a name the C code
-could not carry. Names only: no C text is written here.
+folder's file and header names, the reserved prefixes and the longest name, and the checks that
+refuse a name the C code could not carry. Names only: no C text is written here.
 
 :data:`C_KEYWORDS` is the one list of C keywords of gidsym (:mod:`gidsym.model.chain` refuses
 them as segment and load names too).
@@ -59,27 +59,52 @@ C_LIBRARY = frozenset("""
     timer_t timespec timezone tm tmpfile tmpnam trunc truncf truncl tzname tzset ungetc va_list
     vfprintf vfscanf vprintf vscanf vsnprintf vsprintf vsscanf wchar_t wcstombs wctomb
 """.split())
-#: Identifiers of the templates' own C code that a function of that name would collide with or
-#: be shadowed by (the locals of the batch drivers, the example program's helpers, its file).
-C_TEMPLATE_NAMES = frozenset("main read_line segment_names expected_header N_COLUMNS arg res t t0 t1 in out "
-                             "iw w mem example".split())
-#: Prefixes of identifiers of CasADi's runtime, gidsym's templates and POSIX threads.
-C_RESERVED_PREFIXES = ("casadi_", "gidsym_", "pthread_", "PTHREAD_", "__")
+#: The C names of the standalone folder's files that a chain name would take (``NAME.c``,
+#: ``NAME.h`` beside ``example.c``; compared ignoring case, for case-insensitive file systems).
+C_FILE_NAMES = frozenset({"example"})
+#: Headers (the C99 standard's, and the POSIX and compiler headers the compiled library
+#: includes): a chain of that name would write a ``NAME.h`` that shadows it where the folder is
+#: on the include path (CMake's target_include_directories).
+C_HEADERS = frozenset("""
+    assert complex ctype errno fenv float inttypes iso646 limits locale math setjmp signal stdarg
+    stdbool stddef stdint stdio stdlib string tgmath time wchar wctype
+    pthread sched features alloca endian immintrin emmintrin xmmintrin mm_malloc unistd
+""".split())
+#: Prefixes of identifiers of CasADi's runtime, gidsym's templates (every internal symbol,
+#: parameter and local of the emitted code, and macro) and POSIX threads.
+C_RESERVED_PREFIXES = ("casadi_", "CASADI_", "gidsym_", "GIDSYM_", "pthread_", "PTHREAD_", "__")
+
+#: The longest chain, segment, load or C name: names end up in file names (``NAME_lanes.c``,
+#: ``NAME_NAME_scs.c`` of a split library, cache entries) under the common 255-byte limit of a
+#: file name, and in longer C symbols and CasADi slot names (``cop_LOAD``).
+MAX_NAME_LENGTH = 64
 
 
 def check_identifier(kind: str, name: str, symbol: bool = True, error: type = ValueError) -> str:
     """``name`` if it is a C identifier and, for a ``symbol`` (a function or library prefix),
-    none of the C library's or the emitted code's own identifiers; else ``error`` naming
-    ``kind`` (e.g. the chain file field it comes from) and why."""
+    none of the C library's identifiers (:data:`C_LIBRARY`), not a reserved prefix, not a file
+    or header name of the folder; else ``error`` naming ``kind`` (e.g. the chain file field it
+    comes from) and why.
+
+    The emitted code's own names all carry the prefix ``gidsym_`` (``GIDSYM_``), so the only
+    names a chain's can meet are the ones it exports: ``NAME`` and ``NAME_<suffix>``. Those are
+    checked here against the C99 library the standalone folder includes; the compiled library
+    also checks them against the headers its compiler really has
+    (:func:`gidsym.compiled.solver.check_header_names`)."""
     if not isinstance(name, str) or not _IDENT.match(name) or name in NOT_IDENTIFIERS:
         raise error(f"{kind} {name!r}: expected a C identifier (letters, digits, _; not a C keyword)")
+    if len(name) > MAX_NAME_LENGTH:
+        raise error(f"{kind} {name[:40]!r}... ({len(name)} characters): too long, at most {MAX_NAME_LENGTH} "
+                    "characters (it names files and C symbols)")
     if symbol:
         why = None
         if name in C_LIBRARY:
             why = ("is an identifier of the C library the generated code includes "
-                   "(math.h, stdio.h, stdlib.h, string.h, pthread.h)")
-        elif name in C_TEMPLATE_NAMES:
-            why = "is a name of the generated code itself (batch drivers, example program)"
+                   "(math.h, stdio.h, stdlib.h, string.h)")
+        elif name.lower() in C_FILE_NAMES:
+            why = "would be the name of a file of the generated folder itself (example.c)"
+        elif name.lower() in C_HEADERS:
+            why = f"would write {name}.h, which shadows the C header <{name.lower()}.h>"
         elif name.startswith(C_RESERVED_PREFIXES):
             why = ("starts with a prefix reserved for CasADi's, gidsym's and POSIX threads' symbols "
                    f"({', '.join(C_RESERVED_PREFIXES)})")

@@ -40,6 +40,7 @@ import casadi as ca
 from ..core.dynamics import SEGMENT_INPUTS, distal_wrench, inertial_terms, proximal_wrench, to_scs
 from ..model.chain import Chain
 from ..core.signature import Signature
+from .casadi_c import CASADI_INT, CASADI_REAL
 from .templates import render
 
 _BINARY = {ca.OP_ADD: "+", ca.OP_SUB: "-", ca.OP_MUL: "*", ca.OP_DIV: "/"}
@@ -148,6 +149,9 @@ def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str) ->
         segments=segments,
         q_offset=_offset(step_in, fns["step"], "q"),
         streams=streams,
+        n_in=len(sig.inputs),
+        casadi_real=CASADI_REAL,
+        casadi_int=CASADI_INT,
     )
 
 

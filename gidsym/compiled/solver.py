@@ -41,25 +41,28 @@ from __future__ import annotations
 
 import hashlib
 import os
+import re
+import subprocess
+import tempfile
 from functools import lru_cache
 from pathlib import Path
-from typing import Dict, List, Mapping, Optional, Tuple, Union
+from typing import Dict, FrozenSet, List, Mapping, Optional, Tuple, Union
 
 import numpy as np
 
 from ..backends.batch import Batch, check_quaternions, prepare
 from ..backends.casadi_model import CASADI_VERSION
-from ..codegen.library import chain_origin, check_c_name, library_units, model_library_sources
+from ..codegen.library import c_name_field, chain_origin, check_c_name, library_units, model_library_sources
 from ..codegen.simd import lanes_source
 from ..codegen.templates import templates_dir
 from ..core.signature import Signature
-from ..errors import InputError
+from ..errors import ChainError, InputError
 from ..model.chain import Chain
 from . import blocked as blocked_layout
 from .blocked import Blocked
 from .cache import BuiltLibrary, build_library, cache_root, recipe, recipe_lookup, recipe_record
 from .library import CompiledLibrary, functions_manifest, load_or_rebuild
-from .toolchain import DEFAULT_OPT_LEVEL, DEFAULT_OPTIONS, BuildOptions
+from .toolchain import DEFAULT_OPT_LEVEL, DEFAULT_OPTIONS, BuildOptions, find_compiler
 
 
 @lru_cache(maxsize=1)
@@ -137,7 +140,8 @@ class Solver:
         unknown = sorted(set(out) - set(names))
         if unknown:
             raise InputError(f"out: unknown output(s) {unknown}; the outputs are {names}")
-        outputs, results = [], []
+        outputs: List[Optional[np.ndarray]] = []
+        results: List[np.ndarray] = []
         for nm in names:
             a = out.get(nm)
             if a is None:
@@ -148,8 +152,8 @@ class Solver:
             for other, b in zip(names, results):
                 if _overlap(a, b):
                     raise InputError(f"out[{nm!r}] and out[{other!r}] share memory: each output needs its own array")
-            for s, b in zip(self._inputs, inputs):
-                if b is not None and _overlap(a, b):
+            for s, c in zip(self._inputs, inputs):
+                if c is not None and _overlap(a, c):
                     raise InputError(f"out[{nm!r}] shares memory with input {s.name!r}: an output must not overlap "
                                      "an input (it would be overwritten while it is read); pass a separate array")
             results.append(a)
@@ -159,9 +163,9 @@ class Solver:
         bad, _ = self.library.call_arrays(fname, T, inputs, outputs, threads, quaternions=inputs[self._q_index])
         if bad >= 0:
             check_quaternions(self.chain, batch.frames["q"])  # raises the batch interface's message
-        for a, b in zip(results, outputs):
-            if a is not b:
-                a[...] = b
+        for r, o in zip(results, outputs):
+            if o is not None and r is not o:
+                r[...] = o
         return dict(zip(names, results))
 
     def pack(self, **arrays: object) -> Blocked:
@@ -186,7 +190,7 @@ class Solver:
 
 
 #: numpy's "too hard to decide" error of shares_memory (np.exceptions since numpy 1.25)
-_TOO_HARD = getattr(getattr(np, "exceptions", np), "TooHardError")
+_TOO_HARD = getattr(np, "exceptions", np).TooHardError
 
 
 def _overlap(a: np.ndarray, b: np.ndarray) -> bool:
@@ -194,9 +198,81 @@ def _overlap(a: np.ndarray, b: np.ndarray) -> bool:
     if not np.may_share_memory(a, b):
         return False
     try:
-        return bool(np.shares_memory(a, b, max_work=10**6))
+        return bool(np.shares_memory(a, b, max_work=10**6))  # type: ignore[arg-type]  # numpy's stubs: -1 or 0 only
     except _TOO_HARD:
         return True
+
+
+_TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+_COMMENT_OR_STRING = re.compile(r'/\*.*?\*/|//[^\n]*|"(?:\\.|[^"\\\n])*"', re.S)
+_LOCAL_INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.M)
+
+
+def _identifiers(code: str) -> FrozenSet[str]:
+    """The identifiers of C text, comments and string literals left out."""
+    return frozenset(_TOKEN.findall(_COMMENT_OR_STRING.sub(" ", code)))
+
+
+@lru_cache(maxsize=1)
+def _template_identifiers() -> FrozenSet[str]:
+    """Identifiers written literally in the templates (``size_t``...): names the emitted code
+    uses, whatever the chain's name (never one it derives from the name)."""
+    text = "\n".join(p.read_text() for p in sorted(templates_dir().glob("*.j2")))
+    return _identifiers(re.sub(r"\{\{.*?\}\}|\{%.*?%\}|\{#.*?#\}", " ", text, flags=re.S))
+
+
+@lru_cache(maxsize=64)
+def _header_identifiers(command: Tuple[str, ...], probe: str) -> FrozenSet[str]:
+    """Every identifier the system headers of ``probe`` (a source's preprocessor lines)
+    declare or define, as the compiler ``command`` (with the build's flags) sees them: its
+    macros (``-dM``) and the preprocessed text. Empty when the probe does not preprocess (the
+    build then reports the compiler's error itself)."""
+    with tempfile.TemporaryDirectory(prefix="gidsym-probe-") as tmp:
+        Path(tmp, "probe.c").write_text(probe)
+        found: set = set()
+        for extra in (["-E", "-dM"], ["-E", "-P"]):
+            try:
+                res = subprocess.run([*command, *extra, "probe.c"], cwd=tmp, capture_output=True, text=True, timeout=120)
+            except (OSError, subprocess.SubprocessError):
+                return frozenset()
+            if res.returncode != 0:
+                return frozenset()
+            found |= _identifiers(res.stdout)
+    return frozenset(found)
+
+
+def check_header_names(files: Mapping[str, str], name: str, kind: str, options: BuildOptions,
+                       cc: Optional[str] = None) -> None:
+    """Refuse, before the build, a C name whose exported symbols (``name``, ``name_<suffix>``:
+    the emitted code's own names carry the prefix ``gidsym_``) are identifiers of the system
+    headers that the same source includes, as this compiler has them (``setenv`` beside
+    ``<stdlib.h>`` under POSIX, ``posix_memalign`` beside ``<immintrin.h>``...):
+    :class:`~gidsym.errors.ChainError` naming ``kind`` (the field the name comes from). Each
+    source's preprocessor lines are preprocessed once per compiler and flags (cached)."""
+    command = tuple(find_compiler(cc).command) + tuple(options.cflags())
+    fixed = _template_identifiers()
+    for fname, text in sorted(files.items()):
+        if not fname.endswith(".c"):
+            continue
+        local = text + "".join(files.get(h, "") for h in _LOCAL_INCLUDE.findall(text))
+        ours = {t for t in _identifiers(local) if (t == name or t.startswith(name + "_")) and t not in fixed}
+        if not ours:
+            continue
+        lines = re.sub(r"\\\n", " ", text).splitlines()  # continued directives on one line
+
+        def derived(ln: str) -> bool:
+            return any(t == name or t.startswith(name + "_") for t in _TOKEN.findall(ln))
+
+        probe = "\n".join(ln for ln in lines if ln.lstrip().startswith("#") and not _LOCAL_INCLUDE.match(ln)
+                          and not (re.match(r"\s*#\s*(define|undef)\b", ln) and derived(ln))) + "\n"
+        clash = sorted(ours & _header_identifiers(command, probe))
+        if clash:
+            headers = ", ".join(re.findall(r"#\s*include\s*(<[^>]+>)", text))
+            raise ChainError(
+                f"{kind} {name!r}: the generated symbol(s) {', '.join(clash[:5])} of {fname} are also identifiers "
+                f"of the C library headers it includes ({headers}, as {command[0]} has them): the C code would not "
+                f"build; choose another name"
+            )
 
 
 def build_solver_library(
@@ -223,6 +299,7 @@ def build_solver_library(
     if simd:
         files[f"{name}_lanes.c"] = lanes_source(chain, entry, form, name, origin)
     files, units = library_units(functions, name, origin, files, lanes=simd)
+    check_header_names(files, name, c_name_field(chain, None if name == chain.name else name), options, cc)
     built = build_library(files, name, units, functions_manifest(functions, lanes=simd), options, cache_dir, cc,
                           force=force)
     recipe_record(text, built, cache_dir)

@@ -31,7 +31,7 @@ from typing import Dict, List, Mapping, Sequence, Tuple, Union
 import numpy as np
 
 from .._fs import write_atomic
-from ..codegen.names import C_KEYWORDS
+from ..codegen.names import C_KEYWORDS, MAX_NAME_LENGTH
 from ..core.topology import Topology
 from ..errors import ChainError
 
@@ -53,6 +53,11 @@ def check_name(kind: str, name: object, where: str = "") -> str:
         raise ChainError(
             f"{where}{kind} name {name!r}: expected an identifier (a letter, then letters, digits "
             "and single underscores; not a C keyword), since it names C symbols and CasADi inputs"
+        )
+    if len(name) > MAX_NAME_LENGTH:
+        raise ChainError(
+            f"{where}{kind} name {name[:40]!r}... ({len(name)} characters): too long, at most {MAX_NAME_LENGTH} "
+            "characters (it names files, C symbols and CasADi inputs)"
         )
     return name
 

@@ -207,14 +207,14 @@ def test_names_that_would_break_the_c_code_are_refused():
     """A chain named like a C library function (sqrt, exit) would redefine it; one named
     'example' would overwrite example.c: one clear ChainError naming the field, before any gcc."""
     seg = gidsym.Segment("a", mass=2.0, com=(0, -0.1, 0), inertia=np.eye(3) * 0.01)
-    for bad in ("sqrt", "exit", "printf", "example", "w"):
+    for bad in ("sqrt", "exit", "printf", "example", "Example", "math", "stdio"):
         chain = gidsym.Chain([seg], name=bad)
         with pytest.raises(gidsym.ChainError, match=rf"chain name \(the chain file's 'name' field.*\) '{bad}' .*choose another"):
             c_folder.folder_sources(chain)
         with pytest.raises(gidsym.ChainError, match=rf"chain name .*'{bad}'"):
             gidsym.compile(chain)
         assert "ok_name.h" in c_folder.folder_sources(chain, name="ok_name")  # another C prefix works
-    with pytest.raises(gidsym.ChainError, match=r"C name \(name= / --name\) 'example' is a name of the generated code"):
+    with pytest.raises(gidsym.ChainError, match=r"C name \(name= / --name\) 'example' would be the name of a file"):
         c_folder.folder_sources(gidsym.lower_limb(), name="example")
     with pytest.raises(gidsym.ChainError, match=r"C name \(name= / --name\) 'casadi_f' starts with a prefix reserved"):
         c_folder.folder_sources(gidsym.lower_limb(), name="casadi_f")
@@ -285,9 +285,11 @@ def test_example_refuses_rows_of_the_wrong_length_and_frees_on_every_exit(tmp_pa
         "short": (with_row(lines[row].rsplit(",", 1)[0]), rf"line {row + 1}: expected {n_cols} values, found {n_cols - 1}"),
         "trailing_comma": (with_row(lines[row] + ","), rf"line {row + 1}: expected {n_cols} values, found {n_cols + 1}"),
         "nul": (with_row(lines[row] + "\0"), rf"line {row + 1}: a NUL byte in the row"),
-        "nul_then_values": (with_row(lines[row] + "\0" + ",3,4"), rf"line {row + 1}: expected {n_cols} values, found {n_cols + 2}"),
+        "nul_then_values": (with_row(lines[row] + "\0" + ",3,4"),
+                            rf"line {row + 1}: expected {n_cols} values, found {n_cols + 2}"),
         "not_a_number": (with_row(lines[row].replace(",", ",x", 1)), rf"line {row + 1}, column 2: not a number"),
-        "header": (text.replace(lines[header_at], lines[header_at] + ",extra"), rf"line {header_at + 1}: unexpected header"),
+        "header": (text.replace(lines[header_at], lines[header_at] + ",extra"),
+                   rf"line {header_at + 1}: unexpected header"),
         "no_frames": ("\n".join(lines[:row]) + "\n", r"no frames read"),
         "empty": ("", r"no frames read"),
     }
@@ -304,3 +306,75 @@ def test_example_refuses_rows_of_the_wrong_length_and_frees_on_every_exit(tmp_pa
     if not asan:
         pytest.skip("gcc's -fsanitize=address does not work here: the leak check of the error exits was not run "
                     "(the messages and exit codes were)")
+
+
+#: issue 10 item 11: names that passed validation and then failed inside gcc (POSIX names that
+#: <pthread.h>, <stdlib.h> under _POSIX_C_SOURCE and <immintrin.h> declare), and names of the
+#: emitted code's own parameters and locals (a function "w" called where a local "w" hides it).
+POSIX_NAMES = ("setenv", "unsetenv", "mkstemp", "mkdtemp", "posix_memalign", "clock_nanosleep", "clock_getcpuclockid",
+               "CLOCK_PROCESS_CPUTIME_ID", "TIMER_ABSTIME", "SCHED_FIFO", "locale_t")
+LOCAL_NAMES = ("w", "arg", "res", "in", "t0", "iw", "F", "read_line", "segment_names", "expected_header")
+
+
+def _one_segment(name, **kw):
+    return gidsym.Chain([gidsym.Segment("a", mass=2.0, com=(0, -0.1, 0), inertia=np.eye(3) * 0.01, loads=["g"])],
+                        name=name, **kw)
+
+
+@pytest.mark.parametrize("name", POSIX_NAMES + LOCAL_NAMES)
+def test_c_library_and_template_names_build_or_are_refused_first(name, tmp_path):
+    """Every name builds and runs, in the compiled library and in the standalone folder (the
+    emitted code's own names carry the prefix gidsym_, the sources that include POSIX or
+    intrinsics headers do not see the chain's header), or gives a ChainError naming the field
+    before gcc runs; none fails inside gcc."""
+    from gidsym.reference.cases import batch_inputs, smooth_motion
+
+    chain = _one_segment(name)
+    inp = batch_inputs(smooth_motion(chain, 9, np.random.default_rng(1)))
+    ref = gidsym.evaluate(chain, "numpy", **inp)
+    out = gidsym.compile(chain)(**inp)
+    assert rel_err(out["M"], ref["M"]) <= 1e-12
+    c_folder.write_folder(chain, tmp_path)
+    _make(tmp_path, STRICT)
+    F, M = _parse_output(chain, _run_example(tmp_path))
+    assert rel_err(M, gidsym.compile(chain)(**_read_csv_inputs(chain, tmp_path))["M"]) <= 1e-14
+
+
+def test_c_library_names_as_segment_and_load_names(tmp_path):
+    """The same names as segment and load names (slots cop_<load>, CSV columns, comments):
+    both ways round, compiled and standalone."""
+    from gidsym.reference.cases import batch_inputs, smooth_motion
+
+    for k, (seg_names, load_names) in enumerate(((POSIX_NAMES, LOCAL_NAMES), (LOCAL_NAMES, POSIX_NAMES))):
+        loads = {i: [] for i in range(len(seg_names))}
+        for j, ld in enumerate(load_names):
+            loads[j % len(seg_names)].append(ld)
+        segs = [gidsym.Segment(nm, mass=2.0, com=(0, -0.1, 0), inertia=np.eye(3) * 0.01,
+                               parent=seg_names[i - 1] if i else None, loads=loads[i]) for i, nm in enumerate(seg_names)]
+        chain = gidsym.Chain(segs, name=f"posixy{k}")
+        inp = batch_inputs(smooth_motion(chain, 9, np.random.default_rng(2)))
+        ref = gidsym.evaluate(chain, "numpy", **inp)
+        assert rel_err(gidsym.compile(chain)(**inp)["M"], ref["M"]) <= 1e-12
+        folder = tmp_path / chain.name
+        c_folder.write_folder(chain, folder)
+        _make(folder, STRICT)
+        F, M = _parse_output(chain, _run_example(folder))
+        assert rel_err(M, gidsym.compile(chain)(**_read_csv_inputs(chain, folder))["M"]) <= 1e-14
+
+
+def test_header_probe_refuses_an_exported_name_the_headers_declare():
+    """The compiled library's check before gcc: a source that declares an exported name which
+    its own system headers also declare (as this compiler has them) is a ChainError naming the
+    field; the same name beside other headers passes."""
+    from gidsym.compiled.solver import check_header_names
+    from gidsym.compiled.toolchain import DEFAULT_OPTIONS
+
+    files = {"leg_threads.c": "#define _POSIX_C_SOURCE 200809L\n#include <stdlib.h>\nint setenv_batch(void);\n"
+                              "int setenv(void);\n"}
+    with pytest.raises(gidsym.ChainError, match=r"my field 'setenv': the generated symbol\(s\) setenv of leg_threads.c "
+                                                 r"are also identifiers of the C library headers it includes \(<stdlib.h>"):
+        check_header_names(files, "setenv", "my field", DEFAULT_OPTIONS)
+    check_header_names({"x.c": "#include <math.h>\nint setenv(void);\n"}, "setenv", "my field", DEFAULT_OPTIONS)
+    with pytest.raises(gidsym.ChainError, match=r"sqrt"):
+        check_header_names({"x.c": "#include <math.h>\nint sqrt_batch(void);\nint sqrt(int);\n"}, "sqrt", "f",
+                           DEFAULT_OPTIONS)

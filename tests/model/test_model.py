@@ -68,6 +68,32 @@ def test_bad_chain_names(name):
         Chain([seg("a")], name=name)
 
 
+def test_long_names_are_refused_with_the_maximum(tmp_path):
+    """issue 10 item 12: names of 246+ characters gave OSError ENAMETOOLONG or a CasADi
+    assertion. Now at most MAX_NAME_LENGTH characters, a ChainError saying so (with file:line
+    from a chain file)."""
+    from gidsym.codegen.names import MAX_NAME_LENGTH
+
+    assert MAX_NAME_LENGTH == 64
+    Chain([seg("a" * 64, loads=["g" * 64])], name="c" * 64)  # the maximum itself is fine
+    for n in (65, 246, 300):
+        with pytest.raises(ChainError, match=rf"chain name 'c+'\.\.\. \({n} characters\): too long, at most 64"):
+            Chain([seg("a")], name="c" * n)
+        with pytest.raises(ChainError, match=rf"segment name 'a+'\.\.\. \({n} characters\): too long, at most 64"):
+            Chain([seg("a" * n)])
+        with pytest.raises(ChainError, match=rf"load name 'g+'\.\.\. \({n} characters\): too long"):
+            Chain([seg("a", loads=["g" * n])])
+    good = 'mass = 1.0\ncom = [0.0, 0.0, 0.0]\ninertia = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\n'
+    path = tmp_path / "long.toml"
+    path.write_text(f'name = "{"c" * 246}"\n[[segment]]\nname = "a"\n' + good)
+    with pytest.raises(ChainError, match=r"long\.toml:1: chain name 'c+'\.\.\. \(246 characters\): too long") as e:
+        Chain.load(path)
+    assert "\n" not in str(e.value)
+    path.write_text(f'name = "c"\n[[segment]]\nname = "{"s" * 300}"\n' + good)
+    with pytest.raises(ChainError, match=r"long\.toml:3: segment name 's+'\.\.\. \(300 characters\)"):
+        Chain.load(path)
+
+
 def test_toml_round_trip(tmp_path):
     for chain in (gidsym.lower_limb(), gidsym.full_body(),
                   Chain([seg("foot", mass="free"), seg("shank", com="free")], name="partly_free")):
