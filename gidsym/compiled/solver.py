@@ -18,7 +18,8 @@ out) and the threaded runner, built by :mod:`gidsym.compiled.cache` (gcc, conten
 and loaded by :mod:`gidsym.compiled.library`.
 
 Zero copy: per-frame batch arrays ``(T, n, rows)`` that are C-contiguous float64 are exactly
-the ``T`` column-major ``rows × n`` blocks the C code reads; anything else is converted once.
+the ``T`` column-major ``rows × n`` blocks the C code reads; anything else (another dtype or
+layout, or data not aligned to 8 bytes, e.g. ``np.frombuffer`` at an odd offset) is converted once.
 Outputs are written by the C code straight into the returned ``(T, n, 3)`` arrays. The
 quaternion norm check of the batch interface runs in C, block by block while the frames are
 in cache (numpy's check alone would cost several times the evaluation); when it finds a bad
@@ -40,25 +41,28 @@ from __future__ import annotations
 
 import hashlib
 import os
+import re
+import subprocess
+import tempfile
 from functools import lru_cache
 from pathlib import Path
-from typing import Dict, List, Mapping, Optional, Tuple, Union
+from typing import Dict, FrozenSet, List, Mapping, Optional, Tuple, Union
 
 import numpy as np
 
 from ..backends.batch import Batch, check_quaternions, prepare
 from ..backends.casadi_model import CASADI_VERSION
-from ..codegen.library import chain_origin, check_c_name, library_units, model_library_sources
+from ..codegen.library import c_name_field, chain_origin, check_c_name, library_units, model_library_sources
 from ..codegen.simd import lanes_source
 from ..codegen.templates import templates_dir
 from ..core.signature import Signature
-from ..errors import InputError
+from ..errors import ChainError, InputError
 from ..model.chain import Chain
 from . import blocked as blocked_layout
 from .blocked import Blocked
 from .cache import BuiltLibrary, build_library, cache_root, recipe, recipe_lookup, recipe_record
 from .library import CompiledLibrary, functions_manifest, load_or_rebuild
-from .toolchain import DEFAULT_OPT_LEVEL, DEFAULT_OPTIONS, BuildOptions
+from .toolchain import DEFAULT_OPT_LEVEL, DEFAULT_OPTIONS, BuildOptions, find_compiler
 
 
 @lru_cache(maxsize=1)
@@ -109,8 +113,17 @@ class Solver:
         batch interface (see :func:`gidsym.evaluate`). ``threads``: an integer >= 1. ``out``:
         arrays to write the results into (C-contiguous float64 (T, n, 3), e.g. reused from the
         previous call of a stream of equal-length batches: it saves allocating and the
-        operating system's zeroing of fresh memory); results not in ``out`` are allocated."""
+        operating system's zeroing of fresh memory); results not in ``out`` are allocated. An
+        ``out`` array that shares memory with another output or with an input raises
+        :class:`~gidsym.errors.InputError` naming both."""
         batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=False)
+        if out:
+            given = {k: v for k, v in arrays.items() if isinstance(v, np.ndarray)}
+            for nm, a in out.items():
+                for k, v in given.items():
+                    if isinstance(a, np.ndarray) and _overlap(a, v):
+                        raise InputError(f"out[{nm!r}] shares memory with input {k!r}: an output must not overlap "
+                                         "an input (it would be overwritten while it is read); pass a separate array")
         return self.evaluate_batch(batch, threads=threads, scs=scs, out=out)
 
     def evaluate_batch(
@@ -118,14 +131,17 @@ class Solver:
     ) -> Dict[str, np.ndarray]:
         """Evaluate a validated :class:`~gidsym.backends.batch.Batch` (quaternions checked here)."""
         n, T = self.chain.n, batch.T
-        inputs: List[Optional[np.ndarray]] = [np.ascontiguousarray(batch.slot(s.name), dtype=np.float64)
+        # "A": the C code (and its SIMD lanes) reads doubles at their natural alignment; a
+        # misaligned view (np.frombuffer at an odd offset...) is copied, anything aligned is not
+        inputs: List[Optional[np.ndarray]] = [np.require(batch.slot(s.name), np.float64, ["C", "A"])
                                               for s in self._inputs]
         names = ["F", "M"] + (["F_scs", "M_scs"] if scs else [])
         out = dict(out or {})
         unknown = sorted(set(out) - set(names))
         if unknown:
             raise InputError(f"out: unknown output(s) {unknown}; the outputs are {names}")
-        outputs = []
+        outputs: List[Optional[np.ndarray]] = []
+        results: List[np.ndarray] = []
         for nm in names:
             a = out.get(nm)
             if a is None:
@@ -133,12 +149,24 @@ class Solver:
             elif not (isinstance(a, np.ndarray) and a.shape == (T, n, 3) and a.dtype == np.float64
                       and a.flags.c_contiguous and a.flags.writeable):
                 raise InputError(f"out[{nm!r}]: expected a writeable C-contiguous float64 array of shape ({T}, {n}, 3)")
-            outputs.append(a)
+            for other, b in zip(names, results):
+                if _overlap(a, b):
+                    raise InputError(f"out[{nm!r}] and out[{other!r}] share memory: each output needs its own array")
+            for s, c in zip(self._inputs, inputs):
+                if c is not None and _overlap(a, c):
+                    raise InputError(f"out[{nm!r}] shares memory with input {s.name!r}: an output must not overlap "
+                                     "an input (it would be overwritten while it is read); pass a separate array")
+            results.append(a)
+            # a misaligned output is written through an aligned buffer, copied into it afterwards
+            outputs.append(a if a.flags.aligned else np.empty((T, n, 3)))
         fname = self.name + ("_scs" if scs else "")
         bad, _ = self.library.call_arrays(fname, T, inputs, outputs, threads, quaternions=inputs[self._q_index])
         if bad >= 0:
             check_quaternions(self.chain, batch.frames["q"])  # raises the batch interface's message
-        return dict(zip(names, outputs))
+        for r, o in zip(results, outputs):
+            if o is not None and r is not o:
+                r[...] = o
+        return dict(zip(names, results))
 
     def pack(self, **arrays: object) -> Blocked:
         """The batch interface's ``arrays`` (validated as :meth:`__call__` does, quaternions
@@ -159,6 +187,92 @@ class Solver:
     def unpack(self, result: Blocked) -> Dict[str, np.ndarray]:
         """:meth:`run_blocked`'s result as ``{name: (T, n, 3)}`` arrays, as :meth:`__call__` returns."""
         return blocked_layout.unpack(self.chain.n, result)
+
+
+#: numpy's "too hard to decide" error of shares_memory (np.exceptions since numpy 1.25)
+_TOO_HARD = getattr(np, "exceptions", np).TooHardError
+
+
+def _overlap(a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether two arrays share memory (exactly; too hard to tell counts as sharing)."""
+    if not np.may_share_memory(a, b):
+        return False
+    try:
+        return bool(np.shares_memory(a, b, max_work=10**6))  # type: ignore[arg-type]  # numpy's stubs: -1 or 0 only
+    except _TOO_HARD:
+        return True
+
+
+_TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+_COMMENT_OR_STRING = re.compile(r'/\*.*?\*/|//[^\n]*|"(?:\\.|[^"\\\n])*"', re.S)
+_LOCAL_INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.M)
+
+
+def _identifiers(code: str) -> FrozenSet[str]:
+    """The identifiers of C text, comments and string literals left out."""
+    return frozenset(_TOKEN.findall(_COMMENT_OR_STRING.sub(" ", code)))
+
+
+@lru_cache(maxsize=1)
+def _template_identifiers() -> FrozenSet[str]:
+    """Identifiers written literally in the templates (``size_t``...): names the emitted code
+    uses, whatever the chain's name (never one it derives from the name)."""
+    text = "\n".join(p.read_text() for p in sorted(templates_dir().glob("*.j2")))
+    return _identifiers(re.sub(r"\{\{.*?\}\}|\{%.*?%\}|\{#.*?#\}", " ", text, flags=re.S))
+
+
+@lru_cache(maxsize=64)
+def _header_identifiers(command: Tuple[str, ...], probe: str) -> FrozenSet[str]:
+    """Every identifier the system headers of ``probe`` (a source's preprocessor lines)
+    declare or define, as the compiler ``command`` (with the build's flags) sees them: its
+    macros (``-dM``) and the preprocessed text. Empty when the probe does not preprocess (the
+    build then reports the compiler's error itself)."""
+    with tempfile.TemporaryDirectory(prefix="gidsym-probe-") as tmp:
+        Path(tmp, "probe.c").write_text(probe)
+        found: set = set()
+        for extra in (["-E", "-dM"], ["-E", "-P"]):
+            try:
+                res = subprocess.run([*command, *extra, "probe.c"], cwd=tmp, capture_output=True, text=True, timeout=120)
+            except (OSError, subprocess.SubprocessError):
+                return frozenset()
+            if res.returncode != 0:
+                return frozenset()
+            found |= _identifiers(res.stdout)
+    return frozenset(found)
+
+
+def check_header_names(files: Mapping[str, str], name: str, kind: str, options: BuildOptions,
+                       cc: Optional[str] = None) -> None:
+    """Refuse, before the build, a C name whose exported symbols (``name``, ``name_<suffix>``:
+    the emitted code's own names carry the prefix ``gidsym_``) are identifiers of the system
+    headers that the same source includes, as this compiler has them (``setenv`` beside
+    ``<stdlib.h>`` under POSIX, ``posix_memalign`` beside ``<immintrin.h>``...):
+    :class:`~gidsym.errors.ChainError` naming ``kind`` (the field the name comes from). Each
+    source's preprocessor lines are preprocessed once per compiler and flags (cached)."""
+    command = tuple(find_compiler(cc).command) + tuple(options.cflags())
+    fixed = _template_identifiers()
+    for fname, text in sorted(files.items()):
+        if not fname.endswith(".c"):
+            continue
+        local = text + "".join(files.get(h, "") for h in _LOCAL_INCLUDE.findall(text))
+        ours = {t for t in _identifiers(local) if (t == name or t.startswith(name + "_")) and t not in fixed}
+        if not ours:
+            continue
+        lines = re.sub(r"\\\n", " ", text).splitlines()  # continued directives on one line
+
+        def derived(ln: str) -> bool:
+            return any(t == name or t.startswith(name + "_") for t in _TOKEN.findall(ln))
+
+        probe = "\n".join(ln for ln in lines if ln.lstrip().startswith("#") and not _LOCAL_INCLUDE.match(ln)
+                          and not (re.match(r"\s*#\s*(define|undef)\b", ln) and derived(ln))) + "\n"
+        clash = sorted(ours & _header_identifiers(command, probe))
+        if clash:
+            headers = ", ".join(re.findall(r"#\s*include\s*(<[^>]+>)", text))
+            raise ChainError(
+                f"{kind} {name!r}: the generated symbol(s) {', '.join(clash[:5])} of {fname} are also identifiers "
+                f"of the C library headers it includes ({headers}, as {command[0]} has them): the C code would not "
+                f"build; choose another name"
+            )
 
 
 def build_solver_library(
@@ -185,6 +299,7 @@ def build_solver_library(
     if simd:
         files[f"{name}_lanes.c"] = lanes_source(chain, entry, form, name, origin)
     files, units = library_units(functions, name, origin, files, lanes=simd)
+    check_header_names(files, name, c_name_field(chain, None if name == chain.name else name), options, cc)
     built = build_library(files, name, units, functions_manifest(functions, lanes=simd), options, cache_dir, cc,
                           force=force)
     recipe_record(text, built, cache_dir)
