@@ -73,7 +73,9 @@ class C3DFile:
         self.params = P
         h = c["header"]["points"]
         expected = int(h["last_frame"]) - int(h["first_frame"]) + 1
-        pts = np.asarray(c["data"]["points"], float)
+        # C3D stores 16-bit integers × a float32 scale or float32 values: rounded to float32 (what
+        # a real file holds), every encoding of one trial gives the same numbers
+        pts = np.asarray(c["data"]["points"], float).astype(np.float32).astype(float)
         if pts.shape[2] != expected:
             raise DataError(f"{self.path}: truncated or damaged: the header announces {expected} frames, "
                             f"the file holds {pts.shape[2]}")
@@ -95,7 +97,7 @@ class C3DFile:
         self.points: Dict[str, np.ndarray] = {}
         for i, lab in enumerate(labels[: xyz.shape[1]]):
             self.points.setdefault(lab, xyz[:, i, :].T)
-        an = np.asarray(c["data"]["analogs"], float)
+        an = np.asarray(c["data"]["analogs"], float).astype(np.float32).astype(float)
         self.analogs = an[0] if an.ndim == 3 else np.zeros((0, 0))
         self.analog_rate = float(self.param("ANALOG", "RATE", [0.0])[0])
         if self.analogs.size and self.analogs.shape[1] != round(self.T * self.analog_rate / self.rate):
@@ -204,25 +206,57 @@ def _dilate(mask: np.ndarray, k: int) -> np.ndarray:
     return out
 
 
-def check_size(path: Path) -> None:
-    """Refuse a truncated file from its own header (ezc3d reads what is there and shrinks its
-    frame count to match): the data section starts at block ``DATA_START`` and holds, per frame,
-    ``points × 4`` and ``analog values`` numbers of 2 (integer) or 4 (float) bytes."""
+#: The processor-type byte of the parameter section (its 4th byte) → the format's name.
+PROCESSORS = {84: "Intel (PC)", 85: "DEC (VAX)", 86: "SGI/MIPS (big-endian)"}
+
+
+def dec_float(b: bytes) -> float:
+    """A DEC (VAX) F-floating number from its 4 stored bytes: the two 16-bit words are
+    little-endian, the first word holds the sign (bit 15, i.e. the SECOND byte's top bit), the
+    exponent and the high fraction; as IEEE bits (first word high) it reads 4 times too large."""
     import struct
 
+    w0, w1 = struct.unpack("<2H", b)
+    return struct.unpack(">f", struct.pack(">2H", w0, w1))[0] / 4.0 if w0 else 0.0
+
+
+def c3d_format(path: Path) -> int:
+    """The processor-type byte of a C3D file's parameter section (84 Intel, 85 DEC, 86
+    SGI/MIPS); a file ezc3d cannot read (SGI/MIPS, or an unknown byte) raises one
+    :class:`DataError` naming the format."""
     raw = path.read_bytes()[:512] if path.stat().st_size >= 512 else b""
     size = path.stat().st_size
     if len(raw) < 512 or raw[1] != 0x50:
         raise DataError(f"{path}: not a C3D file (no C3D header: {size} bytes, key byte "
                         f"{raw[1] if len(raw) > 1 else None!r}, expected 80)")
-    block = raw[0]
     with path.open("rb") as fh:
-        fh.seek((block - 1) * 512 + 3)
-        proc = fh.read(1)
-    endian = ">" if proc == bytes([86]) else "<"  # 84 Intel, 85 DEC: little-endian integers; 86 MIPS
-    n_points, n_analog, first, last = struct.unpack(endian + "4H", raw[2:10])
-    scale = struct.unpack(endian + "f", raw[12:16])[0] if proc != bytes([85]) else -1.0 if raw[15] & 0x80 else 1.0
-    data_start = struct.unpack(endian + "H", raw[16:18])[0]
+        fh.seek((raw[0] - 1) * 512 + 3)
+        b = fh.read(1)
+    proc = b[0] if b else -1
+    if proc == 86:
+        raise DataError(f"{path}: SGI/MIPS (big-endian) C3D file (parameter section processor type 86): "
+                        "not supported (ezc3d reads Intel and DEC files only); convert it to the Intel "
+                        "format with the recording software, Mokka or BTK")
+    if proc not in PROCESSORS:
+        raise DataError(f"{path}: truncated or damaged: processor type {proc} in the parameter section, expected "
+                        f"{', '.join(f'{k} {v}' for k, v in PROCESSORS.items())}")
+    return proc
+
+
+def check_size(path: Path) -> None:
+    """Refuse a truncated file from its own header (ezc3d reads what is there and shrinks its
+    frame count to match): the data section starts at block ``DATA_START`` and holds, per frame,
+    ``points × 4`` and ``analog values`` numbers of 2 (integer: scale factor ≥ 0) or 4 (float:
+    scale factor < 0) bytes. The scale factor is a float in the processor's format (DEC: sign
+    in the second byte, :func:`dec_float`)."""
+    import struct
+
+    proc = c3d_format(path)
+    raw = path.read_bytes()[:512]
+    size = path.stat().st_size
+    n_points, n_analog, first, last = struct.unpack("<4H", raw[2:10])
+    scale = dec_float(raw[12:16]) if proc == 85 else struct.unpack("<f", raw[12:16])[0]
+    data_start = struct.unpack("<H", raw[16:18])[0]
     frames = last - first + 1
     width = 4 if scale < 0 else 2
     need = (data_start - 1) * 512 + frames * (n_points * 4 + n_analog) * width
