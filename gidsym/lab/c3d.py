@@ -14,7 +14,10 @@ What is read, and how (docs/method.md §6):
   the plate (stance from the events), two feet on one plate are NaN, a foot in stance off the
   plates gets a NaN load ``unmeasured`` (:func:`gidsym.lab.forceplate.assign_feet`);
 * events ``EVENT:CONTEXTS`` + ``LABELS`` (``"Right Foot Strike"``) at ``EVENT:TIMES``
-  (minutes × 60 + seconds);
+  (minutes × 60 + seconds; dimensions ``[2, N]`` or ``[2N]``, pairs one after the other),
+  put on the frames' clock when they are not on it (relative to the first frame, or an offset
+  the plates' contact onsets give; else the events outside the trial are dropped), noted
+  (:func:`gidsym.lab.events.align_events`);
 * body mass (kg) and height (``PROCESSING:Bodymass``, ``PROCESSING:Height``, or
   ``SUBJECTS:WEIGHT``/``HEIGHT``; a height above 3 is taken as mm);
 * the vertical: opposite to the plates' normals (their z axes point into the floor), else Z.
@@ -37,12 +40,13 @@ Segment frames, ``frames=``:
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Dict, List, Union
+from typing import Any, Dict, List, Tuple, Union
 
 import numpy as np
 
 from ..errors import DataError
-from .events import stance_mask
+from .arrays import finite_runs
+from .events import align_events, stance_mask
 from .forceplate import (DEFAULT_THRESHOLD_N, Foot, Plate, PlateData, assign_feet, grounded, on_plate, plate_channels,
                          process_plate)
 from .frames import frame_from_axis_points, lower_limb_from_markers
@@ -129,18 +133,30 @@ class C3DFile:
         return None
 
     def events(self) -> Dict[str, List[float]]:
+        """Label → sorted times (s) as the file stores them (``EVENT:TIMES`` (minutes, seconds)
+        pairs: dimensions ``[2, N]``, or ``[2N]`` with the pairs one after the other, as some
+        systems write it; ``[N]``: seconds only). Not yet on the frames' clock: see
+        :func:`gidsym.lab.events.align_events`."""
         labels = self.param("EVENT", "LABELS", [])
         contexts = self.param("EVENT", "CONTEXTS", [""] * len(labels))
         times = self.param("EVENT", "TIMES")
         out: Dict[str, List[float]] = {}
         if times is None or not len(labels):
             return out
-        times = np.asarray(times, float).reshape(2, -1) if np.size(times) >= 2 * len(labels) else None
-        if times is None:
-            raise DataError(f"{self.path}: EVENT:TIMES does not hold a (minutes, seconds) pair per event")
+        n = len(labels)
+        t = np.asarray(times, float)
+        if t.ndim == 2 and t.shape[0] == 2 and t.shape[1] >= n:
+            sec = t[0, :n] * 60 + t[1, :n]
+        elif t.ndim == 1 and t.size >= 2 * n:  # [2N]: (minutes, seconds) of event 1, then of event 2...
+            sec = t[0:2 * n:2] * 60 + t[1:2 * n:2]
+        elif t.ndim == 1 and t.size == n:
+            sec = t.copy()
+        else:
+            raise DataError(f"{self.path}: EVENT:TIMES of shape {list(t.shape)} for {n} EVENT:LABELS: expected "
+                            f"a (minutes, seconds) pair per event ([2, {n}] or [{2 * n}])")
         for k, lab in enumerate(labels):
-            key = f"{str(contexts[k]).strip()} {str(lab).strip()}".strip()
-            out.setdefault(key, []).append(float(times[0, k] * 60 + times[1, k]))
+            key = f"{str(contexts[k]).strip() if k < len(contexts) else ''} {str(lab).strip()}".strip()
+            out.setdefault(key, []).append(float(sec[k]))
         return {k: sorted(v) for k, v in out.items()}
 
     # -- plates --------------------------------------------------------------------------------------
@@ -294,13 +310,21 @@ def _leg_markers(f: C3DFile, s: str, side: str) -> Dict[str, np.ndarray]:
             "p_pelvis": (m["RASI"] + m["LASI"]) / 2}
 
 
-def _foot(f: C3DFile, s: str, side: str, leg: Dict[str, np.ndarray]) -> Foot:
+def trial_events(f: C3DFile, data: List[PlateData]) -> Tuple[Dict[str, List[float]], List[Note]]:
+    """The file's events on the frames' clock (:func:`gidsym.lab.events.align_events`, with
+    the plates' contact onsets as evidence) and the notes saying what was done."""
+    onsets = [f.t0 + a / f.rate for d in data for a, _ in finite_runs(d.contact) if a > 0]
+    ev, infos, warns = align_events(f.events(), f.t0, f.t0 + (f.T - 1) / f.rate, f.rate, onsets)
+    return ev, [info(t) for t in infos] + [warning(t) for t in warns]
+
+
+def _foot(f: C3DFile, s: str, side: str, leg: Dict[str, np.ndarray], events: Dict[str, List[float]]) -> Foot:
     """A foot for the plate assignment: the HEE and TOE markers (else the ankle joint centre and
     0.2 m ahead of it along the foot's X axis), stance from the events when the file has them."""
     ankle = leg["p_foot"]
     heel = f.points.get(f"{s}HEE", ankle)
     toe = f.points.get(f"{s}TOE", ankle + 0.2 * leg["R_foot"][:, :, 0])
-    stance = stance_mask(f.events(), side, f.t0 + np.arange(f.T) / f.rate, margin=0)
+    stance = stance_mask(events, side, f.t0 + np.arange(f.T) / f.rate, margin=0)
     return Foot(heel, toe, stance)
 
 
@@ -348,9 +372,11 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     g = np.asarray(gravity, float)
     up = -g / np.linalg.norm(g)
     loads: Dict[str, Load] = {}
-    feet = {sd: _foot(f, SIDES[sd], sd, legs[sd]) for sd in legs}
+    events, ev_notes = trial_events(f, data)
+    notes += ev_notes
+    feet = {sd: _foot(f, SIDES[sd], sd, legs[sd], events) for sd in legs}
     covered = np.zeros(f.T, bool)  # frames where a plate's load on this foot is known or NaN
-    events_stance = stance_mask(f.events(), side, f.t0 + np.arange(f.T) / f.rate, margin=-STANCE_SLACK)
+    events_stance = stance_mask(events, side, f.t0 + np.arange(f.T) / f.rate, margin=-STANCE_SLACK)
     for d in data:
         notes += d.notes
         if not d.contact.any():
@@ -374,7 +400,7 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     # Stance widened by STANCE_SLACK frames (events and plate thresholds differ by a frame or
     # two): a stance frame with no plate measuring this foot has an unknown load, NaN, never zero.
     ft = feet[side]
-    stance = stance_mask(f.events(), side, f.t0 + np.arange(f.T) / f.rate, margin=-STANCE_SLACK)
+    stance = stance_mask(events, side, f.t0 + np.arange(f.T) / f.rate, margin=-STANCE_SLACK)
     how = "from the events"
     if stance is None:  # no events of this side: the foot on the floor by its heel/toe height and speed
         level = float(np.mean([d.plate.centre @ up for d in data])) if data else float(
@@ -415,7 +441,7 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     return Trial(
         name=f"{f.path.stem} ({side})", rate=f.rate, segments=("foot", "shank", "thigh"), p=p, R=R,
         R_above=leg["R_pelvis"], p_above=leg["p_pelvis"], w=None, loads=loads, gravity=g,
-        body_mass=f.body_mass(), height=f.height(), chain=None, events=f.events(),
+        body_mass=f.body_mass(), height=f.height(), chain=None, events=events,
         joint_names=("ankle", "knee", "hip"), joint_sequences=("zyx", "zxy", "zxy"), t0=f.t0,
         side=side, lengths=lengths or None, notes=notes,
     )

@@ -128,3 +128,71 @@ def stance_mask(events: Mapping[str, Sequence[float]] | None, side: str, time: A
         if on:
             mask |= (time >= t_a + margin * dt) & (time <= t_b - margin * dt)
     return mask
+
+
+def _strike_times(events: Mapping[str, Sequence[float]]) -> Array:
+    return np.concatenate([t for t in event_times(events, "strike").values()] or [np.zeros(0)])
+
+
+def _shift(events: Mapping[str, Sequence[float]], dt: float) -> Dict[str, List[float]]:
+    return {k: [float(t) + dt for t in v] for k, v in events.items()}
+
+
+def align_events(events: Mapping[str, Sequence[float]], start: float, end: float, rate: float,
+                 onsets: Sequence[float] = ()) -> Tuple[Dict[str, List[float]], List[str], List[str]]:
+    """Put events stored on another clock than the frames' onto it: ``(events, infos, warnings)``.
+
+    The frames cover ``start``…``end`` (s). Events that all fall there are kept as they are,
+    unless the same events read relative to the trial's start (0 s at the first frame, i.e.
+    shifted by ``start``) also fall there and their foot strikes meet more of the plates'
+    contact onsets ``onsets`` (s). Events outside the frames' time range are shifted by
+    ``start`` when that brings them all inside; else by the one offset that puts at least two
+    foot strikes within 3 frames of a contact onset and every event inside, when exactly one
+    does. Otherwise the events outside the range are dropped (a warning names them): they
+    cannot be placed on the frames."""
+    evs = {k: [float(t) for t in v if np.isfinite(t)] for k, v in events.items()}
+    evs = {k: v for k, v in evs.items() if v}
+    infos: List[str] = []
+    warns: List[str] = []
+    allt = np.array([t for v in evs.values() for t in v])
+    if not allt.size:
+        return evs, infos, warns
+    tol = 1.0 / rate
+    on = np.asarray(onsets, float)
+    near = max(3.0 / rate, 0.02)
+    strikes = _strike_times(evs)
+
+    def inside(o: float) -> bool:
+        return bool(np.all((allt + o >= start - tol) & (allt + o <= end + tol)))
+
+    def matched(o: float) -> int:
+        if not on.size or not strikes.size:
+            return 0
+        return int(sum(np.min(np.abs(on - (s + o))) <= near for s in strikes))
+
+    rel = "relative to the trial's start (0 s at the first frame)"
+    if inside(0.0):
+        if start != 0 and inside(start) and matched(start) > matched(0.0):
+            infos.append(f"events: read {rel}, shifted by {start:+.4g} s: so {matched(start)} foot strike(s) meet "
+                         f"the plates' contact onsets (as stored: {matched(0.0)})")
+            return _shift(evs, start), infos, warns
+        return evs, infos, warns
+    span = f"{start:.4g}–{end:.4g} s"
+    if start != 0 and inside(start):
+        infos.append(f"events: all at {allt.min():.4g}–{allt.max():.4g} s, outside the frames' {span}; read {rel} "
+                     f"(the header's first frame at {start:.4g} s): shifted by {start:+.4g} s")
+        return _shift(evs, start), infos, warns
+    cands = sorted({round((o - s) * rate) / rate for o in on for s in strikes})
+    scored = [(matched(c), c) for c in cands if inside(c)]
+    best = max((m for m, _ in scored), default=0)
+    top = [c for m, c in scored if m == best]
+    if best >= 2 and max(top) - min(top) <= 2.0 / rate:
+        c = float(np.mean(top))
+        infos.append(f"events: all at {allt.min():.4g}–{allt.max():.4g} s, outside the frames' {span}; shifted "
+                     f"by {c:+.4g} s, which puts {best} foot strike(s) on the plates' contact onsets")
+        return _shift(evs, c), infos, warns
+    kept = {k: [t for t in v if start - tol <= t <= end + tol] for k, v in evs.items()}
+    dropped = [f"{k} {t:.4g} s" for k, v in evs.items() for t in v if not start - tol <= t <= end + tol]
+    warns.append(f"events outside the frames' {span} on no clock the file explains (not relative to the first "
+                 f"frame, no offset matching the plates' contacts): ignored: {', '.join(dropped)}")
+    return {k: v for k, v in kept.items() if v}, infos, warns

@@ -51,3 +51,94 @@ def test_truncated_dec_file_is_still_refused(tmp_path):
         p.write_bytes(raw[: len(raw) * 2 // 3])
         with pytest.raises(DataError, match="truncated or damaged: the header announces 450 frames"):
             C3DFile(p)
+
+
+# -- helpers: walk.c3d rewritten with one quirk -------------------------------------------------------------
+def rewrite(tmp_path, name, edit, src=None):
+    """A copy of ``src`` (walk.c3d) with ``edit(c)`` applied to its ezc3d dict, written by ezc3d."""
+    import ezc3d
+
+    c = ezc3d.c3d(str(src or WALK))
+    if "ANALOG" in c["parameters"]:  # 'mm/s²' is stored in a non-UTF-8 code page
+        units = c["parameters"]["ANALOG"]["UNITS"]["value"]
+        c["parameters"]["ANALOG"]["UNITS"]["value"] = [u.encode("ascii", "replace").decode() for u in units]
+    edit(c)
+    out = tmp_path / name
+    c.write(str(out))
+    return out
+
+
+@pytest.fixture(scope="module")
+def walk_right():
+    import gidsym
+
+    return gidsym.read_c3d(WALK, side="right")
+
+
+def _same_loads(a, b, frames_off=0):
+    """The same loads, except at ``frames_off`` frames at most (events placed a frame apart)."""
+    assert sorted(a.loads) == sorted(b.loads)
+    for k in a.loads:
+        for f in ("cop", "grf", "grm"):
+            x, y = getattr(a.loads[k], f), getattr(b.loads[k], f)
+            differ = ~((x == y) | (np.isnan(x) & np.isnan(y))).all(axis=1)
+            assert differ.sum() <= frames_off, (k, f, np.flatnonzero(differ))
+
+
+# -- 2. events ---------------------------------------------------------------------------------------------
+@needs_walk
+def test_one_dimensional_event_times_are_minute_second_pairs(tmp_path, walk_right):
+    import gidsym
+
+    def flat(c):
+        t = np.asarray(c["parameters"]["EVENT"]["TIMES"]["value"], float)
+        c["parameters"]["EVENT"]["TIMES"]["value"] = t.T.ravel()  # [2N]: m0 s0 m1 s1 ...
+
+    p = rewrite(tmp_path, "flat_events.c3d", flat)
+    assert np.asarray(C3DFile(p).param("EVENT", "TIMES")).ndim == 1
+    t = gidsym.read_c3d(p, side="right")
+    for k, v in walk_right.events.items():
+        assert np.allclose(t.events[k], v), k
+    _same_loads(t, walk_right)
+
+
+@needs_walk
+@pytest.mark.parametrize("how", ["relative", "offset"])
+def test_events_on_another_clock_are_shifted_and_noted(tmp_path, walk_right, how):
+    """Relative to the trial's start (0 s at the first frame): shifted by the header's first
+    frame; by an unexplained offset (+100 s): shifted to where the foot strikes meet the
+    plates' contact onsets. Either way the loads are those of walk.c3d, and a note says so."""
+    import gidsym
+
+    t0 = walk_right.t0
+    shift = -t0 if how == "relative" else 100.0
+
+    def move(c):
+        t = np.asarray(c["parameters"]["EVENT"]["TIMES"]["value"], float)
+        sec = t[0] * 60 + t[1] + shift
+        c["parameters"]["EVENT"]["TIMES"]["value"] = np.stack([np.zeros_like(sec), sec])
+
+    p = rewrite(tmp_path, f"{how}.c3d", move)
+    t = gidsym.read_c3d(p, side="right")
+    for k, v in walk_right.events.items():
+        assert np.allclose(t.events[k], v, atol=0.011), (k, t.events[k], v)
+    notes = " ".join(n.text for n in t.notes)
+    assert ("relative to the trial's start" in notes) if how == "relative" else ("contact onsets" in notes)
+    # the offset found from the plates' onsets is good to a frame: a frame's difference at the events
+    _same_loads(t, walk_right, frames_off=0 if how == "relative" else 4)
+
+
+@needs_walk
+def test_events_outside_the_trial_on_no_clock_are_dropped_with_a_warning(tmp_path):
+    import gidsym
+
+    def move(c):
+        t = np.asarray(c["parameters"]["EVENT"]["TIMES"]["value"], float)
+        t[1, :3] += 180.0  # three events far outside, the others kept
+        c["parameters"]["EVENT"]["TIMES"]["value"] = t
+
+    p = rewrite(tmp_path, "far.c3d", move)
+    t = gidsym.read_c3d(p, side="right")
+    w = [n.text for n in t.notes if n.level == "warning" and "on no clock" in n.text]
+    assert len(w) == 1 and w[0].count(" s,") + 1 == 3
+    assert sum(len(v) for v in t.events.values()) == 5
