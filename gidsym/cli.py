@@ -142,6 +142,26 @@ def cmd_info(args: argparse.Namespace) -> int:
     return 0
 
 
+def _c3d_args(args: argparse.Namespace) -> dict:
+    """``gidsym run``'s C3D reading options (:func:`gidsym.lab.runner.c3d_options`)."""
+    return {"body_mass": args.body_mass, "height": args.height, "static": args.static,
+            "plate_units": args.plate_units, "plates": args.plates}
+
+
+def _add_c3d_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--body-mass", type=float, metavar="KG",
+                   help="body mass (kg) when the file has none (or to replace it); the notes say where it came from")
+    p.add_argument("--height", type=float, metavar="M", help="height (m), likewise")
+    p.add_argument("--static", metavar="FILE.c3d",
+                   help="the session's static trial: body mass and height from it where the trial has none")
+    p.add_argument("--plate-units", metavar="FORCE[,MOMENT]",
+                   help="units of the plates' channels when their labels are not units or wrong: N (N and N × the "
+                        "point unit, what ANALOG:SCALE gives), N,Nmm, N,Nm, kN,Nm")
+    p.add_argument("--plates", metavar="K=SIDE[,...]",
+                   help="which foot stands on which plate, e.g. 1=left,2=right (others: none); default: decided "
+                        "from the feet's markers and the centre of pressure")
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     """Process a trial (or a folder of trials) and write CSV, .sto and PNG outputs."""
     from .lab import runner
@@ -150,7 +170,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     opts = runner.RunOptions(out=args.out, chain_file=args.chain, preset=args.preset, frame=args.frame,
                              projection=args.projection, derivatives=args.derivatives, cutoff_hz=args.cutoff,
                              backend=args.backend, side=args.side, plots=not args.no_plots,
-                             uncertainty=runner.parse_uncertainty(args.uncertainty or []))
+                             uncertainty=runner.parse_uncertainty(args.uncertainty or []), **_c3d_args(args))
     runner.user_chain(opts)  # a bad chain file fails once, here, not once per trial
     progress = runner.Progress(len(paths)) if len(paths) > 1 else None
     reports = runner.run_many(paths, opts, jobs=max(1, args.jobs), progress=progress)
@@ -229,10 +249,11 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--backend", choices=("numpy", "casadi", "c"), help="inverse dynamics backend")
     p.add_argument("--side", choices=("right", "left"),
                    help="the leg read from a C3D file, whose foot strikes delimit the plotted gait cycle "
-                        "(default: right; a Dumas folder has one side)")
+                        "(default: both legs of a C3D file, STEM_right.* and STEM_left.*; a Dumas folder has one side)")
     p.add_argument("--jobs", type=int, default=1, metavar="N", help="trials processed in parallel (processes)")
     p.add_argument("--no-plots", action="store_true", help="write the tables only")
     p.add_argument("--uncertainty", action="append", metavar="NAME=STD[,...]", help=UNCERTAINTY_HELP)
+    _add_c3d_args(p)
     p.set_defaults(func=cmd_run)
     p = sub.add_parser("generate", help="write the standalone C folder of a chain (sources, header, example, Makefile)")
     add_chain_args(p)

@@ -47,8 +47,9 @@ import numpy as np
 from ..errors import DataError
 from .arrays import finite_runs
 from .events import align_events, stance_mask
-from .forceplate import (DEFAULT_THRESHOLD_N, Foot, Plate, PlateData, assign_feet, grounded, on_plate, plate_channels,
-                         process_plate)
+from .forceplate import (DEFAULT_THRESHOLD_N, Assignment, Foot, Plate, PlateData,
+                         assign_feet, channel_units, grounded, known_unit, on_plate, parse_plate_units,
+                         plate_channels, process_plate, unit_alias)
 from .frames import frame_from_axis_points, lower_limb_from_markers
 from .notes import Note, info, warning
 from .trial import Load, Trial
@@ -117,20 +118,40 @@ class C3DFile:
         return v if len(np.atleast_1d(v)) else default
 
     # -- subject, events --------------------------------------------------------------------------
-    def body_mass(self) -> float | None:
-        for g, k in (("PROCESSING", "Bodymass"), ("SUBJECTS", "WEIGHT"), ("PROCESSING", "BodyMass")):
-            v = self.param(g, k)
-            if v is not None and np.isfinite(float(np.ravel(v)[0])) and float(np.ravel(v)[0]) > 0:
-                return float(np.ravel(v)[0])
+    def _subject_value(self, keys: Tuple[Tuple[str, str], ...]) -> Tuple[float, str] | None:
+        for g, k in keys:
+            grp = next((v for n, v in self.params.items() if n.upper() == g and isinstance(v, dict)), None)
+            name = next((n for n in (grp or {}) if n.upper() == k.upper()), None)
+            if name is None:
+                continue
+            v = self.param(next(n for n in self.params if n.upper() == g), name)
+            try:
+                x = float(np.ravel(v)[0]) if v is not None else np.nan
+            except (TypeError, ValueError):
+                continue
+            if np.isfinite(x) and x > 0:
+                return x, f"{g}:{name}"
         return None
 
+    def body_mass_source(self) -> Tuple[float, str] | None:
+        """(kg, ``"GROUP:NAME"``) from ``PROCESSING:Bodymass``, ``SUBJECTS:WEIGHT`` or
+        ``SUBJECT:WEIGHT`` (names matched case-insensitively), else None."""
+        return self._subject_value((("PROCESSING", "Bodymass"), ("SUBJECTS", "WEIGHT"), ("SUBJECT", "WEIGHT"),
+                                    ("SUBJECT", "MASS")))
+
+    def height_source(self) -> Tuple[float, str] | None:
+        """(m, ``"GROUP:NAME"``) from ``PROCESSING:Height``, ``SUBJECTS:HEIGHT`` or
+        ``SUBJECT:HEIGHT``; a value above 3 is taken as mm."""
+        v = self._subject_value((("PROCESSING", "Height"), ("SUBJECTS", "HEIGHT"), ("SUBJECT", "HEIGHT")))
+        return None if v is None else (v[0] / 1000 if v[0] > 3 else v[0], v[1])
+
+    def body_mass(self) -> float | None:
+        v = self.body_mass_source()
+        return None if v is None else v[0]
+
     def height(self) -> float | None:
-        for g, k in (("PROCESSING", "Height"), ("SUBJECTS", "HEIGHT")):
-            v = self.param(g, k)
-            if v is not None and float(np.ravel(v)[0]) > 0:
-                h = float(np.ravel(v)[0])
-                return h / 1000 if h > 3 else h
-        return None
+        v = self.height_source()
+        return None if v is None else v[0]
 
     def events(self) -> Dict[str, List[float]]:
         """Label → sorted times (s) as the file stores them (``EVENT:TIMES`` (minutes, seconds)
@@ -186,7 +207,16 @@ class C3DFile:
                                 origin[:, k] * self.scale, C, moment_scale=self.scale))
         return out
 
-    def plate_data(self, threshold_n: float) -> List[PlateData]:
+    def plate_data(self, threshold_n: float, plate_units: str | None = None,
+                   body_mass: float | None = None) -> List[PlateData]:
+        """Each plate's wrench at the kinematic rate. Channel units from ``ANALOG:UNITS``
+        (aliases such as ``nt``, ``ntmm`` read as N, N·mm, noted); labels that are no unit
+        of their kind (``V`` on every channel while ``ANALOG:SCALE`` gives N and N·mm):
+        decided from the magnitudes, the channels taken as N and N × the point unit (what
+        ``ANALOG:SCALE`` gives in a C3D file) when the plate's peak vertical force is that
+        of a person standing or walking (0.2–4 × the body weight ``body_mass`` g; 50–5000 N
+        without a mass), noted; otherwise a :class:`DataError`. ``plate_units`` (``"N"``,
+        ``"N,Nmm"``…, :func:`gidsym.lab.forceplate.parse_plate_units`) overrides the labels."""
         plates = self.plates()
         if not plates:
             return []
@@ -195,12 +225,61 @@ class C3DFile:
         chan = np.asarray(self.param("FORCE_PLATFORM", "CHANNEL", []), int)
         labels = list(self.param("ANALOG", "LABELS", []))
         units = list(self.param("ANALOG", "UNITS", [""] * len(labels)))
+        override = parse_plate_units(plate_units, self.scale) if plate_units else None
         out = []
+        judge: List[Tuple[PlateData, List[str]]] = []
         for pl in plates:
             nums = [int(c) for c in chan[:, pl.index - 1]] if chan.ndim == 2 and chan.shape[1] >= pl.index else []
-            ch = plate_channels(pl.index, nums, self.analogs, labels, units, self.scale, pl.type)
-            out.append(process_plate(pl, ch, self.analog_rate, self.rate, self.T, threshold_n))
+            cu = channel_units(nums, units, pl.type) if pl.type != 4 and len(nums) >= 1 else []
+            odd = sorted({u for k, u in cu if not known_unit(u, k)})
+            aliased = {u: unit_alias(u, k) for k, u in cu if unit_alias(u, k)}
+            notes: List[Note] = []
+            assume = override
+            if override is not None:
+                notes.append(info(f"force plate {pl.index}: channel units {sorted({u for _, u in cu})} overridden: "
+                                  f"plate_units {plate_units!r}"))
+            elif odd:
+                assume = {"force": 1.0, "moment": self.scale, "length": self.scale}
+            ch = plate_channels(pl.index, nums, self.analogs, labels, units, self.scale, pl.type, assume)
+            d = process_plate(pl, ch, self.analog_rate, self.rate, self.T, threshold_n)
+            if override is None and odd:
+                judge.append((d, odd))
+            elif override is None and aliased:
+                notes.append(info(f"force plate {pl.index}: channel unit labels "
+                                  f"{', '.join(f'{a!r} read as {b}' for a, b in aliased.items())}"))
+            d.notes[:0] = notes
+            out.append(d)
+        if judge:
+            self._judge_units(judge, body_mass)
         return out
+
+    def _judge_units(self, judge: List[Tuple[PlateData, List[str]]], body_mass: float | None) -> None:
+        """The evidence for reading plates whose unit labels are not units as N and N × the
+        point unit (:meth:`plate_data`): the largest peak vertical force among them must be
+        that of a person (a note on each plate); else a :class:`DataError`."""
+        peaks = []
+        for d, _ in judge:
+            fz = np.abs(d.F @ -d.plate.frame[:, 2])
+            peaks.append(float(np.nanmax(fz)) if np.isfinite(fz).any() else 0.0)
+        peak = max(peaks)
+        unit = {1.0: "N·m", 1e-2: "N·cm", 1e-3: "N·mm"}.get(self.scale, "N × the point unit")
+        odd = sorted({u for _, o in judge for u in o})
+        which = ", ".join(str(d.plate.index) for d, _ in judge)
+        what = f"force plate(s) {which}: channel unit label(s) {odd} are not force/moment units"
+        if body_mass:
+            w = body_mass * 9.81
+            lo, hi, ref = 0.2 * w, 4.0 * w, f"{peak / w:.2g} × the body weight ({body_mass:g} kg)"
+        else:
+            lo, hi, ref = 50.0, 5000.0, "no body mass to compare with"
+        if not lo <= peak <= hi:
+            raise DataError(f"{self.path}: {what}, and read as N and {unit} (ANALOG:SCALE) the largest peak "
+                            f"vertical force is {peak:.4g} N ({ref}), expected {lo:.0f}–{hi:.0f} N: give the "
+                            "units (read_c3d(..., plate_units='N,Nmm'), gidsym run --plate-units N,Nmm)")
+        for (d, o), pk in zip(judge, peaks):
+            d.notes.insert(0, info(
+                f"force plate {d.plate.index}: channel unit label(s) {o} are not force/moment units; ANALOG:SCALE "
+                f"gives a peak vertical force of {pk:.0f} N (largest of the plates so labelled {peak:.0f} N, {ref}): "
+                f"taken as N and {unit} (the C3D convention); override with plate_units= (gidsym run --plate-units)"))
 
 
 #: Frames added before and after each stance phase when looking for stance frames off the
@@ -328,16 +407,92 @@ def _foot(f: C3DFile, s: str, side: str, leg: Dict[str, np.ndarray], events: Dic
     return Foot(heel, toe, stance)
 
 
+def parse_plates(spec: Union[str, Dict[int, str]], n_plates: int) -> Dict[int, str]:
+    """``"1=left,2=right"`` (or a dict) → ``{1: "left", 2: "right"}``, checked against the
+    file's ``n_plates`` plates; ``none`` as a side: the plate's load on no foot."""
+    items = spec.items() if isinstance(spec, dict) else [
+        tuple(x.split("=", 1)) if "=" in x else (x, "") for x in (y.strip() for y in str(spec).split(",")) if x]
+    out: Dict[int, str] = {}
+    for k, v in items:
+        try:
+            idx = int(k)
+        except ValueError:
+            idx = -1
+        sd = str(v).strip().lower()
+        if not 1 <= idx <= n_plates or sd not in ("right", "left", "none"):
+            raise DataError(f"plates {spec!r}: item {k}={v}: expected PLATE=SIDE with PLATE 1–{n_plates} (the file's "
+                            "force plates) and SIDE right, left or none, e.g. 1=left,2=right")
+        out[idx] = sd
+    return out
+
+
+def _chosen_plate(d: PlateData, chosen: Dict[int, str], names: List[str]) -> Assignment:
+    """The user's assignment (``plates=``): the plate's load on the named foot at every contact frame."""
+    T = len(d.contact)
+    sd = chosen.get(d.plate.index, "none")
+    frames = {f: (d.contact.copy() if f == sd else np.zeros(T, bool)) for f in names}
+    note = info(f"{d.name}: on the {sd} foot at its {int(d.contact.sum())} contact frame(s) (plates= given)"
+                if sd != "none" else f"{d.name}: on no foot (not named in plates=): load not applied")
+    return Assignment(frames, np.zeros(T, bool), np.zeros(T, bool) if sd != "none" else d.contact.copy(), [note])
+
+
+def subject_data(f: C3DFile, body_mass: float | None = None, height: float | None = None,
+                 static: Union[str, Path, None] = None) -> Tuple[float | None, float | None, List[Note]]:
+    """Body mass (kg) and height (m) of a trial and notes saying where they came from: the
+    values given, else the trial's own parameters (:meth:`C3DFile.body_mass_source`), else the
+    static trial ``static`` (a C3D file of the same session)."""
+    notes: List[Note] = []
+    st = C3DFile(static) if static is not None else None
+    out: List[float | None] = []
+    for what, given, unit, src in (("body mass", body_mass, "kg", "body_mass_source"),
+                                   ("height", height, "m", "height_source")):
+        if given is not None:
+            if not (np.isfinite(given) and given > 0):
+                raise DataError(f"{f.path}: {what} {given!r}: expected a positive number ({unit})")
+            own = getattr(f, src)()
+            extra = f" (the file's {own[1]} says {own[0]:g} {unit})" if own and abs(own[0] - given) > 1e-6 * given else ""
+            notes.append(info(f"{what} {given:g} {unit}: given{extra}"))
+            out.append(float(given))
+            continue
+        own = getattr(f, src)()
+        if own is None and st is not None:
+            v = getattr(st, src)()
+            if v is not None:
+                notes.append(info(f"{what} {v[0]:g} {unit}: from the static trial {st.path.name} ({v[1]})"))
+                out.append(v[0])
+                continue
+        if own is not None:
+            notes.append(info(f"{what} {own[0]:g} {unit}: from the file ({own[1]})"))
+            out.append(own[0])
+        else:
+            where = f"nor in the static trial {st.path.name}" if st is not None else "(no static trial given)"
+            notes.append(warning(f"no {what} in the file (PROCESSING, SUBJECTS, SUBJECT) {where}: give it "
+                                 f"({'body_mass' if what == 'body mass' else 'height'}=, gidsym run "
+                                 f"--{'body-mass' if what == 'body mass' else 'height'})"))
+            out.append(None)
+    return out[0], out[1], notes
+
+
 def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-points",
              threshold_n: float = DEFAULT_THRESHOLD_N, contact_radius: float = 0.15,
-             gravity: np.ndarray | None = None, require_plates: bool = True) -> Trial:
+             gravity: np.ndarray | None = None, require_plates: bool = True,
+             body_mass: float | None = None, height: float | None = None,
+             static: Union[str, Path, None] = None, plate_units: str | None = None,
+             plates: Union[str, Dict[int, str], None] = None) -> Trial:
     """One leg (``side``) of a C3D gait trial as a :class:`Trial` (module docstring):
     foot, shank, thigh with the pelvis above, loads ``plate1``… on the foot (the plates this
     foot touches; ``unmeasured``, NaN where the events put the foot on the ground off the
     plates), events, body mass and height. ``require_plates``: a file without force plates
     raises :class:`DataError` (joint moments need them), else reads the kinematics (with only
     the ``unmeasured`` load when the file has events). ``gravity``: (3,) m/s² ICS, default
-    from the plates' normals."""
+    from the plates' normals. ``body_mass`` (kg), ``height`` (m): used instead of the file's
+    (:func:`subject_data`; ``static``: a static trial of the session whose values fill in what
+    the file lacks). ``plate_units``: the plates' channel units when their labels are not
+    units, or wrong (``"N"``: N and N × the point unit; ``"N,Nmm"``…;
+    :meth:`C3DFile.plate_data`). ``plates``: which foot stands on which plate, ``"1=left,2=right"``
+    or ``{1: "left", 2: "right"}`` (:func:`parse_plates`): each plate's load goes to that foot at
+    every contact frame, a plate not named to no foot; default: decided frame by frame
+    (:func:`gidsym.lab.forceplate.assign_feet`)."""
     if side not in SIDES:
         raise DataError(f"side {side!r}: expected one of {sorted(SIDES)}")
     if frames not in FRAMES:
@@ -353,7 +508,9 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
                 raise
             notes.append(info(f"{sd} leg: no frames ({frames}); its foot is not a candidate for the plates"))
     leg = legs[side]
-    data = f.plate_data(threshold_n)
+    mass, tall, subject_notes = subject_data(f, body_mass, height, static)
+    notes += subject_notes
+    data = f.plate_data(threshold_n, plate_units, mass)
     if not data:
         if require_plates:
             raise DataError(f"{f.path}: no force plates (FORCE_PLATFORM:USED = 0 or absent): joint moments "
@@ -372,6 +529,7 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     g = np.asarray(gravity, float)
     up = -g / np.linalg.norm(g)
     loads: Dict[str, Load] = {}
+    chosen = parse_plates(plates, len(data)) if plates is not None else None
     events, ev_notes = trial_events(f, data)
     notes += ev_notes
     feet = {sd: _foot(f, SIDES[sd], sd, legs[sd], events) for sd in legs}
@@ -382,7 +540,10 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
         if not d.contact.any():
             notes.append(warning(f"{d.name}: never loaded above {threshold_n:g} N: ignored"))
             continue
-        a = assign_feet(d, feet, up, f.rate, contact_radius)
+        if chosen is not None:
+            a = _chosen_plate(d, chosen, list(feet) + [side])
+        else:
+            a = assign_feet(d, feet, up, f.rate, contact_radius)
         notes += a.notes
         mine = a.frames.get(side, np.zeros(f.T, bool))
         # frames where the plate's wrench is missing (NaN analog samples) and this foot is over it
@@ -441,7 +602,7 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     return Trial(
         name=f"{f.path.stem} ({side})", rate=f.rate, segments=("foot", "shank", "thigh"), p=p, R=R,
         R_above=leg["R_pelvis"], p_above=leg["p_pelvis"], w=None, loads=loads, gravity=g,
-        body_mass=f.body_mass(), height=f.height(), chain=None, events=events,
+        body_mass=mass, height=tall, chain=None, events=events,
         joint_names=("ankle", "knee", "hip"), joint_sequences=("zyx", "zxy", "zxy"), t0=f.t0,
         side=side, lengths=lengths or None, notes=notes,
     )

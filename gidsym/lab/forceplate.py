@@ -342,10 +342,18 @@ def assign_feet(data: PlateData, feet: Dict[str, Foot], up: np.ndarray, rate: fl
     return Assignment(frames, ambiguous, unassigned, notes)
 
 
+class UnitError(DataError):
+    """A plate channel's unit label is not a unit of its kind (force, moment, length)."""
+
+
 def plate_channels(plate_index: int, channel_numbers: Sequence[int], analogs: np.ndarray,
-                   labels: Sequence[str], units: Sequence[str], position_scale: float, ptype: int) -> np.ndarray:
+                   labels: Sequence[str], units: Sequence[str], position_scale: float, ptype: int,
+                   assume: Dict[str, float] | None = None) -> np.ndarray:
     """Pick a plate's analog channels (1-based numbers) and bring them to SI using each
-    channel's unit (N; N·mm or N·m; mm or m): (N, k). Type 4 channels are returned raw (often
+    channel's unit (N; N·mm or N·m; mm or m; the aliases of :data:`UNIT_ALIASES`): (N, k).
+    ``assume``: kind (``"force"``, ``"moment"``, ``"length"``) → SI factor used instead of the
+    labels (the labels are not units, or the user overrides them); else a label that is not a
+    unit of its kind raises :class:`UnitError`. Type 4 channels are returned raw (often
     volts): its calibration matrix applies to them (:func:`plate_wrench`)."""
     k = CHANNELS[ptype]
     nums = list(channel_numbers)[:k]
@@ -358,9 +366,17 @@ def plate_channels(plate_index: int, channel_numbers: Sequence[int], analogs: np
     for j, c in enumerate(nums):
         unit = (units[c - 1] if c - 1 < len(units) else "").strip()
         label = labels[c - 1] if c - 1 < len(labels) else "?"
-        out[:, j] = analogs[c - 1] * _unit_scale(unit, _channel_kind(ptype, j), position_scale,
-                                                 f"force plate {plate_index} channel {c} ({label})")
+        kind = _channel_kind(ptype, j)
+        scale = assume[kind] if assume is not None else _unit_scale(
+            unit, kind, position_scale, f"force plate {plate_index} channel {c} ({label})")
+        out[:, j] = analogs[c - 1] * scale
     return out
+
+
+def channel_units(channel_numbers: Sequence[int], units: Sequence[str], ptype: int) -> List[Tuple[str, str]]:
+    """``[(kind, unit label), ...]`` of a plate's channels (1-based numbers)."""
+    return [(_channel_kind(ptype, j), (units[c - 1] if 0 < c <= len(units) else "").strip())
+            for j, c in enumerate(list(channel_numbers)[:CHANNELS[ptype]])]
 
 
 def _channel_kind(ptype: int, j: int) -> str:
@@ -376,6 +392,10 @@ _SCALES = {
     "moment": {"Nmm": 1e-3, "N.mm": 1e-3, "N*mm": 1e-3, "Nm": 1.0, "N.m": 1.0, "N*m": 1.0, "Nmm.": 1e-3},
     "length": {"mm": 1e-3, "m": 1.0, "cm": 1e-2},
 }
+#: Unit labels that name a unit in other words (lower case; c3d.org samples: ``nt``, ``ntmm``).
+UNIT_ALIASES = {"n": "N", "nt": "N", "newton": "N", "newtons": "N", "kn": "kN",
+                "ntmm": "Nmm", "nmm": "Nmm", "n-mm": "Nmm", "n mm": "Nmm", "n·mm": "Nmm",
+                "ntm": "Nm", "nm": "Nm", "n-m": "Nm", "n m": "Nm", "n·m": "Nm"}
 
 
 def _unit_scale(unit: str, kind: str, position_scale: float, what: str) -> float:
@@ -384,6 +404,38 @@ def _unit_scale(unit: str, kind: str, position_scale: float, what: str) -> float
     if kind == "length" and unit == "":
         return position_scale
     table = _SCALES[kind]
-    if unit not in table:
-        raise DataError(f"{what}: unit {unit!r}: expected a {kind} unit among {sorted(k for k in table if k)}")
-    return table[unit]
+    u = unit if unit in table else UNIT_ALIASES.get(unit.lower(), unit)
+    if u not in table:
+        raise UnitError(f"{what}: unit {unit!r}: expected a {kind} unit among {sorted(k for k in table if k)}")
+    return table[u]
+
+
+def known_unit(unit: str, kind: str) -> bool:
+    """``unit`` is a unit of ``kind`` as :func:`plate_channels` reads it (aliases included)."""
+    table = _SCALES[kind]
+    return unit == "" or unit in table or UNIT_ALIASES.get(unit.lower(), unit) in table
+
+
+def unit_alias(unit: str, kind: str) -> str | None:
+    """The unit an alias label names (``"nt"`` → ``"N"``), else None (a unit as written, or none)."""
+    if unit in _SCALES[kind]:
+        return None
+    u = UNIT_ALIASES.get(unit.lower())
+    return u if u in _SCALES[kind] else None
+
+
+def parse_plate_units(spec: str, position_scale: float) -> Dict[str, float]:
+    """``--plate-units``: ``"N"`` (forces in N, moments in N × the point unit, lengths in the
+    point unit: what ``ANALOG:SCALE`` gives in a C3D file), ``"N,Nmm"``, ``"N,Nm"``,
+    ``"kN,Nm"``… (force, moment) → SI factors per channel kind."""
+    parts = [p.strip() for p in str(spec).split(",")]
+    try:
+        force = _SCALES["force"][UNIT_ALIASES.get(parts[0].lower(), parts[0])]
+        moment = (position_scale if len(parts) == 1
+                  else _SCALES["moment"][UNIT_ALIASES.get(parts[1].lower(), parts[1])])
+        if len(parts) > 2 or not parts[0]:
+            raise KeyError(spec)
+    except KeyError:
+        raise DataError(f"plate units {spec!r}: expected FORCE or FORCE,MOMENT among N, kN and Nmm, Nm "
+                        "(e.g. 'N' = N and N × the point unit, 'N,Nmm')") from None
+    return {"force": force, "moment": moment, "length": position_scale}

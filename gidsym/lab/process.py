@@ -218,7 +218,8 @@ def scaled_preset(trial: Trial, name: str | None = None) -> Chain:
                         "give a chain (chain=, or a chain file)")
     if trial.body_mass is None:
         raise DataError(f"trial {trial.name!r}: no body mass in the trial to scale the "
-                        f"{maker.__name__} preset: set trial.body_mass or give a chain")
+                        f"{maker.__name__} preset: give it (read_c3d(..., body_mass=KG), gidsym run --body-mass KG, "
+                        "or a static trial that has it: --static FILE), set trial.body_mass, or give a chain")
     lengths = {k: v for k, v in segment_lengths(trial).items() if k in trial.segments}
     return maker(body_mass=trial.body_mass, lengths=lengths, side=trial.side or "right")
 

@@ -55,6 +55,12 @@ class RunOptions:
     side: Optional[str] = None
     plots: bool = True
     uncertainty: Tuple[Tuple[str, str], ...] = ()
+    #: C3D reading (:func:`c3d_options`): subject data, a static trial, plate units and feet
+    body_mass: Optional[float] = None
+    height: Optional[float] = None
+    static: Optional[str] = None
+    plate_units: Optional[str] = None
+    plates: Optional[str] = None
 
 
 def parse_uncertainty(specs: List[str]) -> Tuple[Tuple[str, str], ...]:
@@ -146,12 +152,29 @@ def trial_stems(paths: List[Path], side: Optional[str] = None) -> List[str]:
     return stems
 
 
-def read_trial(path: Path, side: Optional[str] = None) -> Trial:
+def c3d_options(opts: RunOptions) -> Dict[str, Any]:
+    """The keywords of ``gidsym.read_c3d`` that ``gidsym run``'s options give (``--body-mass``,
+    ``--height``, ``--static``, ``--plate-units``, ``--plates``); those not given are left out."""
+    kw = {"body_mass": opts.body_mass, "height": opts.height, "static": opts.static,
+          "plate_units": opts.plate_units, "plates": opts.plates}
+    return {k: v for k, v in kw.items() if v is not None}
+
+
+def read_trial(path: Path, side: Optional[str] = None, **c3d: Any) -> Trial:
     """Read one trial: ``gidsym.read_c3d`` for a ``.c3d`` file (the ``side`` leg, default the
-    right), ``gidsym.read_dumas_mat`` for a Dumas toolbox folder."""
+    right; ``c3d``: more of its keywords, :func:`c3d_options`), ``gidsym.read_dumas_mat`` for a
+    Dumas toolbox folder."""
     if path.suffix.lower() == ".c3d":
-        return read_c3d(str(path), side=side or "right")
+        return read_c3d(str(path), side=side or "right", **c3d)
     return read_dumas_mat(str(path))
+
+
+def trial_sides(path: Path, side: Optional[str] = None) -> List[Optional[str]]:
+    """The legs ``gidsym run`` processes: ``side`` when given; both legs of a C3D file without
+    it (outputs ``STEM_right.*`` and ``STEM_left.*``); a Dumas folder's one side."""
+    if side is not None or path.suffix.lower() != ".c3d":
+        return [side]
+    return ["right", "left"]
 
 
 def user_chain(opts: RunOptions) -> Optional[Chain]:
@@ -183,35 +206,62 @@ def process_trial(trial: Trial, opts: RunOptions, chain: Optional[Chain] = None)
 
 
 def run_trial(path: str, opts: RunOptions, stem: Optional[str] = None) -> TrialReport:
-    """Read, process and write one trial (outputs ``stem``, default :func:`trial_stem`); errors
-    are caught and reported, never raised."""
+    """Read, process and write one trial (outputs ``stem``, default :func:`trial_stem`; each leg
+    of :func:`trial_sides`, a C3D file without ``--side`` giving ``STEM_right`` and
+    ``STEM_left``); errors are caught and reported, never raised. A leg that cannot be built
+    (a marker missing) is reported in the summary and the other leg kept; the trial is an
+    error when no leg could be processed."""
     p = Path(path)
+    sides = trial_sides(p, opts.side)
     rep = TrialReport(path=path, stem=stem or trial_stem(p, opts.side))
     t0 = time.perf_counter()
+    errors: Dict[Optional[str], str] = {}
+    for sd in sides:
+        leg_stem = rep.stem if len(sides) == 1 else _leg_stem(rep.stem, sd)
+        err = _run_leg(p, sd, opts, leg_stem, rep)
+        if err is not None:
+            errors[sd] = err
+    if len(errors) == len(sides):  # the trial failed: one error (the file's) or one per leg
+        msgs = list(errors.values())
+        rep.error = msgs[0] if len(set(msgs)) == 1 else "; ".join(f"{sd} leg: {e}" for sd, e in errors.items())
+    else:
+        rep.warnings += [f"{sd} leg not processed: {e}" for sd, e in errors.items()]
+    rep.seconds = time.perf_counter() - t0
+    return rep
+
+
+def _leg_stem(stem: str, side: Optional[str]) -> str:
+    """``walk_right`` → ``walk_left`` for the other leg (the stem of :func:`trial_stem`)."""
+    base = stem[: -len("_right")] if stem.endswith("_right") else stem
+    return f"{base}_{side}"
+
+
+def _run_leg(p: Path, side: Optional[str], opts: RunOptions, stem: str, rep: TrialReport) -> Optional[str]:
+    """One leg of :func:`run_trial` into ``rep`` (files, summary, warnings); its error, else None."""
     try:
-        trial = read_trial(p, opts.side)
+        trial = read_trial(p, side, **(c3d_options(opts) if p.suffix.lower() == ".c3d" else {}))
         result = process_trial(trial, opts, user_chain(opts))
         unc = None
         if opts.uncertainty:
             unc = result.propagate(std={k: _std_value(v) for k, v in opts.uncertainty})
-        files = write_outputs(result, opts.out, stem=rep.stem, frame=opts.frame, projection=opts.projection,
-                                     uncertainty=unc, plots=opts.plots, side=opts.side)
-        rep.files = [str(f) for f in files]
-        cyc = result_cycle(result, opts.side)
-        rep.summary.append(f"{len(result.time)} frames; " + (
+        files = write_outputs(result, opts.out, stem=stem, frame=opts.frame, projection=opts.projection,
+                              uncertainty=unc, plots=opts.plots, side=side)
+        rep.files += [str(f) for f in files]
+        cyc = result_cycle(result, side)
+        lead = f"{side}: " if side and opts.side is None and p.suffix.lower() == ".c3d" else ""
+        rep.summary.append(lead + f"{len(result.time)} frames; " + (
             f"{cyc.describe()} {cyc.start:.3f}-{cyc.end:.3f} s" if cyc else "no complete gait cycle in the events"))
         if unc is not None:
             rep.summary.append(f"uncertainty of {len(unc['params'])} inputs propagated")
         labels, data = table(result, opts.frame, opts.projection)
-        rep.warnings = nan_summary(result, labels, data, opts.frame, opts.side)
-        rep.warnings += [n.text for n in result.notes
+        rep.warnings += [lead + w for w in nan_summary(result, labels, data, opts.frame, side)]
+        rep.warnings += [lead + n.text for n in result.notes
                          if n.level == "warning" and n.topic != WRENCH_NAN]  # the per-joint lines above say it
     except GidsymError as e:
-        rep.error = str(e)
+        return str(e)
     except Exception as e:  # bad data must not crash a batch: name the error and go on
-        rep.error = f"{type(e).__name__}: {e}"
-    rep.seconds = time.perf_counter() - t0
-    return rep
+        return f"{type(e).__name__}: {e}"
+    return None
 
 
 class Progress:

@@ -28,6 +28,12 @@ def test_sample01_every_readable_encoding_gives_the_same_numbers():
         for name, xyz in ref.points.items():
             assert np.array_equal(f.points[name], xyz, equal_nan=True), (e, name)
         assert np.array_equal(f.analogs, ref.analogs, equal_nan=True), e
+        wr, wf = ref.plate_data(20.0), f.plate_data(20.0)
+        assert len(wr) == len(wf) == 2
+        for a, b in zip(wr, wf):
+            assert np.nanmax(np.abs(a.F[:, 2])) > 500  # nt: N (a walking subject of 82.7 kg)
+            for k in ("F", "M", "cop", "free"):
+                assert np.array_equal(getattr(a, k), getattr(b, k), equal_nan=True), (e, k)
 
 
 @needs_sample01
@@ -142,3 +148,107 @@ def test_events_outside_the_trial_on_no_clock_are_dropped_with_a_warning(tmp_pat
     w = [n.text for n in t.notes if n.level == "warning" and "on no clock" in n.text]
     assert len(w) == 1 and w[0].count(" s,") + 1 == 3
     assert sum(len(v) for v in t.events.values()) == 5
+
+
+# -- 3. plate channels whose unit label is not a force -----------------------------------------------------
+def _relabel(c, unit=None, factor=1.0):
+    units = list(c["parameters"]["ANALOG"]["UNITS"]["value"])
+    c["parameters"]["ANALOG"]["UNITS"]["value"] = [unit or u if i < 24 else u for i, u in enumerate(units)]
+    if factor != 1.0:
+        c["data"]["analogs"] = np.asarray(c["data"]["analogs"], float) * factor
+
+
+@needs_walk
+def test_volt_labelled_plates_scaled_to_newtons_are_read_as_newtons(tmp_path, walk_right):
+    import gidsym
+
+    p = rewrite(tmp_path, "volts.c3d", lambda c: _relabel(c, "V"))
+    t = gidsym.read_c3d(p, side="right")
+    _same_loads(t, walk_right)
+    notes = [n.text for n in t.notes if "are not force/moment units" in n.text]
+    assert len(notes) == 4 and "× the body weight (73.4 kg)" in notes[0] and "taken as N and N·mm" in notes[0]
+
+
+@needs_walk
+def test_volt_labelled_plates_in_volts_are_refused_then_overridden(tmp_path, walk_right):
+    import gidsym
+
+    p = rewrite(tmp_path, "volts_raw.c3d", lambda c: _relabel(c, "V", 1e-3))
+    with pytest.raises(DataError, match=r"force plate\(s\) 1, 2, 3, 4: .*'V'.* peak vertical force is .* expected .*--plate-units"):
+        gidsym.read_c3d(p, side="right")
+    t = gidsym.read_c3d(p, side="right", plate_units="kN,Nm")  # 1e-3 of N is kN; of N·mm, N·m
+    assert any("overridden" in n.text for n in t.notes)
+    for k, ld in walk_right.loads.items():
+        assert np.allclose(t.loads[k].grf, ld.grf, rtol=1e-6, atol=1e-6, equal_nan=True), k
+
+
+def test_plate_units_spec_is_checked():
+    from gidsym.lab.forceplate import parse_plate_units
+
+    assert parse_plate_units("N", 1e-3) == {"force": 1.0, "moment": 1e-3, "length": 1e-3}
+    assert parse_plate_units("nt,ntmm", 1.0)["moment"] == 1e-3
+    with pytest.raises(DataError, match="plate units 'V'"):
+        parse_plate_units("V", 1e-3)
+
+
+# -- 4. body mass and height -------------------------------------------------------------------------------
+def _no_subject(c):
+    for k in ("Bodymass", "Height"):
+        c["parameters"]["PROCESSING"].pop(k, None)
+
+
+@needs_walk
+@needs_sample01
+def test_body_mass_given_from_the_file_or_a_static_trial(tmp_path):
+    import gidsym
+
+    p = rewrite(tmp_path, "nomass.c3d", _no_subject)
+    t = gidsym.read_c3d(p, side="right")
+    assert t.body_mass is None and t.height is None
+    assert any(n.level == "warning" and "no body mass" in n.text and "--body-mass" in n.text for n in t.notes)
+    with pytest.raises(DataError, match="--body-mass"):
+        gidsym.process(t)
+    t = gidsym.read_c3d(p, side="right", body_mass=70.0, height=1.7)
+    assert (t.body_mass, t.height) == (70.0, 1.7)
+    assert any(n.text == "body mass 70 kg: given" for n in t.notes)
+    t = gidsym.read_c3d(p, side="right", static=SAMPLE01 / "Eb015pi.c3d")  # SUBJECT:WEIGHT 82.7, HEIGHT 1.63
+    assert abs(t.body_mass - 82.7) < 1e-4 and abs(t.height - 1.63) < 1e-6
+    assert any("from the static trial Eb015pi.c3d (SUBJECT:WEIGHT)" in n.text for n in t.notes)
+    t = gidsym.read_c3d(WALK, side="right", body_mass=80.0)
+    assert t.body_mass == 80.0 and any("the file's PROCESSING:Bodymass says 73.4" in n.text for n in t.notes)
+    t = gidsym.read_c3d(WALK, side="right")
+    assert any("body mass 73.4 kg: from the file (PROCESSING:Bodymass)" in n.text for n in t.notes)
+
+
+@needs_sample01
+def test_subject_group_is_read():
+    f = C3DFile(SAMPLE01 / "Eb015vr.c3d")
+    assert f.body_mass_source()[1] == "SUBJECT:WEIGHT" and abs(f.height() - 1.63) < 1e-6
+
+
+# -- 4 and 7 through gidsym run: --body-mass, both legs, a leg that cannot be built ------------------------
+@needs_walk
+def test_run_both_legs_with_body_mass_and_a_leg_lost(tmp_path, capsys):
+    from gidsym import cli
+
+    def edit(c):
+        _no_subject(c)
+        labels = list(c["parameters"]["POINT"]["LABELS"]["value"])
+        c["parameters"]["POINT"]["LABELS"]["value"] = ["LFOX" if x == "LFOO" else x for x in labels]
+
+    p = rewrite(tmp_path, "w.c3d", edit)
+    out = tmp_path / "out"
+    assert cli.main(["run", "--preset", "lower_limb", str(p), "-o", str(out), "--no-plots"]) != 0
+    err = capsys.readouterr().err
+    assert "no body mass in the trial" in err and "--body-mass" in err and not (out.exists() and any(out.iterdir()))
+    rc = cli.main(["run", "--preset", "lower_limb", str(p), "-o", str(out), "--no-plots", "--body-mass", "73.4",
+                   "--height", "1.64", "--plate-units", "N,Nmm"])
+    cap = capsys.readouterr()
+    assert rc == 0, cap.err
+    assert sorted(x.name for x in out.iterdir()) == ["w_right.csv", "w_right.sto", "w_right_notes.txt"]
+    assert "left leg not processed: " in cap.out and "LFOO" in cap.out
+    notes = (out / "w_right_notes.txt").read_text()
+    assert "body mass 73.4 kg: given" in notes and "overridden: plate_units 'N,Nmm'" in notes
+    assert cli.main(["run", "--preset", "lower_limb", str(WALK), "-o", str(tmp_path / "both"), "--no-plots"]) == 0
+    assert sorted(x.name for x in (tmp_path / "both").iterdir()) == sorted(
+        f"walk_{s}{x}" for s in ("right", "left") for x in (".csv", ".sto", "_notes.txt"))

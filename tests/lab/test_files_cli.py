@@ -242,9 +242,10 @@ def test_run_one_c3d_with_options(tmp_path, monkeypatch, capsys):
     rc = cli.main(["run", "--preset", "lower_limb", str(trial), "-o", str(out), "--frame", "proximal",
                    "--derivatives", "filter-then-differentiate", "--cutoff", "8", "--backend", "casadi"])
     assert rc == 0, capsys.readouterr().err
-    assert calls == [("read", "walk.c3d", "right")]
-    assert sorted(p.name for p in out.iterdir()) == ["walk_right.csv", "walk_right.sto", "walk_right_moments.png",
-                                                        "walk_right_notes.txt", "walk_right_power.png"]
+    assert calls == [("read", "walk.c3d", "right"), ("read", "walk.c3d", "left")]  # no --side: both legs
+    assert sorted(p.name for p in out.iterdir()) == sorted(
+        f"walk_{sd}{x}" for sd in ("right", "left")
+        for x in (".csv", ".sto", "_moments.png", "_notes.txt", "_power.png"))
     labels, data = export.read_csv(out / "walk_right.csv")
     assert "hip_M_x" in labels
     t = gait(body_mass=60.0)
@@ -324,7 +325,8 @@ def test_run_folder_in_parallel_with_a_bad_trial(tmp_path, monkeypatch, capsys):
     rc = cli.main(["run", "--preset", "lower_limb", str(trials), "-o", str(out), "--jobs", "2", "--no-plots"])
     cap = capsys.readouterr()
     assert rc == 1
-    assert sorted(p.name for p in out.iterdir()) == [f"{s}{x}" for s in ("a_right", "b_right", "dumas")
+    assert sorted(p.name for p in out.iterdir()) == [f"{s}{x}" for s in ("a_left", "a_right", "b_left", "b_right",
+                                                                          "dumas")
                                                         for x in (".csv", ".sto", "_notes.txt")]
     assert _no_temp_files(out)
     assert "broken.c3d: marker 'RANK' missing" in cap.err
@@ -348,7 +350,7 @@ def test_run_parallel_survives_a_dead_worker(tmp_path, monkeypatch, capsys):
     assert rc == 1
     assert "crash.c3d: the worker process died while processing this trial" in cap.err
     assert "2 of 3 trials processed" in cap.out
-    assert sorted(p.name for p in out.iterdir()) == [f"{s}{x}" for s in ("a_right", "b_right")
+    assert sorted(p.name for p in out.iterdir()) == [f"{s}{x}" for s in ("a_left", "a_right", "b_left", "b_right")
                                                      for x in (".csv", ".sto", "_notes.txt")]
 
 
