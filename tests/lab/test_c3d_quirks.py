@@ -1,7 +1,6 @@
 """C3D files as other labs' systems write them (issue 9): each quirk on a file built with
 ezc3d or patched from a copy of a shared sample, and the c3d.org sample01 encodings."""
 
-import shutil
 
 import numpy as np
 import pytest
@@ -174,7 +173,8 @@ def test_volt_labelled_plates_in_volts_are_refused_then_overridden(tmp_path, wal
     import gidsym
 
     p = rewrite(tmp_path, "volts_raw.c3d", lambda c: _relabel(c, "V", 1e-3))
-    with pytest.raises(DataError, match=r"force plate\(s\) 1, 2, 3, 4: .*'V'.* peak vertical force is .* expected .*--plate-units"):
+    with pytest.raises(DataError, match=r"force plate\(s\) 1, 2, 3, 4: .*'V'.* peak vertical force is .* "
+                                        r"expected .*--plate-units"):
         gidsym.read_c3d(p, side="right")
     t = gidsym.read_c3d(p, side="right", plate_units="kN,Nm")  # 1e-3 of N is kN; of N·mm, N·m
     assert any("overridden" in n.text for n in t.notes)
