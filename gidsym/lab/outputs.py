@@ -33,7 +33,7 @@ import numpy as np
 
 from ..errors import InputError
 from .arrays import unit
-from .events import Cycle, event_kind, foot_strikes, gait_cycles  # noqa: F401  (re-exported: gidsym.lab.outputs.gait_cycles)
+from .events import Cycle, event_kind, event_times, foot_strikes, gait_cycles  # noqa: F401  (re-exported: gidsym.lab.outputs.gait_cycles)
 from .trial import SEQUENCES, default_sequence  # noqa: F401  (re-exported: gidsym.lab.outputs.default_sequence)
 
 if TYPE_CHECKING:  # the Result-level functions take the Result whose methods call them
@@ -458,29 +458,65 @@ def _half_frame(time: Array) -> float:
     return 0.5 * float(np.min(np.diff(time))) if time.size > 1 else 0.0
 
 
-def result_cycle(result: Result, side: Optional[str] = None, index: int = 0) -> Optional[Cycle]:
+def result_cycle(result: Result, side: Optional[str] = None, index: int = 0, plated: bool = True) -> Optional[Cycle]:
     """The ``index``-th complete gait cycle of ``result.trial.events`` lying within the
     recorded times (of ``side``, or of ``result.trial.side`` when it has one, else of any
-    side); None if there is none."""
+    side); with ``plated`` (the default), among the cycles whose stance has a plate under it
+    (:func:`plate_cycles`) when there is one; None if there is none."""
     time = np.asarray(result.time, dtype=float)
     side = side or result.trial.side
     half = _half_frame(time)
     ok = [c for c in gait_cycles(result.trial.events or {}, side)
           if c.start >= time[0] - half and c.end <= time[-1] + half]
+    if plated:
+        ok = [c for c in ok if cycle_on_plate(result, c)] or ok
     return ok[index] if len(ok) > index else None
+
+
+def cycle_on_plate(result: Result, cycle: Cycle, share: float = 0.5) -> bool:
+    """The stance of ``cycle`` (its foot strike to the next foot off of its side, else its end)
+    has a plate under it: a measured, non-zero plate load on the trial at ``share`` of its
+    frames or more."""
+    t = result.trial
+    time = np.asarray(result.time, dtype=float)
+    offs = [x for x in np.atleast_1d(_offs(t.events, cycle.side)) if cycle.start < x < cycle.end]
+    stance = (time >= cycle.start) & (time <= (min(offs) if offs else cycle.end))
+    if not stance.any():
+        return False
+    measured = np.zeros(len(time), bool)
+    for name, ld in t.loads.items():
+        if name == "unmeasured":
+            continue
+        g = np.asarray(ld.grf, float)
+        measured |= np.all(np.isfinite(g), axis=1) & (np.linalg.norm(np.nan_to_num(g), axis=1) > 0)
+    return bool(measured[stance].mean() >= share)
+
+
+def _offs(events: Any, side: str) -> np.ndarray:
+    return event_times(events or {}, "off", side).get(side, np.zeros(0))
+
+
+def plate_cycles(result: Result, side: Optional[str] = None) -> Sequence[Cycle]:
+    """The complete gait cycles (of ``side``, default the trial's) whose stance has a plate
+    under it (:func:`cycle_on_plate`)."""
+    time = np.asarray(result.time, dtype=float)
+    half = _half_frame(time)
+    return [c for c in gait_cycles(result.trial.events or {}, side or result.trial.side)
+            if c.start >= time[0] - half and c.end <= time[-1] + half and cycle_on_plate(result, c)]
 
 
 def cycle_window(result: Result, cycle: CycleSpec = None, strict: bool = False) -> Tuple[float, float, Optional[Cycle]]:
     """``(start, end, cycle)`` (s) of the gait cycle to normalise ``result`` to.
 
-    ``cycle``: ``None`` (the first complete cycle of the events, :func:`result_cycle`; the
+    ``cycle``: ``None`` (the first complete cycle of the events whose stance has a plate under
+    it, else the first, :func:`result_cycle`; the
     whole trial when there is none, or an :class:`InputError` when ``strict``), an ``int``
     (the k-th complete cycle), a :class:`Cycle`, or a ``(start, end)`` pair (s)."""
     t = np.asarray(result.time, dtype=float)
     if isinstance(cycle, Cycle):
         return cycle.start, cycle.end, cycle
     if cycle is None or isinstance(cycle, (int, np.integer)):
-        c = result_cycle(result, index=int(cycle or 0))
+        c = result_cycle(result, index=int(cycle or 0), plated=cycle is None)
         if c is not None:
             return c.start, c.end, c
         if strict or cycle is not None:

@@ -252,3 +252,23 @@ def test_run_both_legs_with_body_mass_and_a_leg_lost(tmp_path, capsys):
     assert cli.main(["run", "--preset", "lower_limb", str(WALK), "-o", str(tmp_path / "both"), "--no-plots"]) == 0
     assert sorted(x.name for x in (tmp_path / "both").iterdir()) == sorted(
         f"walk_{s}{x}" for s in ("right", "left") for x in (".csv", ".sto", "_notes.txt"))
+
+
+# -- 5. the default cycle has a plate under its stance -------------------------------------------------------
+@needs_walk
+def test_default_cycle_is_one_with_a_plate_under_its_stance():
+    import dataclasses
+
+    import gidsym
+    from gidsym.lab.outputs import cycle_window, plate_cycles, result_cycle
+
+    t = gidsym.read_c3d(WALK, side="right")
+    ev = dict(t.events)
+    ev["Right Foot Strike"] = [1.6605, 2.74, 3.72]
+    loads = {k: v for k, v in t.loads.items() if k != "plate4"}  # the first stance (1.66–2.36 s) off the plates
+    t2 = dataclasses.replace(t, events=ev, loads=loads, notes=[])
+    r = gidsym.process(t2)
+    assert [round(c.start, 2) for c in plate_cycles(r)] == [2.74]
+    assert round(result_cycle(r).start, 2) == 2.74 and round(cycle_window(r)[0], 2) == 2.74
+    assert round(cycle_window(r, 0)[0], 2) == 1.66  # an explicit choice is kept
+    assert round(result_cycle(r, plated=False).start, 2) == 1.66
