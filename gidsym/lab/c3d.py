@@ -407,6 +407,29 @@ def _foot(f: C3DFile, s: str, side: str, leg: Dict[str, np.ndarray], events: Dic
     return Foot(heel, toe, stance)
 
 
+#: Shank and thigh lengths (m) a person's leg has: outside, the point unit is wrong.
+LEG_LENGTHS = (0.15, 0.8)
+
+
+def check_lengths(f: C3DFile, leg: Dict[str, np.ndarray], side: str) -> None:
+    """The shank (knee to ankle) and thigh (hip to knee) lengths must be a person's
+    (:data:`LEG_LENGTHS`): a ``POINT:UNITS`` that does not match the data (``m`` over
+    millimetres gives a 387 m shank) is one :class:`DataError` naming the unit to expect."""
+    units = str(f.param("POINT", "UNITS", ["mm"])[0]).strip()
+    for seg, a, b in (("shank", "p_shank", "p_foot"), ("thigh", "p_thigh", "p_shank")):
+        with np.errstate(invalid="ignore"):
+            d = np.linalg.norm(leg[a] - leg[b], axis=1)
+        if not np.isfinite(d).any():
+            continue
+        L = float(np.nanmedian(d))
+        lo, hi = LEG_LENGTHS
+        if not lo <= L <= hi:
+            fits = [u for u, s in _LENGTH.items() if lo <= L / f.scale * s <= hi]
+            raise DataError(f"{f.path}: {side} {seg} {L:.4g} m long with POINT:UNITS {units!r}: expected "
+                            f"{lo}–{hi} m; the data look like {' or '.join(fits) or 'no length unit'}: "
+                            "fix POINT:UNITS in the file")
+
+
 def parse_plates(spec: Union[str, Dict[int, str]], n_plates: int) -> Dict[int, str]:
     """``"1=left,2=right"`` (or a dict) → ``{1: "left", 2: "right"}``, checked against the
     file's ``n_plates`` plates; ``none`` as a side: the plate's load on no foot."""
@@ -508,6 +531,7 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
                 raise
             notes.append(info(f"{sd} leg: no frames ({frames}); its foot is not a candidate for the plates"))
     leg = legs[side]
+    check_lengths(f, leg, side)
     mass, tall, subject_notes = subject_data(f, body_mass, height, static)
     notes += subject_notes
     data = f.plate_data(threshold_n, plate_units, mass)

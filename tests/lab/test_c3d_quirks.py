@@ -272,3 +272,17 @@ def test_default_cycle_is_one_with_a_plate_under_its_stance():
     assert round(result_cycle(r).start, 2) == 2.74 and round(cycle_window(r)[0], 2) == 2.74
     assert round(cycle_window(r, 0)[0], 2) == 1.66  # an explicit choice is kept
     assert round(result_cycle(r, plated=False).start, 2) == 1.66
+
+
+# -- 8. plausibility ----------------------------------------------------------------------------------------
+@needs_walk
+def test_point_units_m_over_millimetres_is_refused(tmp_path):
+    import gidsym
+
+    def metres(c):
+        c["parameters"]["POINT"]["UNITS"]["value"] = ["m"]
+
+    p = rewrite(tmp_path, "m.c3d", metres)
+    with pytest.raises(DataError, match=r"right shank .* m long with POINT:UNITS 'm': expected 0.15–0.8 m; "
+                                        r"the data look like mm"):
+        gidsym.read_c3d(p, side="right")
