@@ -1,0 +1,288 @@
+"""C3D files as other labs' systems write them (issue 9): each quirk on a file built with
+ezc3d or patched from a copy of a shared sample, and the c3d.org sample01 encodings."""
+
+
+import numpy as np
+import pytest
+from tests.helpers import DATA
+
+from gidsym import DataError
+from gidsym.lab.c3d import C3DFile, check_size
+
+SAMPLE01 = DATA / "c3dorg_sample01"
+WALK = DATA / "walk.c3d"
+needs_sample01 = pytest.mark.skipif(not SAMPLE01.is_dir(), reason=f"{SAMPLE01} is absent (c3d.org sample01)")
+needs_walk = pytest.mark.skipif(not WALK.is_file(), reason=f"{WALK} is absent (the Kinetics Toolkit sample)")
+READABLE = ("pi", "pr", "vi", "vr")  # Intel and DEC, integer and real: ezc3d reads them
+
+
+# -- 1. processor formats ---------------------------------------------------------------------------------
+@needs_sample01
+def test_sample01_every_readable_encoding_gives_the_same_numbers():
+    files = {e: C3DFile(SAMPLE01 / f"Eb015{e}.c3d") for e in READABLE}
+    ref = files["pi"]
+    assert ref.T == 450 and ref.rate == 50 and ref.analog_rate == 200
+    for e, f in files.items():
+        assert f.T == ref.T and f.t0 == ref.t0 and list(f.points) == list(ref.points), e
+        for name, xyz in ref.points.items():
+            assert np.array_equal(f.points[name], xyz, equal_nan=True), (e, name)
+        assert np.array_equal(f.analogs, ref.analogs, equal_nan=True), e
+        wr, wf = ref.plate_data(20.0), f.plate_data(20.0)
+        assert len(wr) == len(wf) == 2
+        for a, b in zip(wr, wf):
+            assert np.nanmax(np.abs(a.F[:, 2])) > 500  # nt: N (a walking subject of 82.7 kg)
+            for k in ("F", "M", "cop", "free"):
+                assert np.array_equal(getattr(a, k), getattr(b, k), equal_nan=True), (e, k)
+
+
+@needs_sample01
+def test_dec_integer_file_is_not_taken_for_a_truncated_real_one():
+    for e in ("vi", "vr"):
+        check_size(SAMPLE01 / f"Eb015{e}.c3d")  # complete: no error
+
+
+@needs_sample01
+@pytest.mark.parametrize("enc", ["si", "sr"])
+def test_sgi_mips_file_one_clear_error(enc):
+    with pytest.raises(DataError, match=r"Eb015%s\.c3d: SGI/MIPS \(big-endian\) C3D file" % enc):
+        C3DFile(SAMPLE01 / f"Eb015{enc}.c3d")
+
+
+@needs_sample01
+def test_truncated_dec_file_is_still_refused(tmp_path):
+    for e in ("vi", "vr"):
+        raw = (SAMPLE01 / f"Eb015{e}.c3d").read_bytes()
+        p = tmp_path / f"cut_{e}.c3d"
+        p.write_bytes(raw[: len(raw) * 2 // 3])
+        with pytest.raises(DataError, match="truncated or damaged: the header announces 450 frames"):
+            C3DFile(p)
+
+
+# -- helpers: walk.c3d rewritten with one quirk -------------------------------------------------------------
+def rewrite(tmp_path, name, edit, src=None):
+    """A copy of ``src`` (walk.c3d) with ``edit(c)`` applied to its ezc3d dict, written by ezc3d."""
+    import ezc3d
+
+    c = ezc3d.c3d(str(src or WALK))
+    if "ANALOG" in c["parameters"]:  # 'mm/s²' is stored in a non-UTF-8 code page
+        units = c["parameters"]["ANALOG"]["UNITS"]["value"]
+        c["parameters"]["ANALOG"]["UNITS"]["value"] = [u.encode("ascii", "replace").decode() for u in units]
+    edit(c)
+    out = tmp_path / name
+    c.write(str(out))
+    return out
+
+
+@pytest.fixture(scope="module")
+def walk_right():
+    import gidsym
+
+    return gidsym.read_c3d(WALK, side="right")
+
+
+def _same_loads(a, b, frames_off=0):
+    """The same loads, except at ``frames_off`` frames at most (events placed a frame apart)."""
+    assert sorted(a.loads) == sorted(b.loads)
+    for k in a.loads:
+        for f in ("cop", "grf", "grm"):
+            x, y = getattr(a.loads[k], f), getattr(b.loads[k], f)
+            differ = ~((x == y) | (np.isnan(x) & np.isnan(y))).all(axis=1)
+            assert differ.sum() <= frames_off, (k, f, np.flatnonzero(differ))
+
+
+# -- 2. events ---------------------------------------------------------------------------------------------
+@needs_walk
+def test_one_dimensional_event_times_are_minute_second_pairs(tmp_path, walk_right):
+    import gidsym
+
+    def flat(c):
+        t = np.asarray(c["parameters"]["EVENT"]["TIMES"]["value"], float)
+        c["parameters"]["EVENT"]["TIMES"]["value"] = t.T.ravel()  # [2N]: m0 s0 m1 s1 ...
+
+    p = rewrite(tmp_path, "flat_events.c3d", flat)
+    assert np.asarray(C3DFile(p).param("EVENT", "TIMES")).ndim == 1
+    t = gidsym.read_c3d(p, side="right")
+    for k, v in walk_right.events.items():
+        assert np.allclose(t.events[k], v), k
+    _same_loads(t, walk_right)
+
+
+@needs_walk
+@pytest.mark.parametrize("how", ["relative", "offset"])
+def test_events_on_another_clock_are_shifted_and_noted(tmp_path, walk_right, how):
+    """Relative to the trial's start (0 s at the first frame): shifted by the header's first
+    frame; by an unexplained offset (+100 s): shifted to where the foot strikes meet the
+    plates' contact onsets. Either way the loads are those of walk.c3d, and a note says so."""
+    import gidsym
+
+    t0 = walk_right.t0
+    shift = -t0 if how == "relative" else 100.0
+
+    def move(c):
+        t = np.asarray(c["parameters"]["EVENT"]["TIMES"]["value"], float)
+        sec = t[0] * 60 + t[1] + shift
+        c["parameters"]["EVENT"]["TIMES"]["value"] = np.stack([np.zeros_like(sec), sec])
+
+    p = rewrite(tmp_path, f"{how}.c3d", move)
+    t = gidsym.read_c3d(p, side="right")
+    for k, v in walk_right.events.items():
+        assert np.allclose(t.events[k], v, atol=0.011), (k, t.events[k], v)
+    notes = " ".join(n.text for n in t.notes)
+    assert ("relative to the trial's start" in notes) if how == "relative" else ("contact onsets" in notes)
+    # the offset found from the plates' onsets is good to a frame: a frame's difference at the events
+    _same_loads(t, walk_right, frames_off=0 if how == "relative" else 4)
+
+
+@needs_walk
+def test_events_outside_the_trial_on_no_clock_are_dropped_with_a_warning(tmp_path):
+    import gidsym
+
+    def move(c):
+        t = np.asarray(c["parameters"]["EVENT"]["TIMES"]["value"], float)
+        t[1, :3] += 180.0  # three events far outside, the others kept
+        c["parameters"]["EVENT"]["TIMES"]["value"] = t
+
+    p = rewrite(tmp_path, "far.c3d", move)
+    t = gidsym.read_c3d(p, side="right")
+    w = [n.text for n in t.notes if n.level == "warning" and "on no clock" in n.text]
+    assert len(w) == 1 and w[0].count(" s,") + 1 == 3
+    assert sum(len(v) for v in t.events.values()) == 5
+
+
+# -- 3. plate channels whose unit label is not a force -----------------------------------------------------
+def _relabel(c, unit=None, factor=1.0):
+    units = list(c["parameters"]["ANALOG"]["UNITS"]["value"])
+    c["parameters"]["ANALOG"]["UNITS"]["value"] = [unit or u if i < 24 else u for i, u in enumerate(units)]
+    if factor != 1.0:
+        c["data"]["analogs"] = np.asarray(c["data"]["analogs"], float) * factor
+
+
+@needs_walk
+def test_volt_labelled_plates_scaled_to_newtons_are_read_as_newtons(tmp_path, walk_right):
+    import gidsym
+
+    p = rewrite(tmp_path, "volts.c3d", lambda c: _relabel(c, "V"))
+    t = gidsym.read_c3d(p, side="right")
+    _same_loads(t, walk_right)
+    notes = [n.text for n in t.notes if "are not force/moment units" in n.text]
+    assert len(notes) == 4 and "× the body weight (73.4 kg)" in notes[0] and "taken as N and N·mm" in notes[0]
+
+
+@needs_walk
+def test_volt_labelled_plates_in_volts_are_refused_then_overridden(tmp_path, walk_right):
+    import gidsym
+
+    p = rewrite(tmp_path, "volts_raw.c3d", lambda c: _relabel(c, "V", 1e-3))
+    with pytest.raises(DataError, match=r"force plate\(s\) 1, 2, 3, 4: .*'V'.* peak vertical force is .* "
+                                        r"expected .*--plate-units"):
+        gidsym.read_c3d(p, side="right")
+    t = gidsym.read_c3d(p, side="right", plate_units="kN,Nm")  # 1e-3 of N is kN; of N·mm, N·m
+    assert any("overridden" in n.text for n in t.notes)
+    for k, ld in walk_right.loads.items():
+        assert np.allclose(t.loads[k].grf, ld.grf, rtol=1e-6, atol=1e-6, equal_nan=True), k
+
+
+def test_plate_units_spec_is_checked():
+    from gidsym.lab.forceplate import parse_plate_units
+
+    assert parse_plate_units("N", 1e-3) == {"force": 1.0, "moment": 1e-3, "length": 1e-3}
+    assert parse_plate_units("nt,ntmm", 1.0)["moment"] == 1e-3
+    with pytest.raises(DataError, match="plate units 'V'"):
+        parse_plate_units("V", 1e-3)
+
+
+# -- 4. body mass and height -------------------------------------------------------------------------------
+def _no_subject(c):
+    for k in ("Bodymass", "Height"):
+        c["parameters"]["PROCESSING"].pop(k, None)
+
+
+@needs_walk
+@needs_sample01
+def test_body_mass_given_from_the_file_or_a_static_trial(tmp_path):
+    import gidsym
+
+    p = rewrite(tmp_path, "nomass.c3d", _no_subject)
+    t = gidsym.read_c3d(p, side="right")
+    assert t.body_mass is None and t.height is None
+    assert any(n.level == "warning" and "no body mass" in n.text and "--body-mass" in n.text for n in t.notes)
+    with pytest.raises(DataError, match="--body-mass"):
+        gidsym.process(t)
+    t = gidsym.read_c3d(p, side="right", body_mass=70.0, height=1.7)
+    assert (t.body_mass, t.height) == (70.0, 1.7)
+    assert any(n.text == "body mass 70 kg: given" for n in t.notes)
+    t = gidsym.read_c3d(p, side="right", static=SAMPLE01 / "Eb015pi.c3d")  # SUBJECT:WEIGHT 82.7, HEIGHT 1.63
+    assert abs(t.body_mass - 82.7) < 1e-4 and abs(t.height - 1.63) < 1e-6
+    assert any("from the static trial Eb015pi.c3d (SUBJECT:WEIGHT)" in n.text for n in t.notes)
+    t = gidsym.read_c3d(WALK, side="right", body_mass=80.0)
+    assert t.body_mass == 80.0 and any("the file's PROCESSING:Bodymass says 73.4" in n.text for n in t.notes)
+    t = gidsym.read_c3d(WALK, side="right")
+    assert any("body mass 73.4 kg: from the file (PROCESSING:Bodymass)" in n.text for n in t.notes)
+
+
+@needs_sample01
+def test_subject_group_is_read():
+    f = C3DFile(SAMPLE01 / "Eb015vr.c3d")
+    assert f.body_mass_source()[1] == "SUBJECT:WEIGHT" and abs(f.height() - 1.63) < 1e-6
+
+
+# -- 4 and 7 through gidsym run: --body-mass, both legs, a leg that cannot be built ------------------------
+@needs_walk
+def test_run_both_legs_with_body_mass_and_a_leg_lost(tmp_path, capsys):
+    from gidsym import cli
+
+    def edit(c):
+        _no_subject(c)
+        labels = list(c["parameters"]["POINT"]["LABELS"]["value"])
+        c["parameters"]["POINT"]["LABELS"]["value"] = ["LFOX" if x == "LFOO" else x for x in labels]
+
+    p = rewrite(tmp_path, "w.c3d", edit)
+    out = tmp_path / "out"
+    assert cli.main(["run", "--preset", "lower_limb", str(p), "-o", str(out), "--no-plots"]) != 0
+    err = capsys.readouterr().err
+    assert "no body mass in the trial" in err and "--body-mass" in err and not (out.exists() and any(out.iterdir()))
+    rc = cli.main(["run", "--preset", "lower_limb", str(p), "-o", str(out), "--no-plots", "--body-mass", "73.4",
+                   "--height", "1.64", "--plate-units", "N,Nmm"])
+    cap = capsys.readouterr()
+    assert rc == 0, cap.err
+    assert sorted(x.name for x in out.iterdir()) == ["w_right.csv", "w_right.sto", "w_right_notes.txt"]
+    assert "left leg not processed: " in cap.out and "LFOO" in cap.out
+    notes = (out / "w_right_notes.txt").read_text()
+    assert "body mass 73.4 kg: given" in notes and "overridden: plate_units 'N,Nmm'" in notes
+    assert cli.main(["run", "--preset", "lower_limb", str(WALK), "-o", str(tmp_path / "both"), "--no-plots"]) == 0
+    assert sorted(x.name for x in (tmp_path / "both").iterdir()) == sorted(
+        f"walk_{s}{x}" for s in ("right", "left") for x in (".csv", ".sto", "_notes.txt"))
+
+
+# -- 5. the default cycle has a plate under its stance -------------------------------------------------------
+@needs_walk
+def test_default_cycle_is_one_with_a_plate_under_its_stance():
+    import dataclasses
+
+    import gidsym
+    from gidsym.lab.outputs import cycle_window, plate_cycles, result_cycle
+
+    t = gidsym.read_c3d(WALK, side="right")
+    ev = dict(t.events)
+    ev["Right Foot Strike"] = [1.6605, 2.74, 3.72]
+    loads = {k: v for k, v in t.loads.items() if k != "plate4"}  # the first stance (1.66–2.36 s) off the plates
+    t2 = dataclasses.replace(t, events=ev, loads=loads, notes=[])
+    r = gidsym.process(t2)
+    assert [round(c.start, 2) for c in plate_cycles(r)] == [2.74]
+    assert round(result_cycle(r).start, 2) == 2.74 and round(cycle_window(r)[0], 2) == 2.74
+    assert round(cycle_window(r, 0)[0], 2) == 1.66  # an explicit choice is kept
+    assert round(result_cycle(r, plated=False).start, 2) == 1.66
+
+
+# -- 8. plausibility ----------------------------------------------------------------------------------------
+@needs_walk
+def test_point_units_m_over_millimetres_is_refused(tmp_path):
+    import gidsym
+
+    def metres(c):
+        c["parameters"]["POINT"]["UNITS"]["value"] = ["m"]
+
+    p = rewrite(tmp_path, "m.c3d", metres)
+    with pytest.raises(DataError, match=r"right shank .* m long with POINT:UNITS 'm': expected 0.15–0.8 m; "
+                                        r"the data look like mm"):
+        gidsym.read_c3d(p, side="right")
