@@ -80,8 +80,8 @@ def test_a_segfaulting_reader_does_not_end_the_batch(tmp_path):
     assert r.returncode == 1, (r.returncode, r.stderr)
     assert f"gidsym: error: {bad}: crashed: signal 11 in the C3D reader" in r.stderr
     assert "2 of 3 trials processed" in r.stdout
-    assert sorted(p.name for p in out.iterdir()) == [f"{s}{x}" for s in ("a_right", "z_right")
-                                                     for x in (".csv", ".sto", "_notes.txt")]
+    assert sorted(p.name for p in out.iterdir()) == sorted(  # both legs of each good trial
+        f"{s}{x}" for s in ("a_right", "a_left", "z_right", "z_left") for x in (".csv", ".sto", "_notes.txt"))
 
 
 def _stand_in(monkeypatch, crash=None, stage="read"):
@@ -126,8 +126,8 @@ def test_a_crash_in_a_reader_is_reported_and_the_others_go_on(tmp_path, monkeypa
     assert rc == 1
     assert f"gidsym: error: {trials / 'b.c3d'}: crashed: signal 11 in the C3D reader" in cap.err
     assert "3 of 4 trials processed" in cap.out
-    assert sorted(p.name for p in out.iterdir()) == [f"{s}_right{x}" for s in "acd"
-                                                     for x in (".csv", ".sto", "_notes.txt")]
+    assert sorted(p.name for p in out.iterdir()) == sorted(  # both legs of each good trial
+        f"{s}_{sd}{x}" for s in "acd" for sd in ("right", "left") for x in (".csv", ".sto", "_notes.txt"))
 
 
 @fork_only
