@@ -11,8 +11,11 @@ What is read, and how (docs/method.md §6):
   depth, resampled to the kinematic rate with anti-aliasing, CoP where ``|F_z| ≥
   threshold_n``, free moment, as the ground reaction on the foot
   (:mod:`gidsym.lab.forceplate`); each contact frame is assigned to the foot standing on
-  the plate (stance from the events), two feet on one plate are NaN, a foot in stance off the
-  plates gets a NaN load ``unmeasured`` (:func:`gidsym.lab.forceplate.assign_feet`);
+  the plate (stance from the events) with the CoP under it; a foot over the plate with the CoP
+  away from it and two feet on one plate are NaN, a foot in stance off the plates gets a NaN
+  load ``unmeasured`` (:func:`gidsym.lab.forceplate.assign_feet`); the other leg unbuilt: its
+  foot from its HEE/TOE markers, else its stance over a loaded plate makes that plate NaN
+  (:func:`_other_foot_doubt`);
 * events ``EVENT:CONTEXTS`` + ``LABELS`` (``"Right Foot Strike"``) at ``EVENT:TIMES``
   (minutes × 60 + seconds; dimensions ``[2, N]`` or ``[2N]``, pairs one after the other),
   put on the frames' clock when they are not on it (relative to the first frame, or an offset
@@ -47,8 +50,8 @@ import numpy as np
 from ..errors import DataError
 from .arrays import finite_runs
 from .events import align_events, stance_mask
-from .forceplate import (DEFAULT_THRESHOLD_N, Assignment, Foot, Plate, PlateData,
-                         assign_feet, channel_units, grounded, known_unit, on_plate, parse_plate_units,
+from .forceplate import (DEFAULT_THRESHOLD_N, Assignment, Foot, Plate, PlateData, assign_feet, channel_units,
+                         frame_list, grounded, known_unit, on_plate, parse_plate_units,
                          plate_channels, process_plate, unit_alias)
 from .frames import frame_from_axis_points, lower_limb_from_markers
 from .notes import Note, info, warning
@@ -459,6 +462,27 @@ def _chosen_plate(d: PlateData, chosen: Dict[int, str], names: List[str]) -> Ass
     return Assignment(frames, np.zeros(T, bool), np.zeros(T, bool) if sd != "none" else d.contact.copy(), [note])
 
 
+def _other_foot_doubt(d: PlateData, other: str, events: Dict[str, List[float]], times: np.ndarray,
+                      mine: np.ndarray, notes: List[Note]) -> np.ndarray:
+    """The other foot unseen (no frames, no heel/toe markers): a frame of this plate given to
+    this foot is in doubt (NaN, noted) where the other foot may stand on the plate too: inside
+    one of its stance intervals (its events; without them, everywhere) over which the plate
+    stays loaded. A foot that was in stance while the plate was unloaded stands elsewhere (a
+    foot does not move in stance), so its stance leaves the plate to this foot."""
+    st = stance_mask(events, other, times, margin=0)
+    other_st = np.ones(len(times), bool) if st is None else np.asarray(st, bool)
+    doubt = np.zeros(len(times), bool)
+    for a, b in finite_runs(other_st):
+        if d.contact[a:b].all():
+            doubt[a:b] = True
+    doubt &= mine & d.contact
+    if doubt.any():
+        notes.append(warning(f"{d.name}: {int(doubt.sum())} frame(s) ({frame_list(np.flatnonzero(doubt))}) with the "
+                             f"{other} foot unseen (no frames, no heel/toe markers) and in stance while the plate is "
+                             "loaded: it may share the plate, NaN there"))
+    return doubt
+
+
 def subject_data(f: C3DFile, body_mass: float | None = None, height: float | None = None,
                  static: Union[str, Path, None] = None) -> Tuple[float | None, float | None, List[Note]]:
     """Body mass (kg) and height (m) of a trial and notes saying where they came from: the
@@ -497,7 +521,7 @@ def subject_data(f: C3DFile, body_mass: float | None = None, height: float | Non
 
 
 def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-points",
-             threshold_n: float = DEFAULT_THRESHOLD_N, contact_radius: float = 0.15,
+             threshold_n: float = DEFAULT_THRESHOLD_N, contact_radius: float = 0.08,
              gravity: np.ndarray | None = None, require_plates: bool = True,
              body_mass: float | None = None, height: float | None = None,
              static: Union[str, Path, None] = None, plate_units: str | None = None,
@@ -557,6 +581,16 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     events, ev_notes = trial_events(f, data)
     notes += ev_notes
     feet = {sd: _foot(f, SIDES[sd], sd, legs[sd], events) for sd in legs}
+    times = f.t0 + np.arange(f.T) / f.rate
+    unknown: str | None = None  # the other foot when neither its frames nor its heel and toe markers exist
+    for sd, s in SIDES.items():
+        if sd in feet:
+            continue
+        if f"{s}HEE" in f.points and f"{s}TOE" in f.points:  # the leg cannot be built, its foot is still seen
+            feet[sd] = Foot(f.points[f"{s}HEE"], f.points[f"{s}TOE"], stance_mask(events, sd, times, margin=0))
+            notes.append(info(f"{sd} foot: from its {s}HEE and {s}TOE markers for the plate assignment"))
+        else:
+            unknown = sd
     covered = np.zeros(f.T, bool)  # frames where a plate's load on this foot is known or NaN
     events_stance = stance_mask(events, side, f.t0 + np.arange(f.T) / f.rate, margin=-STANCE_SLACK)
     for d in data:
@@ -580,6 +614,8 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
         grf = np.where(on[:, None], d.F, 0.0)
         grm = np.where(on[:, None], d.free, 0.0)
         amb = (a.ambiguous & mine) | lost
+        if unknown is not None:
+            amb |= _other_foot_doubt(d, unknown, events, times, mine, notes)
         grf[amb] = grm[amb] = cop[amb] = np.nan
         loads[d.name] = Load(cop=cop, grf=grf, grm=grm, segment="foot")
     # Stance widened by STANCE_SLACK frames (events and plate thresholds differ by a frame or

@@ -297,19 +297,23 @@ class Foot:
 
 
 def assign_feet(data: PlateData, feet: Dict[str, Foot], up: np.ndarray, rate: float,
-                radius: float = 0.15) -> Assignment:
+                radius: float = 0.08, margin: float = 0.0) -> Assignment:
     """Decide frame by frame which foot a plate's load acts on. At a contact frame
-    (``|F_z| ≥`` threshold): the feet standing on the plate (:func:`on_plate`, heel or toe);
-    exactly one → that foot; several → ambiguous (the wrench of two feet cannot be split:
-    NaN for them); none → the foot whose heel–toe segment is nearest the CoP horizontally, if
-    within ``radius`` m, else unassigned. Each contact interval is summarised in ``notes``."""
+    (``|F_z| ≥`` threshold): the feet standing on the plate (:func:`on_plate`: heel or toe
+    inside its outline ``FORCE_PLATFORM:CORNERS`` grown by ``margin`` m, in stance); exactly
+    one, with the CoP under it (within ``radius`` m of its heel–toe segment, horizontally) →
+    that foot; one with the CoP not under it → in doubt: the load is NaN on that foot
+    (``ambiguous``); several → ambiguous (the wrench of two feet cannot be split: NaN for
+    them); none → unassigned (no foot gets the load, whatever the CoP's distance to a foot off
+    the plate). Each contact interval is summarised in ``notes``, naming the plate and the frames."""
     T = len(data.contact)
     names = list(feet)
     frames = {f: np.zeros(T, bool) for f in names}
     ambiguous = np.zeros(T, bool)
+    doubt = np.zeros(T, bool)
     unassigned = np.zeros(T, bool)
-    stand = {f: on_plate(data.plate, ft.heel, up, rate, ft.stance) | on_plate(data.plate, ft.toe, up, rate, ft.stance)
-             for f, ft in feet.items()}
+    stand = {f: on_plate(data.plate, ft.heel, up, rate, ft.stance, margin=margin)
+             | on_plate(data.plate, ft.toe, up, rate, ft.stance, margin=margin) for f, ft in feet.items()}
     dist = {f: foot_distance(data.cop, ft.heel, ft.toe, up) for f, ft in feet.items()}
     notes: List[Note] = []
     for a, b in finite_runs(data.contact):
@@ -317,29 +321,47 @@ def assign_feet(data: PlateData, feet: Dict[str, Foot], up: np.ndarray, rate: fl
             on = [f for f in names if stand[f][k]]
             if len(on) == 1:
                 frames[on[0]][k] = True
+                if not dist[on[0]][k] <= radius:  # NaN distance (a marker missing): in doubt too
+                    ambiguous[k] = doubt[k] = True
             elif len(on) > 1:
                 ambiguous[k] = True
                 for f in on:
                     frames[f][k] = True
             else:
-                d = {f: dist[f][k] for f in names if np.isfinite(dist[f][k])}
-                best = min(d, key=d.get) if d else None  # type: ignore[arg-type]
-                if best is not None and d[best] <= radius:
-                    frames[best][k] = True
-                else:
-                    unassigned[k] = True
+                unassigned[k] = True
         span = f"{data.name} contact frames {a}–{b - 1}"
         parts = [f"{f} {int((frames[f][a:b] & ~ambiguous[a:b]).sum())}" for f in names if frames[f][a:b].any()]
         msg = f"{span}: " + (", ".join(parts) + " frame(s)" if parts else "no foot")
         left_out = bool(ambiguous[a:b].any() or unassigned[a:b].any())  # frames whose load is NaN or not applied
-        if ambiguous[a:b].any():
-            both = " and ".join(f for f in names if (frames[f][a:b] & ambiguous[a:b]).any())
-            msg += (f"; {int(ambiguous[a:b].sum())} frame(s) with {both} both on the plate: the load cannot be "
+        two = ambiguous[a:b] & ~doubt[a:b]
+        if two.any():
+            both = " and ".join(f for f in names if (frames[f][a:b] & two).any())
+            msg += (f"; {int(two.sum())} frame(s) with {both} both on the plate: the load cannot be "
                     "split, NaN there")
+        if doubt[a:b].any():
+            who = " and ".join(f for f in names if (frames[f][a:b] & doubt[a:b]).any())
+            ks = np.flatnonzero(doubt[a:b]) + a
+            msg += (f"; {len(ks)} frame(s) ({frame_list(ks)}) with the {who} foot over the plate but the CoP not "
+                    f"under it (more than {radius:g} m from its heel–toe line): NaN there")
         if unassigned[a:b].any():
-            msg += f"; {int(unassigned[a:b].sum())} frame(s) with no foot within {radius:g} m of the CoP: load not applied"
+            ks = np.flatnonzero(unassigned[a:b]) + a
+            msg += f"; {len(ks)} frame(s) ({frame_list(ks)}) with no foot on the plate: load not applied"
         notes.append(warning(msg) if left_out else info(msg))
     return Assignment(frames, ambiguous, unassigned, notes)
+
+
+def frame_list(ks: np.ndarray) -> str:
+    """Frames (sorted ints) as runs: ``"15–28, 40"``."""
+    runs: List[str] = []
+    start = prev = int(ks[0])
+    for k in [int(x) for x in ks[1:]] + [None]:
+        if k is not None and k == prev + 1:
+            prev = k
+            continue
+        runs.append(f"{start}–{prev}" if prev > start else f"{start}")
+        if k is not None:
+            start = prev = k
+    return "frames " + ", ".join(runs)
 
 
 class UnitError(DataError):

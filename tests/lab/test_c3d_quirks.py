@@ -286,3 +286,82 @@ def test_point_units_m_over_millimetres_is_refused(tmp_path):
     with pytest.raises(DataError, match=r"right shank .* m long with POINT:UNITS 'm': expected 0.15–0.8 m; "
                                         r"the data look like mm"):
         gidsym.read_c3d(p, side="right")
+
+
+# -- 6. which foot is on which plate -------------------------------------------------------------------------
+def _patched_walk(tmp_path, name, heel=None, drop=()):
+    """A copy of walk.c3d with ``heel = (label, frames, xyz m)`` moved and the points whose
+    labels start with one of ``drop`` removed."""
+
+    def edit(c):
+        P = c["parameters"]["POINT"]
+        labels = [s.split(":")[-1] for s in P["LABELS"]["value"]]
+        if heel is not None:
+            lab, ks, xyz = heel
+            c["data"]["points"][:3, labels.index(lab), ks] = np.asarray(xyz, float)[:, None] * 1000.0  # mm
+        if drop:
+            keep = [i for i, lab in enumerate(labels) if not lab.startswith(tuple(drop))]
+            c["data"]["points"] = c["data"]["points"][:, keep, :]
+            for key in ("LABELS", "DESCRIPTIONS"):
+                if key in P and len(P[key]["value"]) == len(labels):
+                    P[key]["value"] = [P[key]["value"][i] for i in keep]
+            for key in ("residuals", "camera_masks"):
+                c["data"]["meta_points"][key] = c["data"]["meta_points"][key][:, keep, :]
+
+    return rewrite(tmp_path, name, edit)
+
+
+LEFT_ONLY = ("R",)  # RHEE, RTOE, RFEO...: the right leg cannot be built, its foot unseen
+
+
+@needs_walk
+def test_foot_with_its_heel_on_a_plate_edge_gets_no_load_and_a_note(tmp_path):
+    from gidsym.lab.c3d import read_c3d
+    # left stance frames 15–28 are off the plates while the right foot loads plate 4 (y −0.513…−0.005);
+    # the left heel put on plate 4's edge (x = −0.232), the right leg gone: before, the left foot got plate 4
+    ks = np.arange(15, 29)
+    p = _patched_walk(tmp_path, "edge.c3d", heel=("LHEE", ks, (-0.232, -0.10, 0.05)), drop=LEFT_ONLY)
+    t = read_c3d(p, side="left")
+    ld = t.loads.get("plate4")
+    if ld is not None:
+        assert not np.any(np.nan_to_num(ld.grf[ks]) != 0)  # NaN or nothing, never the right foot's load
+    assert any("plate4" in n.text and "frames 15–28" in n.text and "CoP not under it" in n.text for n in t.notes)
+
+
+@needs_walk
+@pytest.mark.parametrize("side", ["right", "left"])
+def test_other_leg_missing_leaves_this_foot_loads_unchanged(tmp_path, side):
+    from gidsym.lab.c3d import read_c3d
+    both = read_c3d(WALK, side=side)
+    p = _patched_walk(tmp_path, "one_leg.c3d", drop=("L",) if side == "right" else ("R",))
+    one = read_c3d(p, side=side)
+    assert sorted(one.loads) == sorted(both.loads)
+    for name, ld in both.loads.items():
+        for k in ("grf", "grm", "cop"):
+            assert np.array_equal(getattr(one.loads[name], k), getattr(ld, k), equal_nan=True), (name, k)
+
+
+@needs_walk
+def test_other_leg_not_built_but_its_foot_markers_present(tmp_path):
+    from gidsym.lab.c3d import read_c3d
+    both = read_c3d(WALK, side="right")
+    p = _patched_walk(tmp_path, "no_lfeo.c3d", drop=("LFEO",))
+    one = read_c3d(p, side="right")
+    assert any("LHEE and LTOE" in n.text for n in one.notes)
+    for name, ld in both.loads.items():
+        assert np.array_equal(one.loads[name].grf, ld.grf, equal_nan=True), name
+
+
+@needs_walk
+def test_plates_override_puts_each_plate_on_the_named_foot():
+    from gidsym.lab.c3d import read_c3d
+    t = read_c3d(WALK, side="right", plates="4=right,2=left")
+    assert sorted(t.loads) == ["plate4", "unmeasured"] or sorted(t.loads) == ["plate4"]
+    d = t.loads["plate4"]
+    assert np.all(np.isfinite(d.grf)) and np.count_nonzero(np.any(d.grf != 0, axis=1)) == 70
+    assert any("plate4: on the right foot" in n.text and "plates= given" in n.text for n in t.notes)
+    assert any("plate1: on no foot" in n.text for n in t.notes)
+    left = read_c3d(WALK, side="left", plates={1: "left", 2: "left"})
+    assert np.count_nonzero(np.any(np.nan_to_num(left.loads["plate1"].grf) != 0, axis=1)) == 98
+    with pytest.raises(DataError, match="item 5=right: expected PLATE=SIDE with PLATE 1–4"):
+        read_c3d(WALK, side="right", plates="5=right")

@@ -160,7 +160,29 @@ def test_assign_feet_single_both_none():
     # no events, feet judged from their motion; a CoP far from every foot is unassigned
     far = fp.PlateData(plate, F, np.zeros((T, 3)), np.tile([0.2, 1.0, 0.0], (T, 1)), np.zeros((T, 3)), np.ones(T, bool))
     a = fp.assign_feet(far, {"right": fp.Foot(rh + [0, -0.7, 0], rt + [0, -0.7, 0])}, up, 100.0)
-    assert a.unassigned.all() and "no foot within" in a.notes[0].text
+    assert a.unassigned.all() and "no foot on the plate" in a.notes[0].text
+
+
+def test_assign_feet_needs_the_foot_on_the_plate_and_the_cop_under_it():
+    T = 30
+    plate = fp.Plate(1, 2, CORNERS, np.zeros(3))
+    F = np.tile([0.0, 0.0, 600.0], (T, 1))
+    rh, rt, lh, lt = _feet(T)
+    up = np.array([0, 0, 1.0])
+    on = np.ones(T, bool)
+    # a foot just off the plate (toe 2 cm behind its edge y = 0.511), the CoP 0.09 m from the toe: it
+    # used to get the load (the nearest foot within 0.15 m); now no foot is on the plate: no load
+    off_h, off_t = np.tile([0.05, 0.29, 0.05], (T, 1)), np.tile([0.05, 0.49, 0.03], (T, 1))
+    d = fp.PlateData(plate, F, np.zeros((T, 3)), np.tile([0.05, 0.58, 0.0], (T, 1)), np.zeros((T, 3)), on)
+    a = fp.assign_feet(d, {"right": fp.Foot(off_h, off_t, on)}, up, 100.0)
+    assert not a.frames["right"].any() and a.unassigned.all()
+    # the heel on the plate's edge, the CoP 0.29 m ahead of it (another, unseen foot's load): NaN and a note
+    edge_h, edge_t = np.tile([0.05, 0.511, 0.05], (T, 1)), np.tile([0.05, 0.311, 0.03], (T, 1))
+    d = fp.PlateData(plate, F, np.zeros((T, 3)), np.tile([0.05, 0.80, 0.0], (T, 1)), np.zeros((T, 3)), on)
+    a = fp.assign_feet(d, {"right": fp.Foot(edge_h, edge_t, on)}, up, 100.0)
+    assert a.frames["right"].all() and a.ambiguous.all()
+    assert "plate1" in a.notes[0].text and "frames 0–29" in a.notes[0].text and "CoP not under it" in a.notes[0].text
+    assert a.notes[0].level == "warning"
 
 
 def test_foot_on_two_plates_gets_both():
