@@ -50,7 +50,7 @@ import numpy as np
 from ..errors import DataError
 from .arrays import finite_runs
 from .events import align_events, stance_mask
-from .forceplate import (DEFAULT_THRESHOLD_N, Assignment, Foot, Plate, PlateData, assign_feet, channel_units,
+from .forceplate import (DEFAULT_THRESHOLD_N, Assignment, Foot, Plate, PlateData, PlateGeometryError, assign_feet, channel_units,
                          frame_list, grounded, known_unit, on_plate, parse_plate_units,
                          plate_channels, process_plate, unit_alias)
 from .frames import frame_from_axis_points, lower_limb_from_markers
@@ -69,6 +69,7 @@ class C3DFile:
         import ezc3d
 
         self.path = Path(path)
+        self.plate_notes: List[Note] = []  # filled by plates()
         if not self.path.is_file():
             raise DataError(f"{self.path}: no such file")
         check_size(self.path)
@@ -184,8 +185,16 @@ class C3DFile:
         return {k: sorted(v) for k, v in out.items()}
 
     # -- plates --------------------------------------------------------------------------------------
+    @property
+    def n_plates(self) -> int:
+        """``FORCE_PLATFORM:USED``: the number of plates the file describes."""
+        return int(np.ravel(self.param("FORCE_PLATFORM", "USED", [0]))[0])
+
     def plates(self) -> List[Plate]:
-        used = int(np.ravel(self.param("FORCE_PLATFORM", "USED", [0]))[0])
+        """The plates of ``FORCE_PLATFORM`` (``Plate.index`` = its number in the file); a plate
+        whose CORNERS are not a rectangle is left out, with a warning in ``plate_notes``."""
+        self.plate_notes = []
+        used = self.n_plates
         if used == 0:
             return []
         types = np.ravel(self.param("FORCE_PLATFORM", "TYPE", []))
@@ -206,8 +215,11 @@ class C3DFile:
                     raise DataError(f"{self.path}: force plate {k + 1} is type 4 but FORCE_PLATFORM:CAL_MATRIX "
                                     f"holds no 6 × 6 matrix for it (shape {calm.shape})")
                 C = calm[:, :, k]
-            out.append(Plate(k + 1, int(types[k]), corners[:, :, k].T * self.scale,
-                                origin[:, k] * self.scale, C, moment_scale=self.scale))
+            try:
+                out.append(Plate(k + 1, int(types[k]), corners[:, :, k].T * self.scale,
+                                 origin[:, k] * self.scale, C, moment_scale=self.scale))
+            except PlateGeometryError as e:  # its frame and CoP would be wrong: its foot's load unknown
+                self.plate_notes.append(warning(f"{e}: the plate is ignored (a foot on it has an unknown load, NaN)"))
         return out
 
     def plate_data(self, threshold_n: float, plate_units: str | None = None,
@@ -254,6 +266,8 @@ class C3DFile:
             out.append(d)
         if judge:
             self._judge_units(judge, body_mass)
+        for d in out:
+            check_peak_force(d, body_mass)
         return out
 
     def _judge_units(self, judge: List[Tuple[PlateData, List[str]]], body_mass: float | None) -> None:
@@ -283,6 +297,33 @@ class C3DFile:
                 f"force plate {d.plate.index}: channel unit label(s) {o} are not force/moment units; ANALOG:SCALE "
                 f"gives a peak vertical force of {pk:.0f} N (largest of the plates so labelled {peak:.0f} N, {ref}): "
                 f"taken as N and {unit} (the C3D convention); override with plate_units= (gidsym run --plate-units)"))
+
+
+#: A plate's peak vertical force above this many body weights (or :data:`MAX_FORCE_N`
+#: without a body mass) is no person's: a warning names the plate (running peaks at ~3).
+MAX_BODY_WEIGHTS = 5.0
+MAX_FORCE_N = 10000.0
+
+
+def check_peak_force(d: PlateData, body_mass: float | None) -> None:
+    """A warning on the plate ``d`` when its peak vertical force is beyond a person's
+    (:data:`MAX_BODY_WEIGHTS` × the body weight, else :data:`MAX_FORCE_N`): wrong channel
+    units or scale, a wrong body mass, or something else on the plate."""
+    with np.errstate(invalid="ignore"):
+        fz = np.abs(d.F @ -d.plate.frame[:, 2])
+    if not np.isfinite(fz).any():
+        return
+    peak = float(np.nanmax(fz))
+    k = int(np.nanargmax(fz))
+    if body_mass:
+        limit, ref = MAX_BODY_WEIGHTS * body_mass * 9.81, f"{peak / (body_mass * 9.81):.3g} × the body weight ({body_mass:g} kg)"
+        lim_txt = f"{MAX_BODY_WEIGHTS:g} body weights"
+    else:
+        limit, ref, lim_txt = MAX_FORCE_N, "no body mass to compare with", f"{MAX_FORCE_N:g} N"
+    if peak > limit:
+        d.notes.append(warning(f"force plate {d.plate.index}: peak vertical force {peak:.4g} N at frame {k} ({ref}), "
+                               f"more than {lim_txt}: check the channel units and scale (ANALOG:SCALE, "
+                               "--plate-units) and the body mass"))
 
 
 #: Frames added before and after each stance phase when looking for stance frames off the
@@ -559,6 +600,7 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     mass, tall, subject_notes = subject_data(f, body_mass, height, static)
     notes += subject_notes
     data = f.plate_data(threshold_n, plate_units, mass)
+    notes += f.plate_notes
     if not data:
         if require_plates:
             raise DataError(f"{f.path}: no force plates (FORCE_PLATFORM:USED = 0 or absent): joint moments "
@@ -577,7 +619,7 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     g = np.asarray(gravity, float)
     up = -g / np.linalg.norm(g)
     loads: Dict[str, Load] = {}
-    chosen = parse_plates(plates, len(data)) if plates is not None else None
+    chosen = parse_plates(plates, f.n_plates) if plates is not None else None
     events, ev_notes = trial_events(f, data)
     notes += ev_notes
     feet = {sd: _foot(f, SIDES[sd], sd, legs[sd], events) for sd in legs}

@@ -55,6 +55,39 @@ DEFAULT_THRESHOLD_N = 20.0
 KAISER_BETA = 10.0
 
 
+#: A plate's corners may depart from a rectangle by this much (m), or this fraction of its
+#: diagonal if larger: measured or rounded corners, never a moved one.
+RECTANGLE_TOL_M = 0.005
+RECTANGLE_TOL_REL = 0.01
+
+
+class PlateGeometryError(DataError):
+    """A plate's ``FORCE_PLATFORM:CORNERS`` do not form a rectangle."""
+
+
+def rectangle_fault(corners: np.ndarray) -> Tuple[List[int], float, float] | None:
+    """``None`` when the four corners (4, 3, in order round the plate) form a rectangle within
+    :data:`RECTANGLE_TOL_M` or :data:`RECTANGLE_TOL_REL` of the diagonal; else ``(ks, d,
+    tol)``: the corner(s) ``ks`` (0-based) that depart, by ``d`` m from the rectangle the other
+    three make. One corner moved leaves a right angle at the opposite corner (and, moved along
+    a side, at a neighbour too: then two corners explain the shape equally, both named)."""
+    c = np.asarray(corners, float)
+    diag = max(float(np.linalg.norm(c[0] - c[2])), float(np.linalg.norm(c[1] - c[3])))
+    tol = max(RECTANGLE_TOL_M, RECTANGLE_TOL_REL * diag)
+    devs = []
+    for j in range(4):  # the rectangle of the three corners around j: corner j + 2 predicted
+        u, v = c[j - 1] - c[j], c[(j + 1) % 4] - c[j]
+        nu, nv = float(np.linalg.norm(u)), float(np.linalg.norm(v))
+        square = abs(float(u @ v)) / max(nu, nv) if nu > 0 and nv > 0 else np.inf  # off-square (m)
+        k = (j + 2) % 4
+        dev = float(np.linalg.norm(c[k] - (c[j - 1] + c[(j + 1) % 4] - c[j])))
+        devs.append((dev if square <= tol else dev + square, k))  # no right angle at j: a worse explanation
+    best = min(d for d, _ in devs)
+    if best <= tol:
+        return None
+    return sorted(k for d, k in devs if d <= best + 0.1 * tol), best, tol
+
+
 @dataclass
 class Plate:
     """Geometry of one plate, SI: ``corners`` (4, 3) lab (m); ``origin`` (3,) plate frame (m,
@@ -81,6 +114,13 @@ class Plate:
         z = np.cross(x, y)
         if not (np.linalg.norm(x) > 0 and np.linalg.norm(z) > 0):
             raise DataError(f"{name}: CORNERS {c.tolist()} do not span a plate")
+        fault = rectangle_fault(c)
+        if fault is not None:
+            ks, dev, tol = fault
+            which = " or ".join(f"corner {k + 1} {np.round(c[k], 4).tolist()} m" for k in ks)
+            raise PlateGeometryError(
+                f"{name}: CORNERS are not a rectangle: {which} is {dev * 1000:.1f} mm from where the other "
+                f"three corners put it (tolerance {tol * 1000:.1f} mm)")
         y = np.cross(z, x)
         self.frame = np.stack([v / np.linalg.norm(v) for v in (x, y, z)], axis=1)
         self.centre = c.mean(axis=0)

@@ -11,13 +11,14 @@ writes them (atomically, see :mod:`gidsym.lab.files`).
 from __future__ import annotations
 
 import io
+import warnings
 from typing import Any, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
 from .events import Cycle
 from .outputs import (CycleSpec, axis_labels, body_mass, cycle_window, joint_names, joint_power, joint_sequences,
-                      joint_wrench, normalise, time_normalise)
+                      joint_wrench, normalise, plate_cycles, time_normalise)
 from .process import Result
 
 Array = np.ndarray
@@ -25,10 +26,12 @@ Array = np.ndarray
 
 def curves_figure(curves: Array, joints: Sequence[str], axes: Sequence[str], std: Optional[Array] = None,
                   x: Optional[Array] = None, ylabel: str = "moment (N·m)", xlabel: str = "% gait cycle",
-                  title: str = "", titles: Optional[Sequence[Sequence[str]]] = None) -> Any:
+                  title: str = "", titles: Optional[Sequence[Sequence[str]]] = None,
+                  each: Optional[Array] = None) -> Any:
     """A grid figure, one row per joint, one column per axis: ``curves`` (P, n, k) against
     ``x`` (P,) (default 0–100), with a shaded band ``curves ± std`` when ``std`` (P, n, k) is
-    given; ``titles`` (n × k) of the panels, default ``"joint axis"``. Returns a
+    given; ``each`` (C, P, n, k): C curves drawn thin under it (the cycles ``curves`` is the
+    mean of); ``titles`` (n × k) of the panels, default ``"joint axis"``. Returns a
     ``matplotlib.figure.Figure``."""
     from matplotlib.figure import Figure
 
@@ -45,6 +48,9 @@ def curves_figure(curves: Array, joints: Sequence[str], axes: Sequence[str], std
         for j in range(k):
             ax = grid[i][j]
             y = curves[:, i, j]
+            if each is not None:
+                for c in np.asarray(each, dtype=float)[:, :, i, j]:
+                    ax.plot(x, c, color="0.55", linewidth=0.7)
             if std is not None:
                 s = np.asarray(std, dtype=float)[:, i, j]
                 ax.fill_between(x, y - s, y + s, alpha=0.3, linewidth=0, color="C0", label="± 1 SD")
@@ -115,24 +121,39 @@ def moments_png(result: Result, frame: str = "jcs", projection: str = "non-ortho
                 std_M: Optional[Array] = None, cycle: CycleSpec = None, points: int = 101) -> bytes:
     """Joint moment curves per joint and axis of ``result`` in ``frame``, per kg of body mass
     when the trial has one, time-normalised to ``cycle`` (see
-    :func:`gidsym.lab.outputs.cycle_window`: default the first complete gait cycle, else the whole
-    trial); a ± 1 SD band from ``std_M`` (T, n, 3): the standard deviations of the components
-    in ``frame`` (:func:`gidsym.lab.outputs.joint_wrench_std`)."""
+    :func:`gidsym.lab.outputs.cycle_window`: default the first complete gait cycle with a plate
+    under its stance, else the first, else the whole trial); a ± 1 SD band from ``std_M``
+    (T, n, 3): the standard deviations of the components in ``frame``
+    (:func:`gidsym.lab.outputs.joint_wrench_std`). With the default ``cycle`` and several
+    cycles of the side with a plate under their stance
+    (:func:`gidsym.lab.outputs.plate_cycles`): each cycle drawn thin, and their mean ± 1 SD
+    (across the cycles, ``std_M`` unused)."""
     M_si = joint_wrench(result, frame, projection)["M"]
     if std_M is not None and np.shape(std_M) != M_si.shape:
         raise ValueError(f"std_M {np.shape(std_M)}: expected the shape of the moments {M_si.shape}")
     (M, std), per = _per_kg(result, M_si, std_M)
     assert M is not None  # given, so normalised
-    a, b, cyc = cycle_window(result, cycle)
-    Mc = time_normalise(M, result.time, a, b, points)
-    sc = None if std is None else time_normalise(std, result.time, a, b, points)
     what = f"JCS, {projection} projection" if frame == "jcs" else {"ics": "ICS", "proximal": "proximal SCS",
                                                                    "distal": "distal SCS"}[frame]
     name = result.trial.name
-    band = ", band ± 1 SD" if std is not None else ""
+    plated = list(plate_cycles(result)) if cycle is None else []
+    each = None
+    if len(plated) > 1:  # several cycles with a plate under their stance: each, and their mean ± SD
+        each = np.stack([time_normalise(M, result.time, c.start, c.end, points) for c in plated])
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # a frame NaN in every cycle
+            Mc, sc = np.nanmean(each, axis=0), np.nanstd(each, axis=0, ddof=1)
+        cyc: Optional[Cycle] = plated[0]
+        band = f", {len(plated)} plated cycles (grey), mean ± 1 SD"
+    else:
+        a, b, cyc = cycle_window(result, cycle)
+        Mc = time_normalise(M, result.time, a, b, points)
+        sc = None if std is None else time_normalise(std, result.time, a, b, points)
+        band = ", band ± 1 SD" if std is not None else ""
     fig = curves_figure(Mc, joint_names(result), axis_labels(frame), sc, ylabel=f"moment (N·m{per})",
                         xlabel=_xlabel(cyc), title=f"{name}: net joint moments, {what}{band} "
-                        "(on the distal segment by the proximal one)", titles=_panel_titles(result, frame))
+                        "(on the distal segment by the proximal one)", titles=_panel_titles(result, frame),
+                        each=each)
     return png_bytes(fig)
 
 

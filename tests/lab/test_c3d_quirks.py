@@ -365,3 +365,77 @@ def test_plates_override_puts_each_plate_on_the_named_foot():
     assert np.count_nonzero(np.any(np.nan_to_num(left.loads["plate1"].grf) != 0, axis=1)) == 98
     with pytest.raises(DataError, match="item 5=right: expected PLATE=SIDE with PLATE 1–4"):
         read_c3d(WALK, side="right", plates="5=right")
+
+
+# -- 8. plate geometry and forces beyond a person's ------------------------------------------------------------
+def test_non_rectangular_corners_name_the_plate_and_the_corner():
+    from gidsym.lab import forceplate as fp
+
+    C = np.array([[-0.232, 1.019, 0], [0.232, 1.019, 0], [0.232, 0.511, 0], [-0.232, 0.511, 0]])
+    fp.Plate(1, 2, C + [[0, 0, 0], [0, 0.004, 0], [0, 0, 0], [0, 0, 0]], np.zeros(3))  # 4 mm: measured corners
+    bad = C.copy()
+    bad[1, :2] += 0.03
+    with pytest.raises(fp.PlateGeometryError, match=r"force plate 3: CORNERS are not a rectangle: corner 2 "
+                       r"\[0\.262, 1\.049, 0\.0\] m is 42\.4 mm from where the other three corners put it"):
+        fp.Plate(3, 2, bad, np.zeros(3))
+    assert issubclass(fp.PlateGeometryError, DataError)
+
+
+@needs_walk
+def test_a_plate_with_a_moved_corner_is_ignored_with_a_warning(tmp_path, walk_right):
+    def move(c):
+        c["parameters"]["FORCE_PLATFORM"]["CORNERS"]["value"][:2, 1, 3] += 30.0  # plate 4, corner 2, mm
+
+    from gidsym.lab.c3d import read_c3d
+
+    t = read_c3d(rewrite(tmp_path, "corner.c3d", move), side="right")
+    assert any(n.level == "warning" and n.text.startswith("force plate 4: CORNERS are not a rectangle: corner 2")
+               and "the plate is ignored" in n.text for n in t.notes)
+    assert "plate4" not in t.loads and "plate4" in walk_right.loads
+    # the right foot's stance on plate 4 (frames 15–84) is now unmeasured: NaN, never zero
+    assert np.isnan(t.loads["unmeasured"].grf[20:80]).all()
+    assert np.array_equal(t.loads["plate1"].grf, walk_right.loads["plate1"].grf, equal_nan=True)
+
+
+@needs_walk
+def test_forces_beyond_five_body_weights_are_noted(tmp_path, walk_right):
+    from gidsym.lab.c3d import read_c3d
+
+    assert not any("more than 5 body weights" in n.text for n in walk_right.notes)
+    t = read_c3d(WALK, side="right", body_mass=12.0)  # ~8 × the weight of 12 kg
+    hits = [n for n in t.notes if "more than 5 body weights" in n.text]
+    assert hits and all(n.level == "warning" for n in hits)
+    assert any(n.text.startswith("force plate 4: peak vertical force") for n in hits)
+
+
+@needs_walk
+def test_moments_plot_draws_each_plated_cycle_and_their_mean_sd(monkeypatch):
+    import dataclasses
+
+    import gidsym
+    from gidsym.lab import plots
+    from gidsym.lab.outputs import joint_wrench, plate_cycles, time_normalise
+
+    t = gidsym.read_c3d(WALK, side="right")
+    ev = dict(t.events)
+    ev["Right Foot Strike"] = [1.6605, 2.2, 2.74]  # two cycles, each stance on a plate (4, then 1)
+    r = gidsym.process(dataclasses.replace(t, events=ev, notes=[]))
+    cycles = plate_cycles(r)
+    assert len(cycles) == 2
+    seen = {}
+    real = plots.curves_figure
+
+    def spy(curves, *a, **k):
+        seen.update(curves=curves, std=a[2] if len(a) > 2 else k.get("std"), each=k.get("each"), title=k.get("title"))
+        return real(curves, *a, **k)
+
+    monkeypatch.setattr(plots, "curves_figure", spy)
+    assert plots.moments_png(r).startswith(b"\x89PNG")
+    M = joint_wrench(r, "jcs", "non-orthogonal")["M"] / r.trial.body_mass
+    each = np.stack([time_normalise(M, r.time, c.start, c.end, 101) for c in cycles])
+    assert seen["each"].shape == each.shape and np.allclose(seen["each"], each, equal_nan=True)
+    assert np.allclose(seen["curves"], np.nanmean(each, axis=0), equal_nan=True)
+    assert np.allclose(seen["std"], np.nanstd(each, axis=0, ddof=1), equal_nan=True)
+    assert "2 plated cycles" in seen["title"]
+    plots.moments_png(r, cycle=0)  # an explicit choice: that cycle alone
+    assert seen["each"] is None
