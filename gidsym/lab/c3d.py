@@ -11,8 +11,11 @@ What is read, and how (docs/method.md §6):
   depth, resampled to the kinematic rate with anti-aliasing, CoP where ``|F_z| ≥
   threshold_n``, free moment, as the ground reaction on the foot
   (:mod:`gidsym.lab.forceplate`); each contact frame is assigned to the foot standing on
-  the plate (stance from the events), two feet on one plate are NaN, a foot in stance off the
-  plates gets a NaN load ``unmeasured`` (:func:`gidsym.lab.forceplate.assign_feet`);
+  the plate (stance from the events) with the CoP under it; a foot over the plate with the CoP
+  away from it and two feet on one plate are NaN, a foot in stance off the plates gets a NaN
+  load ``unmeasured`` (:func:`gidsym.lab.forceplate.assign_feet`); the other leg unbuilt: its
+  foot from its HEE/TOE markers, else its stance over a loaded plate makes that plate NaN
+  (:func:`_other_foot_doubt`);
 * events ``EVENT:CONTEXTS`` + ``LABELS`` (``"Right Foot Strike"``) at ``EVENT:TIMES``
   (minutes × 60 + seconds; dimensions ``[2, N]`` or ``[2N]``, pairs one after the other),
   put on the frames' clock when they are not on it (relative to the first frame, or an offset
@@ -47,8 +50,8 @@ import numpy as np
 from ..errors import DataError
 from .arrays import finite_runs
 from .events import align_events, stance_mask
-from .forceplate import (DEFAULT_THRESHOLD_N, Assignment, Foot, Plate, PlateData,
-                         assign_feet, channel_units, grounded, known_unit, on_plate, parse_plate_units,
+from .forceplate import (DEFAULT_THRESHOLD_N, Assignment, Foot, Plate, PlateData, PlateGeometryError, assign_feet, channel_units,
+                         frame_list, grounded, known_unit, on_plate, parse_plate_units,
                          plate_channels, process_plate, unit_alias)
 from .frames import frame_from_axis_points, lower_limb_from_markers
 from .notes import Note, info, warning
@@ -66,6 +69,7 @@ class C3DFile:
         import ezc3d
 
         self.path = Path(path)
+        self.plate_notes: List[Note] = []  # filled by plates()
         if not self.path.is_file():
             raise DataError(f"{self.path}: no such file")
         check_size(self.path)
@@ -181,8 +185,16 @@ class C3DFile:
         return {k: sorted(v) for k, v in out.items()}
 
     # -- plates --------------------------------------------------------------------------------------
+    @property
+    def n_plates(self) -> int:
+        """``FORCE_PLATFORM:USED``: the number of plates the file describes."""
+        return int(np.ravel(self.param("FORCE_PLATFORM", "USED", [0]))[0])
+
     def plates(self) -> List[Plate]:
-        used = int(np.ravel(self.param("FORCE_PLATFORM", "USED", [0]))[0])
+        """The plates of ``FORCE_PLATFORM`` (``Plate.index`` = its number in the file); a plate
+        whose CORNERS are not a rectangle is left out, with a warning in ``plate_notes``."""
+        self.plate_notes = []
+        used = self.n_plates
         if used == 0:
             return []
         types = np.ravel(self.param("FORCE_PLATFORM", "TYPE", []))
@@ -203,8 +215,11 @@ class C3DFile:
                     raise DataError(f"{self.path}: force plate {k + 1} is type 4 but FORCE_PLATFORM:CAL_MATRIX "
                                     f"holds no 6 × 6 matrix for it (shape {calm.shape})")
                 C = calm[:, :, k]
-            out.append(Plate(k + 1, int(types[k]), corners[:, :, k].T * self.scale,
-                                origin[:, k] * self.scale, C, moment_scale=self.scale))
+            try:
+                out.append(Plate(k + 1, int(types[k]), corners[:, :, k].T * self.scale,
+                                 origin[:, k] * self.scale, C, moment_scale=self.scale))
+            except PlateGeometryError as e:  # its frame and CoP would be wrong: its foot's load unknown
+                self.plate_notes.append(warning(f"{e}: the plate is ignored (a foot on it has an unknown load, NaN)"))
         return out
 
     def plate_data(self, threshold_n: float, plate_units: str | None = None,
@@ -251,6 +266,8 @@ class C3DFile:
             out.append(d)
         if judge:
             self._judge_units(judge, body_mass)
+        for d in out:
+            check_peak_force(d, body_mass)
         return out
 
     def _judge_units(self, judge: List[Tuple[PlateData, List[str]]], body_mass: float | None) -> None:
@@ -280,6 +297,33 @@ class C3DFile:
                 f"force plate {d.plate.index}: channel unit label(s) {o} are not force/moment units; ANALOG:SCALE "
                 f"gives a peak vertical force of {pk:.0f} N (largest of the plates so labelled {peak:.0f} N, {ref}): "
                 f"taken as N and {unit} (the C3D convention); override with plate_units= (gidsym run --plate-units)"))
+
+
+#: A plate's peak vertical force above this many body weights (or :data:`MAX_FORCE_N`
+#: without a body mass) is no person's: a warning names the plate (running peaks at ~3).
+MAX_BODY_WEIGHTS = 5.0
+MAX_FORCE_N = 10000.0
+
+
+def check_peak_force(d: PlateData, body_mass: float | None) -> None:
+    """A warning on the plate ``d`` when its peak vertical force is beyond a person's
+    (:data:`MAX_BODY_WEIGHTS` × the body weight, else :data:`MAX_FORCE_N`): wrong channel
+    units or scale, a wrong body mass, or something else on the plate."""
+    with np.errstate(invalid="ignore"):
+        fz = np.abs(d.F @ -d.plate.frame[:, 2])
+    if not np.isfinite(fz).any():
+        return
+    peak = float(np.nanmax(fz))
+    k = int(np.nanargmax(fz))
+    if body_mass:
+        limit, ref = MAX_BODY_WEIGHTS * body_mass * 9.81, f"{peak / (body_mass * 9.81):.3g} × the body weight ({body_mass:g} kg)"
+        lim_txt = f"{MAX_BODY_WEIGHTS:g} body weights"
+    else:
+        limit, ref, lim_txt = MAX_FORCE_N, "no body mass to compare with", f"{MAX_FORCE_N:g} N"
+    if peak > limit:
+        d.notes.append(warning(f"force plate {d.plate.index}: peak vertical force {peak:.4g} N at frame {k} ({ref}), "
+                               f"more than {lim_txt}: check the channel units and scale (ANALOG:SCALE, "
+                               "--plate-units) and the body mass"))
 
 
 #: Frames added before and after each stance phase when looking for stance frames off the
@@ -459,6 +503,27 @@ def _chosen_plate(d: PlateData, chosen: Dict[int, str], names: List[str]) -> Ass
     return Assignment(frames, np.zeros(T, bool), np.zeros(T, bool) if sd != "none" else d.contact.copy(), [note])
 
 
+def _other_foot_doubt(d: PlateData, other: str, events: Dict[str, List[float]], times: np.ndarray,
+                      mine: np.ndarray, notes: List[Note]) -> np.ndarray:
+    """The other foot unseen (no frames, no heel/toe markers): a frame of this plate given to
+    this foot is in doubt (NaN, noted) where the other foot may stand on the plate too: inside
+    one of its stance intervals (its events; without them, everywhere) over which the plate
+    stays loaded. A foot that was in stance while the plate was unloaded stands elsewhere (a
+    foot does not move in stance), so its stance leaves the plate to this foot."""
+    st = stance_mask(events, other, times, margin=0)
+    other_st = np.ones(len(times), bool) if st is None else np.asarray(st, bool)
+    doubt = np.zeros(len(times), bool)
+    for a, b in finite_runs(other_st):
+        if d.contact[a:b].all():
+            doubt[a:b] = True
+    doubt &= mine & d.contact
+    if doubt.any():
+        notes.append(warning(f"{d.name}: {int(doubt.sum())} frame(s) ({frame_list(np.flatnonzero(doubt))}) with the "
+                             f"{other} foot unseen (no frames, no heel/toe markers) and in stance while the plate is "
+                             "loaded: it may share the plate, NaN there"))
+    return doubt
+
+
 def subject_data(f: C3DFile, body_mass: float | None = None, height: float | None = None,
                  static: Union[str, Path, None] = None) -> Tuple[float | None, float | None, List[Note]]:
     """Body mass (kg) and height (m) of a trial and notes saying where they came from: the
@@ -497,7 +562,7 @@ def subject_data(f: C3DFile, body_mass: float | None = None, height: float | Non
 
 
 def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-points",
-             threshold_n: float = DEFAULT_THRESHOLD_N, contact_radius: float = 0.15,
+             threshold_n: float = DEFAULT_THRESHOLD_N, contact_radius: float = 0.08,
              gravity: np.ndarray | None = None, require_plates: bool = True,
              body_mass: float | None = None, height: float | None = None,
              static: Union[str, Path, None] = None, plate_units: str | None = None,
@@ -535,6 +600,7 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     mass, tall, subject_notes = subject_data(f, body_mass, height, static)
     notes += subject_notes
     data = f.plate_data(threshold_n, plate_units, mass)
+    notes += f.plate_notes
     if not data:
         if require_plates:
             raise DataError(f"{f.path}: no force plates (FORCE_PLATFORM:USED = 0 or absent): joint moments "
@@ -553,10 +619,20 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     g = np.asarray(gravity, float)
     up = -g / np.linalg.norm(g)
     loads: Dict[str, Load] = {}
-    chosen = parse_plates(plates, len(data)) if plates is not None else None
+    chosen = parse_plates(plates, f.n_plates) if plates is not None else None
     events, ev_notes = trial_events(f, data)
     notes += ev_notes
     feet = {sd: _foot(f, SIDES[sd], sd, legs[sd], events) for sd in legs}
+    times = f.t0 + np.arange(f.T) / f.rate
+    unknown: str | None = None  # the other foot when neither its frames nor its heel and toe markers exist
+    for sd, s in SIDES.items():
+        if sd in feet:
+            continue
+        if f"{s}HEE" in f.points and f"{s}TOE" in f.points:  # the leg cannot be built, its foot is still seen
+            feet[sd] = Foot(f.points[f"{s}HEE"], f.points[f"{s}TOE"], stance_mask(events, sd, times, margin=0))
+            notes.append(info(f"{sd} foot: from its {s}HEE and {s}TOE markers for the plate assignment"))
+        else:
+            unknown = sd
     covered = np.zeros(f.T, bool)  # frames where a plate's load on this foot is known or NaN
     events_stance = stance_mask(events, side, f.t0 + np.arange(f.T) / f.rate, margin=-STANCE_SLACK)
     for d in data:
@@ -580,6 +656,8 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
         grf = np.where(on[:, None], d.F, 0.0)
         grm = np.where(on[:, None], d.free, 0.0)
         amb = (a.ambiguous & mine) | lost
+        if unknown is not None:
+            amb |= _other_foot_doubt(d, unknown, events, times, mine, notes)
         grf[amb] = grm[amb] = cop[amb] = np.nan
         loads[d.name] = Load(cop=cop, grf=grf, grm=grm, segment="foot")
     # Stance widened by STANCE_SLACK frames (events and plate thresholds differ by a frame or
