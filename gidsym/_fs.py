@@ -64,10 +64,7 @@ def write_temp(path: Path, data: Union[str, bytes], sync: bool = False) -> Path:
                 os.fsync(f.fileno())
         os.chmod(tmp, 0o666 & ~_umask())
     except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
+        _unlink(Path(tmp))
         raise
     return Path(tmp)
 
@@ -79,10 +76,7 @@ def write_atomic(path: Path, data: Union[str, bytes]) -> None:
     try:
         os.replace(tmp, path)
     except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
+        _unlink(tmp)
         raise
 
 

@@ -35,15 +35,24 @@ def _type_checking_nodes(tree: ast.AST) -> Set[int]:
     return skipped
 
 
-def imports_of(name: str, path: Path, modules: Dict[str, Path]) -> Set[str]:
+def _function_nodes(tree: ast.AST) -> Set[int]:
+    inside: Set[int] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            inside.update(id(n) for n in ast.walk(node))
+    return inside
+
+
+def imports_of(name: str, path: Path, modules: Dict[str, Path], in_functions_only: bool = False) -> Set[str]:
     """The gidsym modules that module ``name`` imports (a package import counts as its
     ``__init__``; ``from pkg import sub`` counts as ``pkg.sub`` when ``sub`` is a module)."""
     tree = ast.parse(path.read_text(), str(path))
     skipped = _type_checking_nodes(tree)
+    in_functions = _function_nodes(tree) if in_functions_only else None
     is_pkg = path.name == "__init__.py"
     out: Set[str] = set()
     for node in ast.walk(tree):
-        if id(node) in skipped:
+        if id(node) in skipped or (in_functions is not None and id(node) not in in_functions):
             continue
         if isinstance(node, ast.Import):
             targets = [a.name for a in node.names]
@@ -95,6 +104,14 @@ def test_no_import_cycle():
     assert not cycles, "import cycles:\n" + "\n".join(" -> ".join(c) for c in cycles)
 
 
+def test_no_gidsym_import_inside_a_lab_function():
+    """The lab imports its gidsym dependencies at the top (only third-party libraries that are
+    slow to import, scipy.signal and matplotlib, are imported inside functions)."""
+    modules = _modules()
+    lazy = {m: imports_of(m, p, modules, in_functions_only=True) for m, p in modules.items() if m.startswith("gidsym.lab")}
+    assert not {m: t for m, t in lazy.items() if t}, lazy
+
+
 def test_cycle_finder_finds_a_cycle():
     assert find_cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == [["a", "b", "c", "a"]]
     assert find_cycles({"a": {"b"}, "b": set()}) == []
@@ -110,6 +127,10 @@ def test_imports_inside_functions_count_and_type_checking_does_not(tmp_path):
     p.write_text(src)
     mods = {"pkg.a": p, "pkg.b": p, "pkg.c": p}
     assert imports_of("pkg.a", p, mods) == {"pkg.c"}
+    assert imports_of("pkg.a", p, mods, in_functions_only=True) == {"pkg.c"}
+    p.write_text("from . import b\n" + src)
+    assert imports_of("pkg.a", p, mods) == {"pkg.b", "pkg.c"}
+    assert imports_of("pkg.a", p, mods, in_functions_only=True) == {"pkg.c"}
 
 
 @pytest.mark.parametrize("path", sorted(PACKAGE.rglob("*")), ids=lambda p: str(p.relative_to(PACKAGE)))
