@@ -71,41 +71,83 @@ def _demo_backend(requested: Optional[str], chain: Chain) -> Tuple[str, str]:
     return "c", "compiled C (a compiler works here)"
 
 
-def cmd_demo(args: argparse.Namespace) -> int:
-    """The whole path on the built-in synthetic gait trial (lower-limb preset): the trial's
-    poses and plate → gidsym.process (numerical derivatives and zero-lag filter, the Dumas
-    toolbox's order) → JCS moments per kg, joint power, CSV + .sto + PNG; then the self-check
-    against the same trial's exact (analytic) derivatives."""
-    import tempfile
+#: Where ``gidsym demo`` writes when no ``-o``/``--out`` is given (relative to the working folder).
+DEMO_OUT = "gidsym-demo"
 
-    from .lab import files as export
-    from .lab import outputs
-    from .lab import runner
-    from .api import evaluate
-    from .lab.process import chain_for, process
-    from .lab.synthetic import gait, gait_result
 
-    trial = gait(margin_s=DEMO_MARGIN_S)
-    backend, why = _demo_backend(args.backend, chain_for(trial))
-    res = process(trial, backend=backend)
-    std = {k: runner._std_value(v) for k, v in runner.parse_uncertainty(args.uncertainty or [])}
-    unc = res.propagate(std=std) if std else None
-    out = Path(args.out) if args.out else Path(tempfile.mkdtemp(prefix="gidsym-demo-"))
-    files = export.write_outputs(res, out, stem="demo", uncertainty=unc)
-    st = res.settings
-    print(f"gidsym demo: synthetic gait trial, {trial.T} frames at {trial.rate:g} Hz "
-          f"({trial.time[0]:g} to {trial.time[-1]:g} s), body mass {trial.body_mass:g} kg, chain "
-          f"{res.chain.name!r} ({', '.join(res.chain.names)})")
-    print(f"processed: {st['derivatives']} (central differences, Butterworth order {st['order']} at "
-          f"{st['cutoff_hz']:g} Hz), backend {backend}: {why}")
+def _demo_peaks(res: Result) -> None:
+    """Print the demo's peak lines: components per kg, then the named peaks against the
+    normative ranges (gidsym.lab.normative)."""
+    from .lab.normative import NORMATIVE_PEAKS, gait_peaks
+
     print("peak net joint moments in the JCS (non-orthogonal projection; on the distal segment by the "
           "proximal one) and joint powers over the gait cycle, per kg:")
     for line in _peaks_per_kg(res):
         print(line)
+    print("against healthy adult walking (Winter 2009; Perry & Burnfield 2010):")
+    for name, (value, at) in gait_peaks(res).items():
+        lo, hi, plo, phi = NORMATIVE_PEAKS[name]
+        unit = "W/kg" if "power" in name else "N·m/kg"
+        inside = "within" if lo <= value <= hi and plo <= at <= phi else "OUTSIDE"
+        print(f"  {name:22s} {value:5.2f} {unit:6s} at {at:3.0f} % of the cycle ({inside} the normative "
+              f"{lo:g}–{hi:g} {unit} at {plo:g}–{phi:g} %)")
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    """The whole path on a walking trial shipped in the package (gidsym.datasets.walk: read,
+    gidsym.process, JCS moments per kg, joint power, CSV + .sto + PNG in ./gidsym-demo/), then
+    the comparison with the lab's own joint moments stored in the trial. ``--synthetic``: the
+    built-in synthetic gait trial (normative curves) instead, and the self-check against its
+    exact (analytic) derivatives."""
+    from .lab import files as export
+    from .lab import runner
+    from .lab.process import chain_for, process
+
+    if args.synthetic:
+        from .lab.synthetic import gait
+
+        trial = gait(margin_s=DEMO_MARGIN_S)
+        what = "synthetic gait trial (normative curves)"
+    else:
+        from . import datasets
+
+        trial = datasets.walk("right")
+        what = f"walking trial {datasets.walk_path().name} (Kinetics Toolkit sample, Apache-2.0), right leg"
+    backend, why = _demo_backend(args.backend, chain_for(trial))
+    res = process(trial, backend=backend)
+    std = {k: runner._std_value(v) for k, v in runner.parse_uncertainty(args.uncertainty or [])}
+    unc = res.propagate(std=std) if std else None
+    out = Path(args.out or DEMO_OUT)
+    files = export.write_outputs(res, out, stem="demo", uncertainty=unc)
+    st = res.settings
+    print(f"gidsym demo: {what}, {trial.T} frames at {trial.rate:g} Hz "
+          f"({trial.time[0]:g} to {trial.time[-1]:g} s), body mass {trial.body_mass:g} kg, chain "
+          f"{res.chain.name!r} ({', '.join(res.chain.names)})")
+    print(f"processed: {st['derivatives']} (central differences, Butterworth order {st['order']} at "
+          f"{st['cutoff_hz']:g} Hz), backend {backend}: {why}")
+    _demo_peaks(res)
+    if args.synthetic:
+        _demo_self_check(res, backend)
+    else:
+        _demo_lab_comparison(res)
+    if unc is not None:
+        print(f"uncertainty: {len(unc['params'])} inputs ({', '.join(f'{k}={v}' for k, v in std.items())}), "
+              "± 1 SD band on the moment plot, _std columns in the tables")
+    print(f"outputs in {out.resolve()}: {', '.join(p.name for p in files)}")
+    return 0
+
+
+def _demo_self_check(res: Result, backend: str) -> None:
+    """The synthetic demo's self-check: processed against the trial's exact derivatives, and the
+    backend against the numpy reference on the same inputs."""
+    from .api import evaluate
+    from .lab import outputs
+    from .lab.synthetic import gait_result
+
     print("self-check against the same trial's exact (analytic) derivatives, over the gait cycle:")
     exact = gait_result(margin_s=DEMO_MARGIN_S)
     sel = outputs.cycle_frames(res)
-    m = trial.body_mass
+    m = res.trial.body_mass
     Mp, Me = (r.joint_wrench("jcs")["M"][sel] / m for r in (res, exact))
     for i, j in enumerate(outputs.joint_names(res)):
         d, peak = np.abs(Mp[:, i] - Me[:, i]).max(), np.abs(Me[:, i]).max()
@@ -115,11 +157,21 @@ def cmd_demo(args: argparse.Namespace) -> int:
     ref = evaluate(res.chain, "numpy", entry=res.entry, **inputs)
     diff = max(float(np.nanmax(np.abs(ref[k] - getattr(res, k)))) for k in ("F", "M"))
     print(f"  backend {backend} vs the numpy reference on the same inputs: max |difference| = {diff:.3g} (N, N·m)")
-    if unc is not None:
-        print(f"uncertainty: {len(unc['params'])} inputs ({', '.join(f'{k}={v}' for k, v in std.items())}), "
-              "± 1 SD band on the moment plot, _std columns in the tables")
-    print(f"outputs in {out}: {', '.join(p.name for p in files)}")
-    return 0
+
+
+def _demo_lab_comparison(res: Result) -> None:
+    """The real demo's comparison with the lab's Plug-in Gait moments stored in the trial."""
+    from . import datasets
+    from .datasets.reference import COMPONENTS, compare_with_lab
+
+    agree = compare_with_lab(res, datasets.walk_path(), "right")
+    n = next(iter(agree.values())).frames
+    print(f"against the lab's own joint moments stored in the trial (Plug-in Gait, its BSPs and filters; "
+          f"distal segment's frame, per kg; {n} stance frames on a plate): r, RMS difference, slope of ours on the lab's")
+    for joint in ("ankle", "knee", "hip"):
+        cells = "   ".join(f"{c} r {a.r:.4f} RMS {a.rms:.3f} slope {a.slope:.3f}"
+                           for c, a in ((c, agree[(joint, c)]) for c in COMPONENTS))
+        print(f"  {joint:6s} {cells}")
 
 
 def cmd_info(args: argparse.Namespace) -> int:
@@ -234,8 +286,11 @@ UNCERTAINTY_HELP = ("propagate input uncertainty to the joint forces and moments
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="gidsym", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("demo", help="run the whole path on a synthetic gait trial (lower-limb preset)")
-    p.add_argument("--out", help="output folder (default: a new temporary folder)")
+    p = sub.add_parser("demo", help="run the whole path on a walking trial shipped in the package (lower-limb preset) "
+                                    "and compare with the lab's own moments")
+    p.add_argument("-o", "--out", help=f"output folder (default: ./{DEMO_OUT})")
+    p.add_argument("--synthetic", action="store_true",
+                   help="the synthetic gait trial (normative curves) and its exact-derivative self-check instead")
     p.add_argument("--backend", choices=("numpy", "casadi", "c"),
                    help="inverse dynamics backend (default: c when a C compiler works, else casadi)")
     p.add_argument("--uncertainty", action="append", metavar="NAME=STD[,...]", help=UNCERTAINTY_HELP)

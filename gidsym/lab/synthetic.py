@@ -28,6 +28,7 @@ from ..reference.conventional import rotation_xyz_derivatives
 from ..model.chain import Chain
 from .kinematics import angular_velocity, matrix_from_quaternion, quaternion_product
 from .process import Result, chain_for, load_inputs
+from .normative import ANGLES_DEG, fourier, ground_reaction
 from .notes import info
 from .trial import GRAVITY_Y_UP, Load, Trial
 
@@ -45,13 +46,43 @@ def _fourier(t: np.ndarray, period: float, mean: float,
     return x, xd, xdd
 
 
-# absolute sagittal angles (rad, positive = counter-clockwise about Z, anterior tilt of the
-# distal end backwards) of thigh, shank, foot over one cycle: gait-like shapes
-_ANGLES = {
-    "thigh": (0.10, [(0.35, 0.05), (0.05, -0.03)]),
-    "shank": (-0.25, [(0.30, 0.40), (-0.15, 0.05)]),
-    "foot": (-0.05, [(0.15, 0.25), (-0.05, 0.05)]),
-}
+#: What :func:`gait` records: foot strikes at the multiples of the period, foot off at 60 %.
+FOOT_OFF = 0.6
+
+#: Harmonics kept of the normative joint-angle curves (gidsym.lab.normative): 6 of the 9 that
+#: 20 samples a cycle carry, a smooth curve within 1.1° of the table's values (up to 6 Hz at a 1 s cycle).
+HARMONICS = 6
+
+#: Mean angle of the pelvis (rad) about the lab Z axis in :func:`gait`: −0.17 rad, an anterior
+#: tilt of about 10° (a clinical pelvis of a healthy adult); the thigh's absolute angle is the
+#: hip flexion plus this angle, so that the hip angle (thigh from the pelvis) is the normative one.
+PELVIS_TILT = -0.17
+
+#: Adduction of the whole leg (rad): every segment is tilted by this angle about the lab's
+#: forward (X) axis through the hip, the foot ending ~5 cm medial of the hip as in walking, so
+#: that the vertical ground reaction passes medial of the hip and knee (their frontal-plane
+#: moments). The tilt is common to all segments: the ankle and knee still rotate about one
+#: axis (their JCS stay orthonormal).
+LEG_ADDUCTION = 0.04
+
+
+def _joint_fourier(joint: str) -> Tuple[float, np.ndarray]:
+    """Mean (rad) and Fourier coefficients (rad) of a normative joint angle curve."""
+    mean, c = fourier(ANGLES_DEG[joint], HARMONICS)
+    return float(np.radians(mean)), np.radians(c)
+
+
+def segment_angles() -> Dict[str, Tuple[float, List[Tuple[float, float]]]]:
+    """Absolute sagittal angles (rad, counter-clockwise about the lab Z axis, the X axis
+    forward) of thigh, shank and foot over one cycle, as ``(mean, [(a_k, b_k), ...])``:
+    thigh = hip flexion + :data:`PELVIS_TILT`, shank = thigh − knee flexion, foot = shank +
+    ankle dorsiflexion, from the normative curves of :mod:`gidsym.lab.normative` (Winter 2009)."""
+    (mh, ch), (mk, ck), (ma, ca) = (_joint_fourier(j) for j in ("hip", "knee", "ankle"))
+    thigh = (mh + PELVIS_TILT, ch)
+    shank = (thigh[0] - mk, thigh[1] - ck)
+    foot = (shank[0] + ma, shank[1] + ca)
+    return {k: (float(m), [(float(a), float(b)) for a, b in c]) for k, (m, c) in
+            (("thigh", thigh), ("shank", shank), ("foot", foot))}
 
 
 def gait_trial(frames: int = 101, rate_hz: float = 100.0, body_mass: float = 75.0,
@@ -73,7 +104,11 @@ def gait_trial(frames: int = 101, rate_hz: float = 100.0, body_mass: float = 75.
     else:
         phase = np.mod(t / period, 1.0)
     names = ("foot", "shank", "thigh")
-    th = {k: _fourier(t, period, *_ANGLES[k]) for k in names}
+    angles = segment_angles()
+    th = {k: _fourier(t, period, *angles[k]) for k in names}
+    # the leg's adduction: a constant rotation about the lab X axis, before the sagittal one
+    tilt = np.array([np.cos(LEG_ADDUCTION / 2), np.sin(LEG_ADDUCTION / 2), 0.0, 0.0])
+    Rx = matrix_from_quaternion(tilt)
     q = np.zeros((frames, 3, 4))
     qd = np.zeros_like(q)
     qdd = np.zeros_like(q)
@@ -84,6 +119,7 @@ def gait_trial(frames: int = 101, rate_hz: float = 100.0, body_mass: float = 75.
         qd[:, i, 0], qd[:, i, 3] = -s * ad / 2, c * ad / 2
         qdd[:, i, 0] = -c * ad**2 / 4 - s * add / 2
         qdd[:, i, 3] = -s * ad**2 / 4 + c * add / 2
+    q, qd, qdd = (quaternion_product(tilt, x) for x in (q, qd, qdd))
     speed = 1.3
     hip_y, hip_yd, hip_ydd = _fourier(t, period / 2, 0.92, [(0.02, 0.0)])
     p = np.zeros((frames, 3, 3))
@@ -95,20 +131,20 @@ def gait_trial(frames: int = 101, rate_hz: float = 100.0, body_mass: float = 75.
     for i, parent in ((1, "thigh"), (0, "shank")):  # distal end of the parent: (0, −L, 0) in its SCS
         a, ad, add = th[parent]
         Lp = L[parent]
-        d = np.stack([Lp * np.sin(a), -Lp * np.cos(a), 0 * a], axis=1)  # R(a) (0, −L, 0)
-        dd = np.stack([Lp * np.cos(a), Lp * np.sin(a), 0 * a], axis=1)
+        d = np.stack([Lp * np.sin(a), -Lp * np.cos(a), 0 * a], axis=1) @ Rx.T  # Rx R(a) (0, −L, 0)
+        dd = np.stack([Lp * np.cos(a), Lp * np.sin(a), 0 * a], axis=1) @ Rx.T
         p[:, i] = p[:, i + 1] + d
         pd[:, i] = pd[:, i + 1] + ad[:, None] * dd
         pdd[:, i] = pdd[:, i + 1] + add[:, None] * dd - (ad**2)[:, None] * d
-    # ground reaction in stance (0-60 %): double hump, shear, CoP heel → toe
-    stance = phase <= 0.6
-    u = np.clip(phase / 0.6, 0, 1)
+    # ground reaction in stance (0-60 %): the normative curves (gidsym.lab.normative), the CoP
+    # rolling from 5 cm behind the ankle to 17 cm ahead of it (heel to toe), under the ankle
+    stance = phase <= FOOT_OFF
+    u = np.clip(phase / FOOT_OFF, 0, 1)
     bw = body_mass * 9.81
-    fy = bw * (1.1 * np.sin(np.pi * u) ** 0.8 - 0.25 * np.sin(2 * np.pi * u) ** 2 * (np.sin(np.pi * u) > 0))
-    fx = -0.2 * bw * np.sin(2 * np.pi * u)
-    grf = np.stack([fx, fy, np.zeros_like(t)], axis=1) * stance[:, None]
+    grf_bw, cop_x = ground_reaction(phase)
+    grf = grf_bw * bw * stance[:, None]
     ankle = p[:, 0]
-    cop = np.stack([ankle[:, 0] - 0.05 + 0.22 * u, np.zeros_like(t), ankle[:, 2]], axis=1)
+    cop = np.stack([ankle[:, 0] + cop_x, np.zeros_like(t), ankle[:, 2]], axis=1)
     grm = np.zeros((frames, 3))
     grm[:, 1] = 2.0 * np.sin(np.pi * u) * stance
     return dict(p=p, pdot=pd, pddot=pdd, q=q, qdot=qd, qddot=qdd, cop=cop, grf=grf, grm=grm,
@@ -123,9 +159,6 @@ Z_UP = (float(np.cos(np.pi / 4)), float(np.sin(np.pi / 4)), 0.0, 0.0)
 
 #: Right hip joint centre in the pelvis SCS (m), the pelvis SCS origin being mid-pelvis.
 HIP_IN_PELVIS = np.array([-0.03, -0.08, 0.09])
-
-#: What :func:`gait` records: foot strikes at the multiples of the period, foot off at 60 %.
-FOOT_OFF = 0.6
 
 
 def _gait(rate_hz: float = 100.0, body_mass: float = 75.0, height: float = 1.75,
@@ -143,7 +176,7 @@ def _gait(rate_hz: float = 100.0, body_mass: float = 75.0, height: float = 1.75,
     t = base["time"]
     w = 2 * np.pi / period_s
     # the pelvis: a small 3D tilt, obliquity and rotation, the hip fixed in it
-    ang = np.stack([0.05 * np.sin(w * t), 0.08 * np.sin(w * t + 0.5), 0.06 + 0.03 * np.sin(2 * w * t)], axis=1)
+    ang = np.stack([0.05 * np.sin(w * t), 0.08 * np.sin(w * t + 0.5), PELVIS_TILT + 0.03 * np.sin(2 * w * t)], axis=1)
     angd = np.stack([0.05 * w * np.cos(w * t), 0.08 * w * np.cos(w * t + 0.5), 0.06 * w * np.cos(2 * w * t)], axis=1)
     Rp, Rpd, _ = rotation_xyz_derivatives(ang, angd, np.zeros_like(angd))  # second derivatives unused
     Wt = np.einsum("tij,tkj->tik", Rpd, Rp)  # ω̃ = Ṙ Rᵀ

@@ -170,15 +170,17 @@ def test_synthetic_gait_matches_exact_derivatives():
 
 def test_synthetic_gait_filtered_the_toolbox_way_within_its_cycle():
     """The demo's trial: one cycle recorded with 0.5 s before and after. Differentiated then
-    filtered at 6 Hz (the toolbox), the JCS moments over the cycle stay within 1 % of each
-    joint's peak of the exact ones (the filter's edge effects fall outside the cycle); the
+    filtered at 6 Hz (the toolbox), the JCS moments over the cycle stay within 5 % of each
+    joint's peak of the exact ones (the filter's edge effects fall outside the cycle; what is
+    left is the filter's attenuation of the normative curves' 4th to 6th harmonics, 4 to 6 Hz
+    at a 1 s cycle: 3.9 % at the hip, 3.0 % at the knee, 0.3 % at the ankle, measured); the
     whole trial's first frames do not (the test can fail)."""
     trial = gait(margin_s=0.5)
     res, exact = gidsym.process(trial), gait_result(margin_s=0.5)
     a, b = res.joint_wrench()["M"], exact.joint_wrench()["M"]
     cyc = slice(50, 151)
     for i in range(3):
-        assert np.max(np.abs(a[cyc, i] - b[cyc, i])) < 0.01 * np.abs(b[cyc, i]).max()
+        assert np.max(np.abs(a[cyc, i] - b[cyc, i])) < 0.05 * np.abs(b[cyc, i]).max()
     assert np.max(np.abs(a[:3] - b[:3])) > 0.01 * np.abs(b).max()
 
 

@@ -1,0 +1,103 @@
+"""A trial's own reference moments: the lab's Plug-in Gait joint moments stored in a C3D file,
+and their comparison with gidsym's (correlation, RMS difference, slope).
+
+The lab (Plug-in Gait / pyCGM2) stores joint moments as points ``{R,L}{Ankle,Knee,Hip}Moment``
+in N·mm/kg, columns (sagittal, frontal, transverse), in the distal segment's frame, with its
+own sign convention: the EXTERNAL moment signed as the joint angles (flexion, adduction,
+internal rotation, ankle dorsiflexion positive, the same on both sides). gidsym's: the internal
+moment ON the distal segment about its ISB axes (X forward, Y up, Z to the right on both legs).
+Hip flexion and ankle dorsiflexion are rotations about +Z, knee flexion about −Z; adduction is
+about +X on the right, −X on the left; internal rotation about +Y on the right, −Y on the left.
+So lab = −(our component about the angle's positive axis): :func:`lab_sign`, fixed from those
+conventions, not fitted. Frames compared: those where the lab applied a plate (it stores its
+ground reaction ``{R,L}GroundReactionForce`` there), i.e. the stance frames on a plate.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Dict, Tuple, Union
+
+import numpy as np
+
+from ..errors import DataError
+
+if TYPE_CHECKING:
+    from ..lab.process import Result
+
+#: Joints of the lower-limb chain (foot, shank, thigh) as the lab names them.
+LAB_JOINTS = ("Ankle", "Knee", "Hip")
+#: Components as the lab stores them (its columns) and our axis of each in the distal frame.
+COMPONENTS = ("sagittal", "frontal", "transverse")
+OUR_AXIS = {"sagittal": 2, "frontal": 0, "transverse": 1}  # Z, X, Y of the distal segment
+
+
+def lab_sign(component: str, side: str, joint: str) -> float:
+    """Factor taking the lab's stored component to ours (module docstring)."""
+    if component == "sagittal":
+        return {"Ankle": -1.0, "Knee": 1.0, "Hip": -1.0}[joint]
+    return -1.0 if side == "right" else 1.0  # frontal (our X), transverse (our Y)
+
+
+def lab_moments(path: Union[str, Path], side: str = "right") -> Tuple[np.ndarray, np.ndarray]:
+    """``(M, on_plate)``: the lab's joint moments of ``side`` in ``path`` in gidsym's convention,
+    (T, 3 joints ankle/knee/hip, 3 axes X/Y/Z of the distal segment) N·m/kg, and the (T,)
+    frames where the lab applied a plate. :class:`DataError` when the file stores no moments."""
+    from ..lab.c3d import C3DFile
+
+    f = C3DFile(path)
+    s = {"right": "R", "left": "L"}[side]
+    need = [f"{s}{j}Moment" for j in LAB_JOINTS] + [f"{s}GroundReactionForce"]
+    missing = [n for n in need if n not in f.points]
+    if missing:
+        raise DataError(f"{f.path}: no stored lab moments (points {', '.join(missing)} missing)")
+    M = np.full((f.T, 3, 3), np.nan)
+    for i, j in enumerate(LAB_JOINTS):
+        stored = f.points[f"{s}{j}Moment"] / f.scale / 1000  # N·mm/kg (read as mm) → N·m/kg
+        for c, comp in enumerate(COMPONENTS):
+            M[:, i, OUR_AXIS[comp]] = lab_sign(comp, side, j) * stored[:, c]
+    on_plate = np.all(np.isfinite(f.points[f"{s}GroundReactionForce"]), axis=1)
+    return M, on_plate
+
+
+@dataclass(frozen=True)
+class Agreement:
+    """Ours against the lab's over ``frames`` frames: Pearson ``r``, ``rms`` difference
+    (N·m/kg) and the least-squares ``slope`` of ours on the lab's (1: the same amplitude)."""
+
+    frames: int
+    r: float
+    rms: float
+    slope: float
+
+
+def agreement(ours: np.ndarray, lab: np.ndarray) -> Agreement:
+    """:class:`Agreement` of two (T,) curves over the frames where both are finite."""
+    ok = np.isfinite(ours) & np.isfinite(lab)
+    a, b = ours[ok], lab[ok]
+    if len(a) < 3:
+        return Agreement(int(len(a)), float("nan"), float("nan"), float("nan"))
+    bc = b - b.mean()
+    slope = float(np.dot(a - a.mean(), bc) / np.dot(bc, bc)) if np.dot(bc, bc) > 0 else float("nan")
+    return Agreement(int(len(a)), float(np.corrcoef(a, b)[0, 1]), float(np.sqrt(np.mean((a - b) ** 2))), slope)
+
+
+def compare_with_lab(result: Result, path: Union[str, Path], side: str = "right") -> Dict[Tuple[str, str], Agreement]:
+    """``(joint, component) → Agreement`` of ``result``'s joint moments (the distal segment's
+    frame, per kg) with the lab's stored in ``path`` (:func:`lab_moments`), over the frames
+    where the lab applied a plate; ``joint`` as gidsym names it (ankle, knee, hip)."""
+    lab, on_plate = lab_moments(path, side)
+    mass = result.trial.body_mass
+    if not mass:
+        raise DataError(f"trial {result.trial.name!r}: no body mass, the lab's moments are per kg")
+    if result.M.shape[0] != lab.shape[0]:
+        raise DataError(f"{path}: {lab.shape[0]} frames, the result {result.M.shape[0]}")
+    local = np.einsum("tnji,tnj->tni", result.R, result.M) / mass  # ON the distal segment, its own axes
+    out: Dict[Tuple[str, str], Agreement] = {}
+    for i, joint in enumerate(("ankle", "knee", "hip")):
+        for comp in COMPONENTS:
+            k = OUR_AXIS[comp]
+            ours = np.where(on_plate, local[:, i, k], np.nan)
+            out[(joint, comp)] = agreement(ours, lab[:, i, k])
+    return out
