@@ -17,6 +17,7 @@ from .model.chain import FREE, Chain, Segment
 from .lab import Load, Result, Trial, read_c3d, read_dumas_mat
 from .lab import process
 from .lab.plots import plot_band, plot_bands
+from . import datasets as datasets  # the shipped trials: gidsym.datasets.walk() (re-exported)
 
 __version__ = "0.1.0"
 

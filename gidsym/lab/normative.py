@@ -1,20 +1,25 @@
 """Normative walking curves of healthy adults at natural cadence, the shapes of the synthetic gait.
 
 Values every 5 % of the gait cycle (right foot strike = 0 %, foot off = 60 %), mean curves of
-healthy adults walking at their natural cadence, as published in:
+healthy adults walking at their natural speed, as published in:
 
-- Winter, D. A. (2009). *Biomechanics and Motor Control of Human Movement*, 4th ed., Wiley:
-  the normal-gait joint angles (hip, knee, ankle, sagittal plane) and ground reaction forces
-  of its gait chapters and Appendix A (after Winter, D. A. (1991). *The Biomechanics and Motor
-  Control of Human Gait: Normal, Elderly and Pathological*, 2nd ed., University of Waterloo
-  Press);
+- Kadaba, M. P., Ramakrishnan, H. K. & Wootten, M. E. (1990). Measurement of lower extremity
+  kinematics during level walking. *Journal of Orthopaedic Research* 8(3), 383–392: the hip
+  (thigh from the pelvis) and knee flexion curves of the Helen Hayes (Plug-in Gait) marker set
+  (hip about 30° flexed at foot strike, about 8° extended at 55 %; knee about 20° flexed in
+  loading response, about 60° in swing);
+- Winter, D. A. (2009). *Biomechanics and Motor Control of Human Movement*, 4th ed., Wiley (after
+  Winter, D. A. (1991). *The Biomechanics and Motor Control of Human Gait: Normal, Elderly and
+  Pathological*, 2nd ed., University of Waterloo Press): the ankle angle and the ground reaction
+  forces of normal walking at natural cadence;
 - Perry, J. & Burnfield, J. M. (2010). *Gait Analysis: Normal and Pathological Function*, 2nd
   ed., SLACK: the same phases (loading response 0–12 %, terminal stance 30–50 %, pre-swing
-  50–60 %) and the same peak values.
+  50–60 %) and peak values.
 
 They are rounded readings of those mean curves (degrees to the nearest degree, forces to 0.01
 body weight), enough for the synthetic trial to look like walking: peaks of the right size at
-the right phase. They are not a reference data set; use the published tables for that.
+the right phase. They are not a reference data set (and were not re-digitised from the figures
+for this table): use the published tables for that.
 
 Angles in degrees: hip flexion (+) of the thigh from the pelvis, knee flexion (+), ankle
 dorsiflexion (+) of the foot from the neutral (foot at 90° to the shank). Ground reaction on
@@ -28,13 +33,15 @@ from typing import TYPE_CHECKING, Dict, Tuple
 
 import numpy as np
 
+from . import outputs
+
 if TYPE_CHECKING:
     from .process import Result
 
 #: Phases of the tables below (% of the gait cycle), 0 to 95 (100 is 0 again).
 PHASES = np.arange(0, 100, 5)
 
-#: Joint angles (deg) at :data:`PHASES`: Winter (2009) natural cadence mean curves.
+#: Joint angles (deg) at :data:`PHASES`: hip and knee after Kadaba et al. (1990), ankle after Winter (2009).
 ANGLES_DEG: Dict[str, Tuple[float, ...]] = {
     #        0    5   10   15   20   25   30   35   40   45   50   55   60   65   70   75   80   85   90   95
     "hip": (32, 31, 29, 26, 22, 17, 12, 7, 2, -3, -7, -8, -3, 6, 16, 25, 31, 34, 34, 33),
@@ -114,8 +121,6 @@ def gait_peaks(result: Result) -> Dict[str, Tuple[float, float]]:
     (:func:`gidsym.lab.outputs.cycle_frames`), per kg of body mass: the ankle's largest joint
     power, the largest |JCS e1 moment| at the knee and |e2 moment| at the hip (non-orthogonal
     projection), phases from the cycle's first frame (0 %) to its last (100 %)."""
-    from . import outputs
-
     mass = outputs.body_mass(result) or 1.0
     sel = outputs.cycle_frames(result)
     names = outputs.joint_names(result)

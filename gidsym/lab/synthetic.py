@@ -4,16 +4,24 @@
 rate, a force plate's load on the foot, gait events, the pelvis above the hip), so
 ``gidsym.process(gait())`` runs the whole lab path on it; :func:`gait_result` is the
 :class:`gidsym.Result` of the same trial from its analytic derivatives, the answer the
-numerical path is checked against (``gidsym demo`` prints the difference). :func:`gait_trial`
-is the same motion as the batch inputs of :func:`gidsym.evaluate`.
+numerical path is checked against (``gidsym demo --synthetic`` prints the difference).
+:func:`gait_trial` is the same motion as the batch inputs of :func:`gidsym.evaluate`.
 
-Planar (sagittal) motion in a Y-up laboratory (ISB, gravity ``(0, −9.81, 0)``): the hip moves
-forward at walking speed with a small vertical oscillation; thigh, shank and foot rotate about
-their Z axes (flexion) by smooth periodic angle curves of gait-like shape; the proximal point of
-each segment is the distal end of the next one (exact joints). The ground reaction is a
-double-hump vertical force with an anterior-posterior shear during the stance phase (0-60 % of
-the cycle) and zero in swing, its centre of pressure rolling from heel to toe. Derivatives are
-analytic, so the trial is exact to rounding: it tests and demonstrates, it is not a subject.
+It is made to look like walking: the hip, knee and ankle angles and the ground reaction are
+the normative curves of :mod:`gidsym.lab.normative` (Kadaba et al. 1990; Winter 2009; Perry &
+Burnfield 2010), so the inverse dynamics gives the usual peaks at the usual phases (an ankle
+push-off power of about 3.8 W/kg at 54 % of the cycle, a knee extensor moment of about
+0.7 N·m/kg in loading response, a hip abductor moment of about 0.9 N·m/kg; tests/lab/
+test_synthetic.py checks them against the normative ranges).
+
+Motion in a Y-up laboratory (ISB, gravity ``(0, −9.81, 0)``): the hip moves forward at walking
+speed with a small vertical oscillation; thigh, shank and foot rotate about the lab Z axis
+(flexion) by the normative angles (a truncated Fourier series of the tables, so derivatives are
+analytic), the whole leg adducted by a constant :data:`LEG_ADDUCTION` about the forward axis;
+the proximal point of each segment is the distal end of the next one (exact joints). The foot
+is not held on the floor (it slides a little in stance): the ground reaction is prescribed, not
+a consequence of the motion; its centre of pressure rolls from heel to toe under the ankle.
+The trial is exact to rounding: it tests and demonstrates, it is not a subject.
 """
 
 from __future__ import annotations

@@ -168,7 +168,7 @@ def test_std_band_is_the_projected_std():
 
 # ---------------------------------------------------------------------------------- demo
 def test_demo_end_to_end(tmp_path, capsys):
-    rc = cli.main(["demo", "--out", str(tmp_path), "--backend", "numpy"])
+    rc = cli.main(["demo", "--synthetic", "--out", str(tmp_path), "--backend", "numpy"])
     out = capsys.readouterr().out
     assert rc == 0
     names = sorted(p.name for p in tmp_path.iterdir())
@@ -196,7 +196,7 @@ def test_demo_end_to_end(tmp_path, capsys):
     m = re.search(r"hip\s+max \|M processed − M exact\| = (\d+\.\d+) N·m/kg", out)
     assert m, out
     assert abs(float(m.group(1)) - np.abs(proc - exact).max()) < 6e-5
-    assert 1e-4 < float(m.group(1)) < 0.02  # numerical derivatives: close to, not equal to, the exact answer
+    assert 1e-4 < float(m.group(1)) < 0.05  # numerical derivatives: close to, not equal to, the exact answer
     assert re.search(r"backend numpy vs the numpy reference on the same inputs: max \|difference\| = 0 ", out)
     for png in ("demo_moments.png", "demo_power.png"):
         assert (tmp_path / png).read_bytes().startswith(PNG_MAGIC)

@@ -241,3 +241,47 @@ def test_bad_trial_fields_are_named():
         gidsym.process(Trial(**{**d, "body_mass": None}))
     with pytest.raises(DataError, match="derivatives 'smooth'"):
         gidsym.process(trial, derivatives="smooth")
+
+
+# -- the synthetic gait looks like walking -------------------------------------------------------------------
+def test_synthetic_angles_and_ground_reaction_are_the_normative_tables():
+    """Joint angles read back from the trial's attitudes (relative rotations about the common
+    flexion axis, the pelvis's mean tilt added back at the hip) within 1.1° of the tables (6
+    harmonics of 20 samples); the ground reaction at the tables' phases equals the tables (one
+    cycle of 101 frames: frame k at k % of the cycle)."""
+    from gidsym.lab.normative import ANGLES_DEG, GRF_BW, GRF_PHASES
+    from gidsym.lab.synthetic import LEG_ADDUCTION, PELVIS_TILT
+
+    t = gait()
+    R = t.R  # foot, shank, thigh
+
+    def flexion(Rp, Rd):  # rotation of the distal frame from the proximal one about their common Z
+        rel = np.einsum("tji,tjk->tik", Rp, Rd)
+        assert np.allclose(rel[:, 2, 2], 1.0, atol=1e-12)  # one axis: the leg's adduction is common
+        return np.degrees(np.arctan2(rel[:, 1, 0], rel[:, 0, 0]))
+
+    knee = -flexion(R[:, 2], R[:, 1])
+    ankle = flexion(R[:, 1], R[:, 0])
+    thigh_about_z = np.degrees(np.arctan2(R[:, 2, 1, 0] / np.cos(LEG_ADDUCTION), R[:, 2, 0, 0]))
+    hip = thigh_about_z - np.degrees(PELVIS_TILT)
+    frames = np.arange(0, 100, 5)
+    for name, curve in (("hip", hip), ("knee", knee), ("ankle", ankle)):
+        assert np.max(np.abs(curve[frames] - np.array(ANGLES_DEG[name]))) < 1.1, name
+    bw = t.body_mass * 9.81
+    g = t.loads["ground"].grf / bw
+    k = GRF_PHASES.astype(int)
+    np.testing.assert_allclose(g[k], np.stack([GRF_BW["anterior"], GRF_BW["vertical"], GRF_BW["lateral"]], 1), atol=1e-12)
+    assert np.all(g[61:] == 0)  # swing
+
+
+@pytest.mark.parametrize("processed", [False, True], ids=["exact", "processed"])
+def test_synthetic_peaks_are_those_of_walking(processed):
+    """The demo's trial, exact and as ``gidsym demo --synthetic`` processes it: ankle push-off
+    power 3.8–3.9 W/kg at 54 %, knee |e1| 0.70–0.71 N·m/kg at 13 %, hip |e2| 0.91 N·m/kg at
+    12 % (measured), within the normative ranges and phases of tests/test_demo.py."""
+    from tests.test_demo import assert_walking, walking_peaks
+
+    res = gidsym.process(gait(margin_s=0.5)) if processed else gait_result(margin_s=0.5)
+    peaks = walking_peaks(res, 0.0, 1.0)
+    assert_walking(peaks)
+    assert peaks["ankle"][0] > 0  # generation, not absorption
