@@ -40,8 +40,8 @@ def walk_path() -> Path:
 
 
 def walk(side: str = "right") -> Trial:
-    """The shipped walking trial read by :func:`gidsym.read_c3d` for ``side`` (right: two plated
-    strikes, right cycle 1.66–2.74 s; left: one plated cycle 1.81–3.33 s)."""
+    """The shipped walking trial read by :func:`gidsym.read_c3d` for ``side`` (its first plated
+    cycle: right 1.66–2.74 s, left 2.22–3.33 s, strike to strike)."""
     from ..lab.c3d import read_c3d
 
     return read_c3d(walk_path(), side=side)
