@@ -433,6 +433,25 @@ def _leg_markers(f: C3DFile, s: str, side: str) -> Dict[str, np.ndarray]:
             "p_pelvis": (m["RASI"] + m["LASI"]) / 2}
 
 
+def _markerset(frames: str) -> Any:
+    """``frames=`` naming a marker set (:func:`gidsym.lab.markerset.load_markerset`)."""
+    from .markerset import load_markerset, presets
+
+    if not (str(frames).lower().endswith(".toml") or frames in presets()):
+        raise DataError(f"frames {frames!r}: expected one of {FRAMES + tuple(presets())} or a marker-set FILE.toml")
+    return load_markerset(frames)
+
+
+def _leg_markerset(f: C3DFile, ms: Any, side: str, measurements: Dict[str, float] | None,
+                   notes: List[Note]) -> Dict[str, np.ndarray]:
+    """One leg's frames from a marker set (:func:`gidsym.lab.markerset.build_leg`), its notes added to ``notes``."""
+    from .markerset import build_leg, nan_note, processing_values
+
+    leg, extra = build_leg(ms, f.points, processing_values(f.params), side, f.T, measurements, where=str(f.path))
+    notes += extra + nan_note(leg, side, ms)
+    return leg
+
+
 def trial_events(f: C3DFile, data: List[PlateData]) -> Tuple[Dict[str, List[float]], List[Note]]:
     """The file's events on the frames' clock (:func:`gidsym.lab.events.align_events`, with
     the plates' contact onsets as evidence) and the notes saying what was done."""
@@ -566,7 +585,8 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
              gravity: np.ndarray | None = None, require_plates: bool = True,
              body_mass: float | None = None, height: float | None = None,
              static: Union[str, Path, None] = None, plate_units: str | None = None,
-             plates: Union[str, Dict[int, str], None] = None) -> Trial:
+             plates: Union[str, Dict[int, str], None] = None,
+             measurements: Dict[str, float] | None = None) -> Trial:
     """One leg (``side``) of a C3D gait trial as a :class:`Trial` (module docstring):
     foot, shank, thigh with the pelvis above, loads ``plate1``… on the foot (the plates this
     foot touches; ``unmeasured``, NaN where the events put the foot on the ground off the
@@ -580,17 +600,20 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     :meth:`C3DFile.plate_data`). ``plates``: which foot stands on which plate, ``"1=left,2=right"``
     or ``{1: "left", 2: "right"}`` (:func:`parse_plates`): each plate's load goes to that foot at
     every contact frame, a plate not named to no foot; default: decided frame by frame
-    (:func:`gidsym.lab.forceplate.assign_feet`)."""
+    (:func:`gidsym.lab.forceplate.assign_feet`). ``frames``: also a marker set, a preset
+    (``"plug-in-gait"``, ``"isb"``) or a ``FILE.toml`` (:mod:`gidsym.lab.markerset`);
+    ``measurements``: subject measurements it needs, used instead of the file's ``PROCESSING``
+    (``{"MarkerDiameter": 9.5, "RKneeWidth": 105}``, mm and rad)."""
     if side not in SIDES:
         raise DataError(f"side {side!r}: expected one of {sorted(SIDES)}")
-    if frames not in FRAMES:
-        raise DataError(f"frames {frames!r}: expected one of {FRAMES}")
+    ms = None if frames in FRAMES else _markerset(frames)
     f = C3DFile(path)
     notes: List[Note] = []
     legs = {}
     for sd, s in SIDES.items():
         try:
-            legs[sd] = _leg_axis_points(f, s) if frames == "axis-points" else _leg_markers(f, s, sd)
+            legs[sd] = (_leg_axis_points(f, s) if frames == "axis-points" else _leg_markers(f, s, sd) if ms is None
+                        else _leg_markerset(f, ms, sd, measurements, notes if sd == side else []))
         except DataError:
             if sd == side:
                 raise

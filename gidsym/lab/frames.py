@@ -139,10 +139,17 @@ def harrington_hip_centres(rasi: np.ndarray, lasi: np.ndarray, rpsi: np.ndarray,
     PW = np.linalg.norm(rasi - lasi, axis=1) * 1000
     PD = np.linalg.norm(mid_asis - mid_psis, axis=1) * 1000
     out = {"pelvis_R": R, "pelvis_origin": mid_asis}
-    for side, s in (("right", 1.0), ("left", -1.0)):
-        loc = np.stack([-0.24 * PD - 9.9, -0.30 * PW - 10.9, s * (0.33 * PW + 7.3)], axis=1) / 1000
-        out[side] = mid_asis + np.einsum("tij,tj->ti", R, loc)
+    for side in ("right", "left"):
+        out[side] = mid_asis + np.einsum("tij,tj->ti", R, harrington_offsets(PW, PD, side))
     return out
+
+
+def harrington_offsets(PW: np.ndarray, PD: np.ndarray, side: str) -> np.ndarray:
+    """(T, 3) m: the Harrington et al. (2007) hip joint centre of ``side`` in the ISB pelvis frame
+    from mid-ASIS, for pelvis widths and depths ``PW``, ``PD`` (T,) in mm
+    (:func:`harrington_hip_centres`)."""
+    s = 1.0 if side == "right" else -1.0
+    return np.stack([-0.24 * PD - 9.9, -0.30 * PW - 10.9, s * (0.33 * PW + 7.3)], axis=1) / 1000
 
 
 def lower_limb_from_markers(m: Dict[str, np.ndarray], side: str, kjc: np.ndarray, ajc: np.ndarray

@@ -1,0 +1,453 @@
+"""Marker-set files (TOML): segment frames of a lower limb from any marker set
+(docs/method.md §10, the presets in ``gidsym/lab/markersets/``).
+
+A marker-set file says, per segment (``pelvis``, ``thigh``, ``shank``, ``foot``), its origin
+(the proximal point, a named point) and its axes (ISB: X anterior, Y proximal, Z right)::
+
+    name = "my-lab"
+    [measurements]                     # subject measurements, PROCESSING:{S}Name then Name (mm, rad)
+    required = ["KneeWidth"]
+    optional = { MarkerDiameter = 14.0 }
+    [points]                           # named points; "{S}" in a key or a name: one per side (R, L)
+    MASI = { midpoint = ["LASI", "RASI"] }
+    "{S}HJC" = { regression = "harrington", frame = "pelvis", origin = "MASI" }   # or davis, bell
+    "{S}KJC" = { offset = "{S}KNE", toward = "{S}KNM", distance = ["KneeWidth", "MarkerDiameter"], scale = 0.5 }
+    "{S}AJC" = { chord = "{S}ANK", joint = "{S}KJC", wand = "{S}TIB", width = "AnkleWidth", rotation = "ShankRotation" }
+    [segments.thigh]
+    origin = "{S}HJC"
+    primary = { axis = "Y", from = "{S}KJC", to = "{S}HJC" }          # exact
+    secondary = { axis = "lateral", from = "{S}KNM", to = "{S}KNE" }  # made orthogonal to it
+    rotate = [{ axis = "Y", angle = "-TibialTorsion" }]              # about the frame's own axes
+
+A name that is not a point is a marker of the trial. Axes: ``X``, ``Y``, ``Z`` (or ``-X``…),
+``lateral`` / ``medial`` (``+Z`` / ``−Z`` on the right side, ``−Z`` / ``+Z`` on the left: the
+mirroring); a direction is ``from``/``to`` points or another segment's axis (``segment``,
+``along``). The third axis completes a right-handed frame. Rotations about X and Y change sign
+on the left side (mirroring across the sagittal plane); angles are measurement names (a
+leading ``-`` negates) or numbers, in radians. Points of kind ``chord`` and ``regression`` are
+Plug-in Gait's (:mod:`gidsym.lab.pig`). Errors name the file, line, segment or point and the
+marker or measurement.
+"""
+
+from __future__ import annotations
+
+import re
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Tuple, Union
+
+import numpy as np
+
+from ..errors import DataError
+from .arrays import unit
+from .frames import harrington_offsets
+from .notes import Note, info, warning
+from .pig import asis_trochanter_regression, bell_offsets, chord, davis_offsets, rotation
+
+#: The folder of the preset marker-set files (package data).
+PRESET_DIR = Path(__file__).with_name("markersets")
+SEGMENTS = ("pelvis", "thigh", "shank", "foot")
+SIDE_LETTER = {"right": "R", "left": "L"}
+POINT_KINDS = ("marker", "midpoint", "offset", "regression", "chord")
+REGRESSIONS = ("davis", "bell", "harrington")
+AXES = ("X", "Y", "Z", "-X", "-Y", "-Z", "lateral", "medial")
+
+
+class MarkerSetError(DataError):
+    """A marker-set file that cannot be used: the message names the file, line and item."""
+
+
+def presets() -> List[str]:
+    """The names of the preset marker sets (``frames=`` of :func:`gidsym.read_c3d`)."""
+    return sorted(p.stem for p in PRESET_DIR.glob("*.toml"))
+
+
+@dataclass
+class MarkerSet:
+    """A parsed, checked marker-set file (module docstring); ``lines[(table, key)]`` is the
+    ``file:line`` of each item (``table`` = ``"points"``, ``"segments.thigh"``…)."""
+
+    name: str
+    path: str
+    required: Tuple[str, ...]
+    optional: Dict[str, float]
+    points: Dict[str, Dict[str, Any]]
+    segments: Dict[str, Dict[str, Any]]
+    lines: Dict[Tuple[str, str], str] = field(default_factory=dict)
+
+    def where(self, table: str, key: str = "") -> str:
+        return self.lines.get((table, key), self.lines.get((table, ""), self.path))
+
+
+def load_markerset(spec: Union[str, Path]) -> MarkerSet:
+    """A preset by name (:func:`presets`) or a marker-set file (a path ending ``.toml``)."""
+    s = str(spec)
+    if not s.lower().endswith(".toml"):
+        if s not in presets():
+            raise MarkerSetError(f"marker set {s!r}: expected a preset ({', '.join(presets())}) or a FILE.toml")
+        path = PRESET_DIR / f"{s}.toml"
+    else:
+        path = Path(s)
+    try:
+        text = path.read_bytes().decode("utf-8-sig")
+    except OSError as e:
+        raise MarkerSetError(f"{path}: cannot read marker-set file: {e.strerror}") from None
+    except UnicodeDecodeError as e:
+        raise MarkerSetError(f"{path}: not UTF-8 text (byte offset {e.start}); a marker-set file must be UTF-8") from None
+    return parse_markerset(text, str(path))
+
+
+def _line_map(text: str, filename: str) -> Dict[Tuple[str, str], str]:
+    out: Dict[Tuple[str, str], str] = {}
+    table = ""
+    for n, line in enumerate(text.splitlines(), 1):
+        s = line.strip()
+        m = re.match(r"^\[\s*([^\]]+?)\s*\]", s)
+        if m:
+            table = m.group(1).replace('"', "").replace(" ", "")
+            out[(table, "")] = f"{filename}:{n}"
+            continue
+        m = re.match(r'^"?([^"=\s]+)"?\s*=', s)
+        if m:
+            out[(table, m.group(1))] = f"{filename}:{n}"
+    return out
+
+
+def parse_markerset(text: str, filename: str = "<string>") -> MarkerSet:
+    """Parse and check a marker-set file's text (module docstring)."""
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise MarkerSetError(f"{filename}: invalid TOML: {e}") from None
+    lines = _line_map(text, filename)
+
+    def err(table: str, key: str, msg: str) -> MarkerSetError:
+        return MarkerSetError(f"{lines.get((table, key), lines.get((table, ''), filename))}: {msg}")
+
+    unknown = sorted(set(doc) - {"name", "description", "measurements", "points", "segments"})
+    if unknown:
+        raise err("", unknown[0], f"unknown top-level key(s) {unknown} (expected name, description, [measurements], "
+                  "[points], [segments.NAME])")
+    meas = doc.get("measurements", {})
+    if not isinstance(meas, dict) or set(meas) - {"required", "optional"}:
+        raise err("measurements", "", "[measurements]: expected the keys required (a list of names) and optional "
+                  "(a table of name = default value)")
+    required = meas.get("required", [])
+    optional = meas.get("optional", {})
+    if not (isinstance(required, list) and all(isinstance(x, str) for x in required)):
+        raise err("measurements", "required", "measurements.required: expected a list of measurement names")
+    if not (isinstance(optional, dict) and all(isinstance(v, (int, float)) for v in optional.values())):
+        raise err("measurements", "optional", "measurements.optional: expected name = number (NaN: absent)")
+    points = doc.get("points", {})
+    if not isinstance(points, dict):
+        raise err("points", "", "[points]: expected a table of name = { kind = ... }")
+    for key, p in points.items():
+        _check_point(key, p, lambda msg, k=key: err("points", k, f"point {k!r}: {msg}"))
+    segs = doc.get("segments")
+    if not isinstance(segs, dict):
+        raise err("", "", f"no [segments.NAME] tables: expected {', '.join(SEGMENTS)}")
+    missing = [s for s in SEGMENTS if s not in segs]
+    extra = sorted(set(segs) - set(SEGMENTS))
+    if missing or extra:
+        raise err("", "", f"segments: missing {missing}, unknown {extra}; expected exactly {list(SEGMENTS)}"
+                  if missing else f"segments: unknown {extra}; expected {list(SEGMENTS)}")
+    for name, sg in segs.items():
+        _check_segment(name, sg, lambda msg, k="", n=name: err(f"segments.{n}", k, f"segment {n!r}: {msg}"), lines)
+    known = set(required) | set(optional)
+    for name, sg in segs.items():
+        for r in sg.get("rotate", []):
+            a = r.get("angle")
+            if isinstance(a, str) and a.lstrip("-") not in known:
+                raise err(f"segments.{name}", "rotate", f"segment {name!r}: rotation angle {a!r} is no measurement of "
+                          f"[measurements] (known: {sorted(known)})")
+    return MarkerSet(name=str(doc.get("name", Path(filename).stem)), path=filename, required=tuple(required),
+                     optional={k: float(v) for k, v in optional.items()}, points=points, segments=segs, lines=lines)
+
+
+def _check_point(key: str, p: Any, err: Any) -> None:
+    if not isinstance(p, dict):
+        raise err("expected an inline table, e.g. { midpoint = [\"LASI\", \"RASI\"] }")
+    kinds = [k for k in POINT_KINDS if k in p]
+    if len(kinds) != 1:
+        raise err(f"expected exactly one of {list(POINT_KINDS)}, got {sorted(p)}")
+    kind = kinds[0]
+    allowed = {"marker": {"marker"}, "midpoint": {"midpoint"},
+               "offset": {"offset", "toward", "distance", "scale"},
+               "regression": {"regression", "frame", "origin"},
+               "chord": {"chord", "joint", "wand", "width", "rotation"}}[kind]
+    extra = sorted(set(p) - allowed)
+    if extra:
+        raise err(f"unknown field(s) {extra} for a {kind} point (expected {sorted(allowed)})")
+    if kind == "midpoint" and not (isinstance(p["midpoint"], list) and len(p["midpoint"]) >= 2
+                                   and all(isinstance(x, str) for x in p["midpoint"])):
+        raise err("midpoint: expected a list of two or more point or marker names")
+    if kind == "regression":
+        if p["regression"] not in REGRESSIONS:
+            raise err(f"regression {p['regression']!r}: expected one of {list(REGRESSIONS)}")
+        for f in ("frame", "origin"):
+            if not isinstance(p.get(f), str):
+                raise err(f"regression: field {f!r} missing (the pelvis segment and its mid-ASIS point)")
+    if kind == "chord":
+        for f in ("joint", "wand", "width"):
+            if not isinstance(p.get(f), str):
+                raise err(f"chord: field {f!r} missing (joint: the proximal joint centre, wand: the marker of the "
+                          "plane, width: the joint's width measurement)")
+    if kind == "offset":
+        for f in ("toward", "distance"):
+            if f not in p:
+                raise err(f"offset: field {f!r} missing")
+
+
+def _check_segment(name: str, sg: Any, err: Any, lines: Dict[Tuple[str, str], str]) -> None:
+    if not isinstance(sg, dict):
+        raise err("expected a table")
+    extra = sorted(set(sg) - {"origin", "primary", "secondary", "rotate"})
+    if extra:
+        raise MarkerSetError(err(f"unknown field(s) {extra} (expected origin, primary, secondary, rotate)").args[0])
+    for f in ("origin", "primary", "secondary"):
+        if f not in sg:
+            raise err(f"field {f!r} missing")
+    if not isinstance(sg["origin"], str):
+        raise err("origin: expected a point or marker name")
+    axes = []
+    for f in ("primary", "secondary"):
+        d = sg[f]
+        if not isinstance(d, dict) or d.get("axis") not in AXES:
+            raise err(f"{f}: expected {{ axis = one of {list(AXES)}, from = POINT, to = POINT }} or "
+                      "{ axis = ..., segment = NAME, along = AXIS }")
+        if name == "pelvis" and d["axis"] in ("lateral", "medial"):
+            raise err(f"{f}: axis {d['axis']!r} needs a side; the pelvis is one for both")
+        if not (("from" in d and "to" in d) or ("segment" in d and d.get("along") in AXES)):
+            raise err(f"{f}: expected from/to points or segment/along")
+        if "segment" in d and d["segment"] not in SEGMENTS:
+            raise err(f"{f}: segment {d['segment']!r}: expected one of {list(SEGMENTS)}")
+        axes.append(d["axis"].lstrip("-").replace("lateral", "Z").replace("medial", "Z"))
+    if axes[0] == axes[1]:
+        raise err(f"primary and secondary both give axis {axes[0]}: expected two different axes")
+    for r in sg.get("rotate", []):
+        if not (isinstance(r, dict) and r.get("axis") in ("X", "Y", "Z") and isinstance(r.get("angle"), (str, int, float))):
+            raise err("rotate: expected a list of { axis = \"X\" | \"Y\" | \"Z\", angle = MEASUREMENT or number (rad) }")
+
+
+def _axis(token: str, side: Optional[str]) -> Tuple[int, float]:
+    if token in ("lateral", "medial"):
+        return 2, (1.0 if token == "lateral" else -1.0) * (1.0 if side == "right" else -1.0)
+    return "XYZ".index(token.lstrip("-")), -1.0 if token.startswith("-") else 1.0
+
+
+def frame_from_axes(a: int, u: np.ndarray, b: int, v: np.ndarray) -> np.ndarray:
+    """(T, 3, 3) columns X, Y, Z: axis ``a`` along ``u`` exactly, axis ``b`` along ``v`` made
+    orthogonal, the third the right-handed completion; NaN where degenerate."""
+    A = unit(u)
+    B = unit(v - np.sum(v * A, -1, keepdims=True) * A, 1e-12)
+    c = 3 - a - b
+    out = np.empty(u.shape[:-1] + (3, 3))
+    out[..., a], out[..., b] = A, B
+    out[..., c] = np.cross(A, B) if (b - a) % 3 == 1 else np.cross(B, A)
+    return out
+
+
+class _Evaluation:
+    """One leg's points and frames from a marker set, lazily, with what is missing recorded."""
+
+    def __init__(self, ms: MarkerSet, markers: Dict[str, np.ndarray], processing: Dict[str, float],
+                 overrides: Dict[str, float], T: int) -> None:
+        self.ms, self.markers, self.processing, self.overrides, self.T = ms, markers, processing, overrides, T
+        self.missing_markers: Dict[str, List[str]] = {}
+        self.missing_measures: Dict[str, List[str]] = {}
+        self.notes: List[Note] = []
+        self._points: Dict[str, np.ndarray] = {}
+        self._axes: Dict[Tuple[str, str], np.ndarray] = {}
+        self._stack: List[str] = []
+
+    # -- names -------------------------------------------------------------------------------------------
+    def measure(self, name: str, side: str, user: str) -> float:
+        s = SIDE_LETTER[side]
+        for key in (s + name, name):
+            for src in (self.overrides, self.processing):
+                if key in src and np.isfinite(src[key]):
+                    return float(src[key])
+        if name in self.ms.optional:
+            v = self.ms.optional[name]
+            if np.isfinite(v):
+                self._note(info(f"marker set {self.ms.name!r}: {s}{name} not in PROCESSING: {v:g} (the default)"))
+            return v
+        self.missing_measures.setdefault(s + name, []).append(user)
+        return float("nan")
+
+    def _note(self, n: Note) -> None:
+        if n not in self.notes:
+            self.notes.append(n)
+
+    def point(self, name: str, user: str) -> np.ndarray:
+        if name in self._points:
+            return self._points[name]
+        key, side = name, None
+        if name not in self.ms.points and len(name) > 1 and name[0] in "RL" and "{S}" + name[1:] in self.ms.points:
+            key, side = "{S}" + name[1:], "right" if name[0] == "R" else "left"
+        if key not in self.ms.points:
+            if name in self.markers:
+                return self.markers[name]
+            self.missing_markers.setdefault(name, []).append(user)
+            return np.full((self.T, 3), np.nan)
+        if name in self._stack:
+            raise MarkerSetError(f"{self.ms.where('points', key)}: point {key!r} depends on itself "
+                                 f"({' → '.join(self._stack + [name])})")
+        self._stack.append(name)
+        try:
+            out = self._build(key, self.ms.points[key], side)
+        finally:
+            self._stack.pop()
+        self._points[name] = out
+        return out
+
+    def _sub(self, text: str, side: Optional[str]) -> str:
+        if "{S}" in text and side is None:
+            raise MarkerSetError(f"{self.ms.path}: {text!r} has {{S}} where no side is known (in a point or segment "
+                                 "common to both sides)")
+        return text.replace("{S}", SIDE_LETTER[side]) if side else text
+
+    def _build(self, key: str, p: Dict[str, Any], side: Optional[str]) -> np.ndarray:
+        user = f"point {key!r} ({self.ms.where('points', key)})"
+        P = lambda n: self.point(self._sub(n, side), user)  # noqa: E731
+        if "marker" in p:
+            return P(p["marker"])
+        if "midpoint" in p:
+            return np.mean([P(n) for n in p["midpoint"]], axis=0)
+        if "offset" in p:
+            start = P(p["offset"])
+            terms = p["distance"] if isinstance(p["distance"], list) else [p["distance"]]
+            if side is None:
+                raise MarkerSetError(f"{self.ms.where('points', key)}: point {key!r}: an offset point needs a side ({{S}})")
+            d = sum(float(t) if isinstance(t, (int, float)) else self.measure(str(t), side, user) for t in terms)
+            return start + unit(P(p["toward"]) - start) * d * float(p.get("scale", 1.0)) / 1000
+        if side is None:
+            raise MarkerSetError(f"{self.ms.where('points', key)}: point {key!r}: a {'chord' if 'chord' in p else 'regression'} "
+                                 "point belongs to one side: name it \"{S}...\"")
+        if "regression" in p:
+            return self._regression(p, side, user, P)
+        M, J, W = P(p["chord"]), P(p["joint"]), P(p["wand"])
+        width = self.measure(p["width"], side, user)
+        md = self.measure("MarkerDiameter", side, user)
+        beta = self.measure(p["rotation"], side, user) if "rotation" in p else 0.0
+        return chord(J, M, W, (width + md) / 2000, beta if side == "right" else -beta)
+
+    def _regression(self, p: Dict[str, Any], side: str, user: str, P: Any) -> np.ndarray:
+        R = self.axes(p["frame"], side, user)
+        origin = P(p["origin"])
+        kind = p["regression"]
+        ra, la = self.point("RASI", user), self.point("LASI", user)
+        with np.errstate(invalid="ignore"):
+            width = np.linalg.norm(ra - la, axis=1) * 1000
+        if kind == "harrington":
+            with np.errstate(invalid="ignore"):
+                depth = np.linalg.norm(origin - (self.point("RPSI", user) + self.point("LPSI", user)) / 2, axis=1) * 1000
+            loc = harrington_offsets(width, depth, side)
+        else:
+            ia = self.measure("InterAsisDistance", side, user)
+            if not np.isfinite(ia):
+                ia = float(np.nanmedian(width)) if np.isfinite(width).any() else float("nan")
+                self._note(info(f"marker set {self.ms.name!r}: InterAsisDistance not in PROCESSING: {ia:.1f} mm "
+                                "(the median RASI-LASI distance of the trial)"))
+            if kind == "bell":
+                loc = np.broadcast_to(bell_offsets(ia, side), (self.T, 3))
+            else:
+                legs = {sd: self.measure("LegLength", sd, user) for sd in SIDE_LETTER}
+                atd = self.measure("AsisTrocanterDistance", side, user)
+                if not np.isfinite(atd):
+                    atd = asis_trochanter_regression(legs[side])
+                    self._note(info(f"marker set {self.ms.name!r}: {SIDE_LETTER[side]}AsisTrocanterDistance not in "
+                                    f"PROCESSING: {atd:.1f} mm (0.1288 LegLength - 48.56)"))
+                md = self.measure("MarkerDiameter", side, user)
+                loc = np.broadcast_to(davis_offsets((legs["right"] + legs["left"]) / 2, ia, atd, md, side), (self.T, 3))
+        return origin + np.einsum("tij,tj->ti", R, loc)
+
+    def axes(self, segment: str, side: Optional[str], user: str) -> np.ndarray:
+        side = None if segment == "pelvis" else side
+        memo = (segment, side or "")
+        if memo in self._axes:
+            return self._axes[memo]
+        sg = self.ms.segments[segment]
+        me = f"segment {segment!r} ({self.ms.where('segments.' + segment)})"
+        vecs = []
+        for f in ("primary", "secondary"):
+            d = sg[f]
+            a, sign = _axis(d["axis"], side)
+            if "segment" in d:
+                b, s2 = _axis(d["along"], side)
+                v = self.axes(d["segment"], side, me)[:, :, b] * s2
+            else:
+                v = self.point(self._sub(d["to"], side), me) - self.point(self._sub(d["from"], side), me)
+            vecs.append((a, sign * v))
+        (a, u), (b, v) = vecs
+        R = frame_from_axes(a, u, b, v)
+        for r in sg.get("rotate", []):
+            ang = r["angle"]
+            if isinstance(ang, str):
+                val = self.measure(ang.lstrip("-"), side or "right", me) * (-1.0 if ang.startswith("-") else 1.0)
+            else:
+                val = float(ang)
+            if side == "left" and r["axis"] in ("X", "Y"):
+                val = -val
+            R = R @ rotation(r["axis"], val)
+        self._axes[memo] = R
+        return R
+
+
+def build_leg(ms: MarkerSet, markers: Dict[str, np.ndarray], processing: Dict[str, float], side: str,
+              T: int, overrides: Optional[Dict[str, float]] = None, where: str = "") -> Tuple[Dict[str, np.ndarray], List[Note]]:
+    """The frames of one leg from the marker set ``ms``: ``R_pelvis``, ``R_thigh``, ``R_shank``,
+    ``R_foot`` (T, 3, 3) and the segments' origins ``p_*`` (T, 3) ICS, with notes.
+
+    ``markers`` name → (T, 3) m; ``processing`` the subject measurements (PROCESSING group,
+    name → number, mm and rad), ``overrides`` the user's (same names, e.g. ``MarkerDiameter``,
+    ``RKneeWidth``). Markers the set needs and the trial lacks, and measurements without a
+    value: one :class:`MarkerSetError` (markers) or :class:`DataError` (measurements) naming
+    them all, where the set uses them, and ``where`` (the trial)."""
+    ev = _Evaluation(ms, markers, processing, dict(overrides or {}), T)
+    for name in ms.required:
+        ev.measure(name, side, f"[measurements] ({ms.where('measurements', 'required')})")
+        if name == "LegLength" and any("regression" in p and p["regression"] == "davis" for p in ms.points.values()):
+            ev.measure(name, "left" if side == "right" else "right", "the Davis hip centre (mean leg length)")
+    out: Dict[str, np.ndarray] = {}
+    for seg in SEGMENTS:
+        user = f"segment {seg!r} ({ms.where('segments.' + seg)})"
+        out[f"R_{seg}"] = ev.axes(seg, side, user)
+        out[f"p_{seg}"] = ev.point(ev._sub(ms.segments[seg]["origin"], None if seg == "pelvis" else side), user)
+    if ev.missing_markers:
+        parts = [f"{m} (for {', '.join(dict.fromkeys(u))})" for m, u in ev.missing_markers.items()]
+        raise MarkerSetError(f"{where}: the marker set {ms.name!r} ({ms.path}) needs the marker(s) "
+                             f"{', '.join(ev.missing_markers)}, not in the trial ({len(markers)} points: "
+                             f"{', '.join(list(markers)[:15])}…): {'; '.join(parts)}")
+    if ev.missing_measures:
+        raise DataError(f"{where}: the subject measurement(s) {', '.join(sorted(ev.missing_measures))} are not in "
+                        f"the file's PROCESSING group, and the marker set {ms.name!r} ({ms.path}) needs them "
+                        "(mm, angles in rad): give them (read_c3d(..., measurements={'NAME': value}), gidsym run "
+                        "--measurement NAME=VALUE)")
+    return out, ev.notes
+
+
+def processing_values(params: Dict[str, Any]) -> Dict[str, float]:
+    """The numeric parameters of a C3D file's ``PROCESSING`` group (name → first value)."""
+    g = next((v for k, v in params.items() if k.upper() == "PROCESSING" and isinstance(v, dict)), {})
+    out: Dict[str, float] = {}
+    for k, v in g.items():
+        if isinstance(v, dict) and "value" in v:
+            try:
+                a = np.ravel(np.asarray(v["value"], float))
+            except (TypeError, ValueError):
+                continue
+            if a.size:
+                out[k] = float(a[0])
+    return out
+
+
+def nan_note(leg: Dict[str, np.ndarray], side: str, ms: MarkerSet) -> List[Note]:
+    """A warning per segment whose frame is NaN at some frames (marker gaps)."""
+    out = []
+    for seg in SEGMENTS:
+        bad = ~np.isfinite(leg[f"R_{seg}"]).all(axis=(1, 2)) | ~np.isfinite(leg[f"p_{seg}"]).all(axis=1)
+        if bad.any():
+            out.append(warning(f"{side} {seg} ({ms.name}): {int(bad.sum())} frame(s) without a frame (markers missing)"))
+    return out
