@@ -147,7 +147,22 @@ def cmd_info(args: argparse.Namespace) -> int:
 def _c3d_args(args: argparse.Namespace) -> dict:
     """``gidsym run``'s C3D reading options (:func:`gidsym.lab.runner.c3d_options`)."""
     return {"body_mass": args.body_mass, "height": args.height, "static": args.static,
-            "plate_units": args.plate_units, "plates": args.plates}
+            "plate_units": args.plate_units, "plates": args.plates, "frames": args.frames,
+            "measurements": _measurements(args.measurement or [])}
+
+
+def _measurements(items: list) -> dict | None:
+    """``--measurement NAME=VALUE`` items → ``{NAME: VALUE}`` (None when none given)."""
+    out = {}
+    for item in items:
+        name, eq, value = str(item).partition("=")
+        try:
+            out[name.strip()] = float(value)
+        except ValueError:
+            raise GidsymError(f"--measurement {item!r}: expected NAME=VALUE, e.g. MarkerDiameter=9.5 (mm, rad)") from None
+        if not (eq and name.strip()):
+            raise GidsymError(f"--measurement {item!r}: expected NAME=VALUE, e.g. MarkerDiameter=9.5")
+    return out or None
 
 
 def _add_c3d_args(p: argparse.ArgumentParser) -> None:
@@ -159,6 +174,12 @@ def _add_c3d_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--plate-units", metavar="FORCE[,MOMENT]",
                    help="units of the plates' channels when their labels are not units or wrong: N (N and N × the "
                         "point unit, what ANALOG:SCALE gives), N,Nmm, N,Nm, kN,Nm")
+    p.add_argument("--frames", default="axis-points", metavar="axis-points|markers|plug-in-gait|isb|FILE.toml",
+                   help="segment frames of a C3D trial: the stored axis points (default), a preset marker set "
+                        "(plug-in-gait: CGM1.0 rebuilt from markers and PROCESSING; isb) or a marker-set file")
+    p.add_argument("--measurement", action="append", metavar="NAME=VALUE",
+                   help="a subject measurement the marker set needs, instead of PROCESSING's (mm, angles in rad), "
+                        "e.g. MarkerDiameter=9.5 or RKneeWidth=105; repeatable")
     p.add_argument("--plates", metavar="K=SIDE[,...]",
                    help="which foot stands on which plate, e.g. 1=left,2=right (others: none); default: decided "
                         "from the feet's markers and the centre of pressure")
@@ -177,6 +198,10 @@ def cmd_run(args: argparse.Namespace) -> int:
                              backend=args.backend, side=args.side, plots=not args.no_plots,
                              uncertainty=runner.parse_uncertainty(args.uncertainty or []), **_c3d_args(args))
     runner.user_chain(opts)  # a bad chain file fails once, here, not once per trial
+    if opts.frames not in ("axis-points", "markers"):  # a bad marker set likewise
+        from .lab.markerset import load_markerset
+
+        load_markerset(opts.frames)
     progress = runner.Progress(len(paths)) if len(paths) > 1 else None
     reports = runner.run_many(paths, opts, jobs=max(1, args.jobs), progress=progress)
     out, err = runner.summarise(reports)

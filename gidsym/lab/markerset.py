@@ -153,7 +153,7 @@ def parse_markerset(text: str, filename: str = "<string>") -> MarkerSet:
         raise err("", "", f"segments: missing {missing}, unknown {extra}; expected exactly {list(SEGMENTS)}"
                   if missing else f"segments: unknown {extra}; expected {list(SEGMENTS)}")
     for name, sg in segs.items():
-        _check_segment(name, sg, lambda msg, k="", n=name: err(f"segments.{n}", k, f"segment {n!r}: {msg}"), lines)
+        _check_segment(name, sg, lambda msg, k="", n=name: err(f"segments.{n}", k, f"segment {n!r}: {msg}"))
     known = set(required) | set(optional)
     for name, sg in segs.items():
         for r in sg.get("rotate", []):
@@ -199,12 +199,12 @@ def _check_point(key: str, p: Any, err: Any) -> None:
                 raise err(f"offset: field {f!r} missing")
 
 
-def _check_segment(name: str, sg: Any, err: Any, lines: Dict[Tuple[str, str], str]) -> None:
+def _check_segment(name: str, sg: Any, err: Any) -> None:
     if not isinstance(sg, dict):
         raise err("expected a table")
     extra = sorted(set(sg) - {"origin", "primary", "secondary", "rotate"})
     if extra:
-        raise MarkerSetError(err(f"unknown field(s) {extra} (expected origin, primary, secondary, rotate)").args[0])
+        raise err(f"unknown field(s) {extra} (expected origin, primary, secondary, rotate)", extra[0])
     for f in ("origin", "primary", "secondary"):
         if f not in sg:
             raise err(f"field {f!r} missing")
@@ -215,16 +215,16 @@ def _check_segment(name: str, sg: Any, err: Any, lines: Dict[Tuple[str, str], st
         d = sg[f]
         if not isinstance(d, dict) or d.get("axis") not in AXES:
             raise err(f"{f}: expected {{ axis = one of {list(AXES)}, from = POINT, to = POINT }} or "
-                      "{ axis = ..., segment = NAME, along = AXIS }")
+                      "{ axis = ..., segment = NAME, along = AXIS }", f)
         if name == "pelvis" and d["axis"] in ("lateral", "medial"):
-            raise err(f"{f}: axis {d['axis']!r} needs a side; the pelvis is one for both")
+            raise err(f"{f}: axis {d['axis']!r} needs a side; the pelvis is one for both", f)
         if not (("from" in d and "to" in d) or ("segment" in d and d.get("along") in AXES)):
-            raise err(f"{f}: expected from/to points or segment/along")
+            raise err(f"{f}: expected from/to points or segment/along", f)
         if "segment" in d and d["segment"] not in SEGMENTS:
-            raise err(f"{f}: segment {d['segment']!r}: expected one of {list(SEGMENTS)}")
+            raise err(f"{f}: segment {d['segment']!r}: expected one of {list(SEGMENTS)}", f)
         axes.append(d["axis"].lstrip("-").replace("lateral", "Z").replace("medial", "Z"))
     if axes[0] == axes[1]:
-        raise err(f"primary and secondary both give axis {axes[0]}: expected two different axes")
+        raise err(f"primary and secondary both give axis {axes[0]}: expected two different axes", "secondary")
     for r in sg.get("rotate", []):
         if not (isinstance(r, dict) and r.get("axis") in ("X", "Y", "Z") and isinstance(r.get("angle"), (str, int, float))):
             raise err("rotate: expected a list of { axis = \"X\" | \"Y\" | \"Z\", angle = MEASUREMENT or number (rad) }")

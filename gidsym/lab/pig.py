@@ -25,8 +25,6 @@ Vicon Nexus and pyCGM2 store ``ThighRotation``, ``ShankRotation``, ``TibialTorsi
 
 from __future__ import annotations
 
-from typing import Dict
-
 import numpy as np
 
 from .arrays import unit
@@ -125,9 +123,3 @@ def rotation(axis: str, angle: float) -> np.ndarray:
     M[j, j] = M[k, k] = c
     M[k, j], M[j, k] = s, -s
     return M
-
-
-def mean_ignoring_nan(values: Dict[str, float]) -> float:
-    """The mean of the finite values (NaN when none)."""
-    v = [x for x in values.values() if np.isfinite(x)]
-    return float(np.mean(v)) if v else float("nan")

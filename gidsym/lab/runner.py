@@ -67,6 +67,9 @@ class RunOptions:
     static: Optional[str] = None
     plate_units: Optional[str] = None
     plates: Optional[str] = None
+    #: segment frames (``read_c3d(frames=)``) and subject measurements for a marker set
+    frames: str = "axis-points"
+    measurements: Optional[Dict[str, float]] = None
 
 
 def parse_uncertainty(specs: List[str]) -> Tuple[Tuple[str, str], ...]:
@@ -174,7 +177,8 @@ def c3d_options(opts: RunOptions) -> Dict[str, Any]:
     """The keywords of ``gidsym.read_c3d`` that ``gidsym run``'s options give (``--body-mass``,
     ``--height``, ``--static``, ``--plate-units``, ``--plates``); those not given are left out."""
     kw = {"body_mass": opts.body_mass, "height": opts.height, "static": opts.static,
-          "plate_units": opts.plate_units, "plates": opts.plates}
+          "plate_units": opts.plate_units, "plates": opts.plates, "measurements": opts.measurements,
+          "frames": None if opts.frames == "axis-points" else opts.frames}
     return {k: v for k, v in kw.items() if v is not None}
 
 

@@ -1,0 +1,279 @@
+"""Marker-set files and Plug-in Gait (CGM1.0) rebuilt from markers (issue 13): the chord
+function on an analytic case, walk.c3d's rebuilt frames against the axis points and joint
+centres the file stores, the joint moments against the axis-points path, and one clear error
+per bad marker-set file, missing marker and missing measurement (C3D files written by ezc3d)."""
+
+import numpy as np
+import pytest
+from tests.helpers import DATA
+
+import gidsym
+from gidsym import DataError
+from gidsym.lab.c3d import C3DFile, _leg_axis_points
+from gidsym.lab.markerset import MarkerSetError, build_leg, load_markerset, parse_markerset, presets, processing_values
+from gidsym.lab.pig import chord, davis_offsets, signed_angle
+
+WALK = DATA / "walk.c3d"
+needs_walk = pytest.mark.skipif(not WALK.is_file(), reason=f"{WALK} is absent (the Kinetics Toolkit sample)")
+TOOLBOX = dict(derivatives="differentiate-then-filter", cutoff_hz=6.0, order=4)
+#: walk.c3d was processed with 9.5 mm markers: |KNE − KJC| = (KneeWidth + 9.5) / 2 = 59.25 mm on
+#: both knees and |ANK − AJC| = (AnkleWidth + 9.5) / 2 on both ankles; the file does not store it.
+WALK_MARKERS = {"MarkerDiameter": 9.5}
+SEGS = ("pelvis", "thigh", "shank", "foot")
+
+
+def _rot(axis, a):
+    n = np.asarray(axis, float) / np.linalg.norm(axis)
+    K = np.array([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
+    return np.eye(3) + np.sin(a) * K + (1 - np.cos(a)) * K @ K
+
+
+@pytest.mark.parametrize("beta", [0.0, 0.3, -1.75, 2.5])
+def test_chord_analytic(beta):
+    # K at the origin, J above it, M at δ along +x (⟂ J − K), the wand at the angle β from M about J − K
+    d = 0.06
+    K = np.zeros(3)
+    J = np.array([0.0, 0.4, 0.0])
+    M = np.array([d, 0.0, 0.0])
+    W = _rot(J - K, -beta) @ np.array([0.09, 0.0, 0.0]) + np.array([0.0, 0.2, 0.0])
+    T = 3
+    k = chord(np.tile(J, (T, 1)), np.tile(M, (T, 1)), np.tile(W, (T, 1)), d, beta)
+    assert np.max(np.abs(k - K)) < 1e-12
+    assert abs(signed_angle(J - K, W - K, M - K) - beta) < 1e-12
+    miss = np.tile(M, (T, 1))
+    miss[1] = np.nan
+    out = chord(np.tile(J, (T, 1)), miss, np.tile(W, (T, 1)), d, beta)
+    assert np.isnan(out[1]).all() and np.max(np.abs(out[[0, 2]] - K)) < 1e-12
+
+
+def test_davis_hand_computed():
+    # Davis et al. 1991 with L̄ = 900, ATD = 60, IAD = 250, 14 mm markers: C = 88.2
+    C, mm = 0.115 * 900 - 15.3, 7.0
+    x = C * np.cos(0.5) * np.sin(0.314) - (60 + mm) * np.cos(0.314)
+    y = -C * np.cos(0.5) * np.cos(0.314) - (60 + mm) * np.sin(0.314)
+    z = 125 - C * np.sin(0.5)
+    assert np.allclose(davis_offsets(900, 250, 60, 14, "right"), np.array([x, y, z]) / 1000, rtol=0, atol=1e-15)
+    assert np.allclose(davis_offsets(900, 250, 60, 14, "left"), np.array([x, y, -z]) / 1000, rtol=0, atol=1e-15)
+
+
+def _angle_mm(leg, ref, seg):
+    rel = np.einsum("tji,tjk->tik", leg[f"R_{seg}"], ref[f"R_{seg}"])
+    ang = np.degrees(np.arccos(np.clip((np.trace(rel, axis1=1, axis2=2) - 1) / 2, -1, 1)))
+    mm = np.linalg.norm(leg[f"p_{seg}"] - ref[f"p_{seg}"], axis=1) * 1000
+    return float(np.nanmax(ang)), float(np.nanmax(mm))
+
+
+#: Largest differences (deg, mm) of the rebuilt frames from walk.c3d's axis points, measured
+#: (issue 13 note) and allowed with a margin. Pelvis and thigh: the file's own numbers (float32
+#: points). Shank and foot: the file's ankle centre (written by pyCGM2, marker set
+#: 'pyCGM2-LowerLimb_CGM21', not Vicon's Plug-in Gait) is 6.9 mm (right) / 8.0 mm (left) from
+#: the chord function's: its ANK − AJC is not perpendicular to AJC − KJC (79° and 77°), so the
+#: shank turns by 0.10° / 0.13° and the foot, whose long axis runs AJC → TOE, by 3.4° / 3.7°.
+#: With the file's ankle centre every segment matches to 1e-4° (test below).
+WALK_LIMITS = {"pelvis": (0.001, 0.001), "thigh": (0.001, 0.001), "shank": (0.2, 0.001), "foot": (4.0, 9.0)}
+
+
+@pytest.fixture(scope="module")
+def walk_file():
+    return C3DFile(WALK)
+
+
+@needs_walk
+@pytest.mark.parametrize("side", ["right", "left"])
+def test_walk_plug_in_gait_frames_match_the_stored_axis_points(walk_file, side):
+    f = walk_file
+    leg, notes = build_leg(load_markerset("plug-in-gait"), f.points, processing_values(f.params), side, f.T, WALK_MARKERS)
+    ref = _leg_axis_points(f, side[0].upper())
+    for seg in SEGS:
+        deg, mm = _angle_mm(leg, ref, seg)
+        lim_deg, lim_mm = WALK_LIMITS[seg]
+        assert deg < lim_deg and mm < lim_mm, (side, seg, deg, mm)
+    s = side[0].upper()
+    kjc = np.linalg.norm(leg["p_shank"] - f.points[f"{s}KJC"], axis=1) * 1000
+    assert np.nanmax(kjc) < 0.001  # the chord function reproduces the stored knee centre
+    assert not notes  # every measurement from PROCESSING or given
+
+
+@needs_walk
+def test_walk_with_the_files_ankle_centre_every_segment_matches(walk_file, tmp_path):
+    f = walk_file
+    from pathlib import Path
+
+    src = Path(load_markerset("plug-in-gait").path).read_text()
+    line = next(ln for ln in src.splitlines() if ln.startswith('"{S}AJC"'))
+    p = tmp_path / "pig_stored_ajc.toml"
+    # the stored ankle centre under another name (a point "{S}AJC" hides the marker RAJC)
+    p.write_text(src.replace(line, '"{S}AJC" = { marker = "{S}AJC_STORED" }'))
+    pts = dict(f.points, RAJC_STORED=f.points["RAJC"], LAJC_STORED=f.points["LAJC"])
+    for side in ("right", "left"):
+        leg, _ = build_leg(load_markerset(p), pts, processing_values(f.params), side, f.T, WALK_MARKERS)
+        ref = _leg_axis_points(f, side[0].upper())
+        for seg in SEGS:
+            deg, mm = _angle_mm(leg, ref, seg)
+            assert deg < 1e-3 and mm < 1e-3, (side, seg, deg, mm)
+
+
+@needs_walk
+def test_walk_plug_in_gait_moments_match_the_axis_points_path():
+    for side in ("right", "left"):
+        a = gidsym.process(gidsym.read_c3d(WALK, side=side), **TOOLBOX)
+        b = gidsym.process(gidsym.read_c3d(WALK, side=side, frames="plug-in-gait", measurements=WALK_MARKERS), **TOOLBOX)
+        for i, joint in enumerate(("ankle", "knee", "hip")):
+            for k in range(3):
+                x, y = a.M[:, i, k], b.M[:, i, k]
+                ok = np.isfinite(x) & np.isfinite(y)
+                assert ok.sum() > 100
+                r = np.corrcoef(x[ok], y[ok])[0, 1]
+                assert r > 0.99, (side, joint, k, r)
+
+
+def _rewrite(tmp_path, name, edit):
+    import ezc3d
+
+    c = ezc3d.c3d(str(WALK))
+    units = c["parameters"]["ANALOG"]["UNITS"]["value"]  # 'mm/s²' is stored in a non-UTF-8 code page
+    c["parameters"]["ANALOG"]["UNITS"]["value"] = [u.encode("ascii", "replace").decode() for u in units]
+    edit(c)
+    out = tmp_path / name
+    c.write(str(out))
+    return out
+
+
+@needs_walk
+def test_missing_measurements_one_error_naming_them(tmp_path):
+    def drop(c):
+        for k in ("RKneeWidth", "LAnkleWidth", "RStaticPlantFlex"):
+            del c["parameters"]["PROCESSING"][k]
+
+    p = _rewrite(tmp_path, "no_widths.c3d", drop)
+    with pytest.raises(DataError) as e:
+        gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=WALK_MARKERS)
+    msg = str(e.value)
+    assert "RKneeWidth" in msg and "RStaticPlantFlex" in msg and "no_widths.c3d" in msg and "--measurement" in msg
+    assert "LAnkleWidth" not in msg  # the left leg is not the one asked for
+    t = gidsym.read_c3d(p, side="right", frames="plug-in-gait",
+                        measurements=dict(WALK_MARKERS, RKneeWidth=109.0, RStaticPlantFlex=0.31348953))
+    assert any("left leg: no frames" in str(n) for n in t.notes)  # its LAnkleWidth is missing
+    assert np.isfinite(t.R).any()
+
+
+@needs_walk
+def test_missing_marker_one_error_naming_it_and_its_users(tmp_path):
+    def rename(c):
+        labels = c["parameters"]["POINT"]["LABELS"]["value"]
+        c["parameters"]["POINT"]["LABELS"]["value"] = [("XTHI" if x == "RTHI" else x) for x in labels]
+
+    p = _rewrite(tmp_path, "no_rthi.c3d", rename)
+    with pytest.raises(MarkerSetError) as e:
+        gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=WALK_MARKERS)
+    msg = str(e.value)
+    assert "needs the marker(s) RTHI" in msg and "point '{S}KJC'" in msg and "plug-in-gait.toml:" in msg
+
+
+@needs_walk
+def test_marker_gap_is_nan_frames_and_a_note(tmp_path):
+    def gap(c):
+        labels = c["parameters"]["POINT"]["LABELS"]["value"]
+        i = labels.index("RTOE")
+        c["data"]["points"][:3, i, 40:45] = 0.0  # (0, 0, 0): missing
+        c["data"]["points"][3, i, 40:45] = -1.0
+
+    p = _rewrite(tmp_path, "gap.c3d", gap)
+    t = gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=WALK_MARKERS)
+    bad = ~np.isfinite(t.R[:, 0]).all(axis=(1, 2))
+    assert np.flatnonzero(bad).tolist() == list(range(40, 45))
+    assert np.isfinite(t.R[:, 1:]).all(axis=(2, 3))[~np.isnan(C3DFile(WALK).points["RTHI"][:, 0])].all()
+    assert any("right foot (plug-in-gait): 5 frame(s)" in str(n) for n in t.notes)
+
+
+# -- marker-set files ------------------------------------------------------------------------------------------
+GOOD = '''name = "t"
+[points]
+MASI = { midpoint = ["LASI", "RASI"] }
+MPSI = { midpoint = ["LPSI", "RPSI"] }
+"{S}HJC" = { regression = "bell", frame = "pelvis", origin = "MASI" }
+"{S}KJC" = { midpoint = ["{S}KNE", "{S}KNM"] }
+"{S}AJC" = { midpoint = ["{S}ANK", "{S}MED"] }
+[segments.pelvis]
+origin = "MASI"
+primary = { axis = "Z", from = "LASI", to = "RASI" }
+secondary = { axis = "X", from = "MPSI", to = "MASI" }
+[segments.thigh]
+origin = "{S}HJC"
+primary = { axis = "Y", from = "{S}KJC", to = "{S}HJC" }
+secondary = { axis = "lateral", from = "{S}KNM", to = "{S}KNE" }
+[segments.shank]
+origin = "{S}KJC"
+primary = { axis = "Y", from = "{S}AJC", to = "{S}KJC" }
+secondary = { axis = "lateral", from = "{S}MED", to = "{S}ANK" }
+[segments.foot]
+origin = "{S}AJC"
+primary = { axis = "X", from = "{S}HEE", to = "{S}TOE" }
+secondary = { axis = "Z", segment = "shank", along = "Z" }
+'''
+
+
+@pytest.mark.parametrize("old, new, match", [
+    ('secondary = { axis = "lateral", from = "{S}KNM"', 'secondary = { axis = "sideways", from = "{S}KNM"',
+     r"f\.toml:15: segment 'thigh': secondary: expected \{ axis = one of"),
+    ('"{S}HJC" = { regression = "bell"', '"{S}HJC" = { regression = "hara"', r"f\.toml:5: point '\{S\}HJC': regression 'hara'"),
+    ('"{S}KJC" = { midpoint', '"{S}KJC" = { middle', r"f\.toml:6: point '\{S\}KJC': expected exactly one of"),
+    ("[segments.foot]", "[segments.toes]", r"f\.toml: segments: missing \['foot'\], unknown \['toes'\]"),
+    ('secondary = { axis = "X", from = "MPSI"', 'secondary = { axis = "lateral", from = "MPSI"',
+     r"f\.toml:11: segment 'pelvis': secondary: axis 'lateral' needs a side"),
+    ('primary = { axis = "X", from = "{S}HEE"', 'primary = { axis = "Z", from = "{S}HEE"',
+     r"f\.toml:23: segment 'foot': primary and secondary both give axis Z"),
+    ('name = "t"', 'name = "t"\nunits = "mm"', r"f\.toml:2: unknown top-level key\(s\) \['units'\]"),
+    ("origin = \"{S}KJC\"\n", "origin = \"{S}KJC\"\nrotate = [{ axis = \"Y\", angle = \"Twist\" }]\n",
+     r"f\.toml:1[0-9]: segment 'shank': rotation angle 'Twist' is no measurement"),
+])
+def test_bad_markerset_file_one_clear_error(tmp_path, old, new, match):
+    assert old in GOOD
+    p = tmp_path / "f.toml"
+    p.write_text(GOOD.replace(old, new, 1))
+    with pytest.raises(MarkerSetError, match=match):
+        load_markerset(p)
+
+
+def test_markerset_unknown_marker_and_cycle():
+    ms = parse_markerset(GOOD.replace('MASI = { midpoint = ["LASI", "RASI"] }', 'MASI = { midpoint = ["MPSI", "RASI"] }\n'
+                                      'X1 = { midpoint = ["X2", "RASI"] }\nX2 = { midpoint = ["X1", "RASI"] }')
+                         .replace('origin = "MASI"\nprimary', 'origin = "X1"\nprimary'), "c.toml")
+    T = 2
+    m = {n: np.random.default_rng(0).normal(size=(T, 3)) for n in ("LASI", "RASI", "LPSI", "RPSI")}
+    with pytest.raises(MarkerSetError, match=r"c\.toml:[0-9]+: point 'X1' depends on itself \(X1 → X2 → X1\)"):
+        build_leg(ms, m, {}, "right", T, where="trial.c3d")
+
+
+def test_presets_and_mirroring_on_a_synthetic_leg():
+    assert set(presets()) >= {"plug-in-gait", "isb"}
+    ms = load_markerset("isb")
+    # a standing subject, ICS = ISB axes (X forward, Y up, Z right); the left leg the mirror image
+    base = {"ASI": (0.05, 1.0, 0.12), "PSI": (-0.1, 1.02, 0.05), "KNE": (0.0, 0.5, 0.14), "KNM": (0.0, 0.5, 0.04),
+            "ANK": (-0.01, 0.08, 0.12), "MED": (0.0, 0.08, 0.05), "HEE": (-0.06, 0.03, 0.09), "TOE": (0.14, 0.03, 0.1)}
+    m = {}
+    for name, (x, y, z) in base.items():
+        m["R" + name] = np.array([[x, y, z]])
+        m["L" + name] = np.array([[x, y, -z]])
+    legs = {sd: build_leg(ms, m, {}, sd, 1)[0] for sd in ("right", "left")}
+    F = np.diag([1.0, 1.0, -1.0])  # reflection across the sagittal plane
+    for seg in ("thigh", "shank", "foot"):
+        R, L = legs["right"][f"R_{seg}"][0], legs["left"][f"R_{seg}"][0]
+        assert np.allclose(L, F @ R @ F, atol=1e-14), seg  # mirrored axes, both right-handed
+        assert np.linalg.det(R) == pytest.approx(1.0, abs=1e-14) and np.linalg.det(L) == pytest.approx(1.0, abs=1e-14)
+        assert R[1, 1] > 0.9  # Y proximal (up) while standing
+        assert np.allclose(legs["left"][f"p_{seg}"][0], F @ legs["right"][f"p_{seg}"][0], atol=1e-15)
+    assert np.allclose(legs["right"]["R_pelvis"][0], np.eye(3), atol=0.2)
+
+
+@needs_walk
+def test_cli_run_with_the_plug_in_gait_preset(tmp_path):
+    from gidsym.cli import main
+
+    out = tmp_path / "out"
+    assert main(["run", str(WALK), "--out", str(out), "--preset", "lower_limb", "--frames", "plug-in-gait",
+                 "--measurement", "MarkerDiameter=9.5", "--side", "right", "--no-plots"]) == 0
+    assert (out / "walk_right.csv").is_file()
+    assert main(["run", str(WALK), "--out", str(out), "--preset", "lower_limb", "--frames", str(tmp_path / "no.toml")]) == 2
+    assert main(["run", str(WALK), "--out", str(out), "--preset", "lower_limb", "--frames", "plug-in-gait",
+                 "--measurement", "MarkerDiameter"]) == 2
