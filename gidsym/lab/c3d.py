@@ -443,11 +443,12 @@ def _markerset(frames: str) -> Any:
 
 
 def _leg_markerset(f: C3DFile, ms: Any, side: str, measurements: Dict[str, float] | None,
-                   notes: List[Note]) -> Dict[str, np.ndarray]:
+                   notes: List[Note], static: Union[str, Path, None] = None) -> Dict[str, np.ndarray]:
     """One leg's frames from a marker set (:func:`gidsym.lab.markerset.build_leg`), its notes added to ``notes``."""
     from .markerset import build_leg, nan_note, processing_values
 
-    leg, extra = build_leg(ms, f.points, processing_values(f.params), side, f.T, measurements, where=str(f.path))
+    st = C3DFile(static).points if static is not None and ms.clusters else None
+    leg, extra = build_leg(ms, f.points, processing_values(f.params), side, f.T, measurements, where=str(f.path), static=st)
     notes += extra + nan_note(leg, side, ms)
     return leg
 
@@ -613,7 +614,7 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     for sd, s in SIDES.items():
         try:
             legs[sd] = (_leg_axis_points(f, s) if frames == "axis-points" else _leg_markers(f, s, sd) if ms is None
-                        else _leg_markerset(f, ms, sd, measurements, notes if sd == side else []))
+                        else _leg_markerset(f, ms, sd, measurements, notes if sd == side else [], static))
         except DataError:
             if sd == side:
                 raise

@@ -49,7 +49,9 @@ from .pig import asis_trochanter_regression, bell_offsets, chord, davis_offsets,
 PRESET_DIR = Path(__file__).with_name("markersets")
 SEGMENTS = ("pelvis", "thigh", "shank", "foot")
 SIDE_LETTER = {"right": "R", "left": "L"}
-POINT_KINDS = ("marker", "midpoint", "offset", "regression", "chord")
+POINT_KINDS = ("marker", "midpoint", "offset", "regression", "chord", "landmark", "score")
+#: Default largest residual RMS (mm) of a cluster's least-squares pose; frames above are NaN.
+MAX_RESIDUAL_MM = 10.0
 REGRESSIONS = ("davis", "bell", "harrington")
 AXES = ("X", "Y", "Z", "-X", "-Y", "-Z", "lateral", "medial")
 
@@ -75,6 +77,9 @@ class MarkerSet:
     points: Dict[str, Dict[str, Any]]
     segments: Dict[str, Dict[str, Any]]
     lines: Dict[Tuple[str, str], str] = field(default_factory=dict)
+    #: technical clusters: name → marker names (:mod:`gidsym.lab.clusters`)
+    clusters: Dict[str, List[str]] = field(default_factory=dict)
+    max_residual_mm: float = MAX_RESIDUAL_MM
 
     def where(self, table: str, key: str = "") -> str:
         return self.lines.get((table, key), self.lines.get((table, ""), self.path))
@@ -125,7 +130,7 @@ def parse_markerset(text: str, filename: str = "<string>") -> MarkerSet:
     def err(table: str, key: str, msg: str) -> MarkerSetError:
         return MarkerSetError(f"{lines.get((table, key), lines.get((table, ''), filename))}: {msg}")
 
-    unknown = sorted(set(doc) - {"name", "description", "measurements", "points", "segments"})
+    unknown = sorted(set(doc) - {"name", "description", "measurements", "points", "segments", "clusters"})
     if unknown:
         raise err("", unknown[0], f"unknown top-level key(s) {unknown} (expected name, description, [measurements], "
                   "[points], [segments.NAME])")
@@ -139,11 +144,21 @@ def parse_markerset(text: str, filename: str = "<string>") -> MarkerSet:
         raise err("measurements", "required", "measurements.required: expected a list of measurement names")
     if not (isinstance(optional, dict) and all(isinstance(v, (int, float)) for v in optional.values())):
         raise err("measurements", "optional", "measurements.optional: expected name = number (NaN: absent)")
+    clusters = dict(doc.get("clusters", {}))
+    limit = clusters.pop("max_residual_mm", MAX_RESIDUAL_MM)
+    if not (isinstance(limit, (int, float)) and limit > 0):
+        raise err("clusters", "max_residual_mm", "clusters.max_residual_mm: expected a positive number (mm)")
+    for k, v in clusters.items():
+        if not (isinstance(v, list) and len(v) >= 3 and all(isinstance(x, str) for x in v)):
+            raise err("clusters", k, f"cluster {k!r}: expected a list of three or more marker names")
     points = doc.get("points", {})
     if not isinstance(points, dict):
         raise err("points", "", "[points]: expected a table of name = { kind = ... }")
     for key, p in points.items():
         _check_point(key, p, lambda msg, k=key: err("points", k, f"point {k!r}: {msg}"))
+        for c in ([p.get("cluster")] if "landmark" in p else list(p.get("score", [])) if "score" in p else []):
+            if c not in clusters:
+                raise err("points", key, f"point {key!r}: cluster {c!r} is not in [clusters] ({sorted(clusters)})")
     segs = doc.get("segments")
     if not isinstance(segs, dict):
         raise err("", "", f"no [segments.NAME] tables: expected {', '.join(SEGMENTS)}")
@@ -161,8 +176,15 @@ def parse_markerset(text: str, filename: str = "<string>") -> MarkerSet:
             if isinstance(a, str) and a.lstrip("-") not in known:
                 raise err(f"segments.{name}", "rotate", f"segment {name!r}: rotation angle {a!r} is no measurement of "
                           f"[measurements] (known: {sorted(known)})")
+    for name, sg in segs.items():
+        for f in ("primary", "secondary"):
+            c = sg[f].get("cluster")
+            if c is not None and c not in clusters:
+                raise err(f"segments.{name}", f, f"segment {name!r}: {f}: cluster {c!r} is not in [clusters] "
+                          f"({sorted(clusters)})")
     return MarkerSet(name=str(doc.get("name", Path(filename).stem)), path=filename, required=tuple(required),
-                     optional={k: float(v) for k, v in optional.items()}, points=points, segments=segs, lines=lines)
+                     optional={k: float(v) for k, v in optional.items()}, points=points, segments=segs, lines=lines,
+                     clusters=clusters, max_residual_mm=float(limit))
 
 
 def _check_point(key: str, p: Any, err: Any) -> None:
@@ -175,7 +197,8 @@ def _check_point(key: str, p: Any, err: Any) -> None:
     allowed = {"marker": {"marker"}, "midpoint": {"midpoint"},
                "offset": {"offset", "toward", "distance", "scale"},
                "regression": {"regression", "frame", "origin"},
-               "chord": {"chord", "joint", "wand", "width", "rotation"}}[kind]
+               "chord": {"chord", "joint", "wand", "width", "rotation"},
+               "landmark": {"landmark", "cluster"}, "score": {"score"}}[kind]
     extra = sorted(set(p) - allowed)
     if extra:
         raise err(f"unknown field(s) {extra} for a {kind} point (expected {sorted(allowed)})")
@@ -193,6 +216,10 @@ def _check_point(key: str, p: Any, err: Any) -> None:
             if not isinstance(p.get(f), str):
                 raise err(f"chord: field {f!r} missing (joint: the proximal joint centre, wand: the marker of the "
                           "plane, width: the joint's width measurement)")
+    if kind == "landmark" and not (isinstance(p["landmark"], str) and isinstance(p.get("cluster"), str)):
+        raise err("landmark: expected { landmark = MARKER, cluster = CLUSTER }")
+    if kind == "score" and not (isinstance(p["score"], list) and len(p["score"]) == 2):
+        raise err("score: expected [PROXIMAL_CLUSTER, DISTAL_CLUSTER]")
     if kind == "offset":
         for f in ("toward", "distance"):
             if f not in p:
@@ -218,8 +245,8 @@ def _check_segment(name: str, sg: Any, err: Any) -> None:
                       "{ axis = ..., segment = NAME, along = AXIS }", f)
         if name == "pelvis" and d["axis"] in ("lateral", "medial"):
             raise err(f"{f}: axis {d['axis']!r} needs a side; the pelvis is one for both", f)
-        if not (("from" in d and "to" in d) or ("segment" in d and d.get("along") in AXES)):
-            raise err(f"{f}: expected from/to points or segment/along", f)
+        if not (("from" in d and "to" in d) or (("segment" in d or "cluster" in d) and d.get("along") in AXES)):
+            raise err(f"{f}: expected from/to points, segment/along or cluster/along", f)
         if "segment" in d and d["segment"] not in SEGMENTS:
             raise err(f"{f}: segment {d['segment']!r}: expected one of {list(SEGMENTS)}", f)
         axes.append(d["axis"].lstrip("-").replace("lateral", "Z").replace("medial", "Z"))
@@ -252,8 +279,10 @@ class _Evaluation:
     """One leg's points and frames from a marker set, lazily, with what is missing recorded."""
 
     def __init__(self, ms: MarkerSet, markers: Dict[str, np.ndarray], processing: Dict[str, float],
-                 overrides: Dict[str, float], T: int) -> None:
+                 overrides: Dict[str, float], T: int, static: Optional[Dict[str, np.ndarray]] = None) -> None:
         self.ms, self.markers, self.processing, self.overrides, self.T = ms, markers, processing, overrides, T
+        self.static = static
+        self._clusters: Dict[str, Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
         self.missing_markers: Dict[str, List[str]] = {}
         self.missing_measures: Dict[str, List[str]] = {}
         self.notes: List[Note] = []
@@ -322,6 +351,10 @@ class _Evaluation:
                 raise MarkerSetError(f"{self.ms.where('points', key)}: point {key!r}: an offset point needs a side ({{S}})")
             d = sum(float(t) if isinstance(t, (int, float)) else self.measure(str(t), side, user) for t in terms)
             return start + unit(P(p["toward"]) - start) * d * float(p.get("scale", 1.0)) / 1000
+        if "landmark" in p:
+            return self._landmark(self._sub(p["landmark"], side), self._sub(p["cluster"], side), user)
+        if "score" in p:
+            return self._score(key, [self._sub(c, side) for c in p["score"]], user)
         if side is None:
             raise MarkerSetError(f"{self.ms.where('points', key)}: point {key!r}: a {'chord' if 'chord' in p else 'regression'} "
                                  "point belongs to one side: name it \"{S}...\"")
@@ -332,6 +365,60 @@ class _Evaluation:
         md = self.measure("MarkerDiameter", side, user)
         beta = self.measure(p["rotation"], side, user) if "rotation" in p else 0.0
         return chord(J, M, W, (width + md) / 2000, beta if side == "right" else -beta)
+
+    def cluster(self, name: str, user: str) -> Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The technical frame of a cluster at every trial frame, ``R`` (T, 3, 3) and origin (T, 3),
+        and at the calibration frames (the static trial's, else the trial's): (R, origin)."""
+        if name in self._clusters:
+            return self._clusters[name]
+        from .clusters import describe, fit_pose, reference_shape, reject
+
+        key = name if name in self.ms.clusters else "{S}" + name[1:]
+        side = None if key == name else name[0]
+        names = [m.replace("{S}", side) if side else m for m in self.ms.clusters[key]]
+        x = np.stack([self.point(m, f"cluster {name!r} ({self.ms.where('clusters', key)})") for m in names], axis=1)
+        cal_x = x
+        if self.static is not None:
+            missing = [m for m in names if m not in self.static]
+            if missing:
+                self.missing_markers.setdefault(", ".join(missing) + " (static trial)", []).append(f"cluster {name!r}")
+            else:
+                cal_x = np.stack([self.static[m] for m in names], axis=1)
+        ref = reference_shape(cal_x)
+        R, o, rms = fit_pose(ref, x)
+        bad, frames = reject(rms * 1000, self.ms.max_residual_mm)
+        R[bad], o[bad] = np.nan, np.nan
+        self._note((warning if frames else info)(describe(name, rms * 1000, frames, self.ms.max_residual_mm)))
+        Rc, oc, _ = fit_pose(ref, cal_x)
+        self._clusters[name] = (R, o, Rc, oc)
+        return self._clusters[name]
+
+    def _landmark(self, marker: str, cluster: str, user: str) -> np.ndarray:
+        R, o, Rc, oc = self.cluster(cluster, user)
+        src = self.static if self.static is not None else self.markers
+        if marker not in src:
+            where = "the static trial" if self.static is not None else "the trial (no static trial given)"
+            self.missing_markers.setdefault(f"{marker} ({where})", []).append(user)
+            return np.full((self.T, 3), np.nan)
+        local = np.einsum("tji,tj->ti", Rc, src[marker] - oc)
+        ok = np.isfinite(local).all(axis=1)
+        if not ok.any():
+            self.missing_markers.setdefault(f"{marker} (never seen with cluster {cluster!r})", []).append(user)
+            return np.full((self.T, 3), np.nan)
+        return o + np.einsum("tij,j->ti", R, np.median(local[ok], axis=0))
+
+    def _score(self, key: str, pair: List[str], user: str) -> np.ndarray:
+        from .clusters import score
+
+        (Rp, tp, _, _), (Rd, td, _, _) = self.cluster(pair[0], user), self.cluster(pair[1], user)
+        cp, cd, centre, cond = score(Rp, tp, Rd, td)
+        with np.errstate(invalid="ignore"):
+            gap = np.linalg.norm(np.einsum("tij,j->ti", Rp, cp) + tp - np.einsum("tij,j->ti", Rd, cd) - td, axis=1) * 1000
+        fin = gap[np.isfinite(gap)]
+        self._note(info(f"point {key!r} ({pair[0]}-{pair[1]}): SCoRE functional centre (Ehrig 2006), its two images "
+                        f"{np.median(fin) if fin.size else float('nan'):.1f} mm apart (median), singular value ratio "
+                        f"{cond:.2g}{' (poorly determined: a hinge-like motion; least-norm centre)' if cond < 1e-2 else ''}"))
+        return centre
 
     def _regression(self, p: Dict[str, Any], side: str, user: str, P: Any) -> np.ndarray:
         R = self.axes(p["frame"], side, user)
@@ -377,6 +464,9 @@ class _Evaluation:
             if "segment" in d:
                 b, s2 = _axis(d["along"], side)
                 v = self.axes(d["segment"], side, me)[:, :, b] * s2
+            elif "cluster" in d:
+                b, s2 = _axis(d["along"], side)
+                v = self.cluster(self._sub(d["cluster"], side), me)[0][:, :, b] * s2
             else:
                 v = self.point(self._sub(d["to"], side), me) - self.point(self._sub(d["from"], side), me)
             vecs.append((a, sign * v))
@@ -396,7 +486,8 @@ class _Evaluation:
 
 
 def build_leg(ms: MarkerSet, markers: Dict[str, np.ndarray], processing: Dict[str, float], side: str,
-              T: int, overrides: Optional[Dict[str, float]] = None, where: str = "") -> Tuple[Dict[str, np.ndarray], List[Note]]:
+              T: int, overrides: Optional[Dict[str, float]] = None, where: str = "",
+              static: Optional[Dict[str, np.ndarray]] = None) -> Tuple[Dict[str, np.ndarray], List[Note]]:
     """The frames of one leg from the marker set ``ms``: ``R_pelvis``, ``R_thigh``, ``R_shank``,
     ``R_foot`` (T, 3, 3) and the segments' origins ``p_*`` (T, 3) ICS, with notes.
 
@@ -404,8 +495,13 @@ def build_leg(ms: MarkerSet, markers: Dict[str, np.ndarray], processing: Dict[st
     name → number, mm and rad), ``overrides`` the user's (same names, e.g. ``MarkerDiameter``,
     ``RKneeWidth``). Markers the set needs and the trial lacks, and measurements without a
     value: one :class:`MarkerSetError` (markers) or :class:`DataError` (measurements) naming
-    them all, where the set uses them, and ``where`` (the trial)."""
-    ev = _Evaluation(ms, markers, processing, dict(overrides or {}), T)
+    them all, where the set uses them, and ``where`` (the trial). ``static``: the markers of the
+    static trial (name → (S, 3) m), the calibration of the clusters' landmarks and shapes;
+    without it the trial itself is the calibration (noted)."""
+    ev = _Evaluation(ms, markers, processing, dict(overrides or {}), T, static)
+    if static is None and ms.clusters:
+        ev.notes.append(info(f"marker set {ms.name!r}: no static trial: the clusters' shapes and landmarks are "
+                             "calibrated on the trial itself (median over its frames)"))
     for name in ms.required:
         ev.measure(name, side, f"[measurements] ({ms.where('measurements', 'required')})")
         if name == "LegLength" and any("regression" in p and p["regression"] == "davis" for p in ms.points.values()):
