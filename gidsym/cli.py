@@ -170,7 +170,8 @@ def _add_c3d_args(p: argparse.ArgumentParser) -> None:
                    help="body mass (kg) when the file has none (or to replace it); the notes say where it came from")
     p.add_argument("--height", type=float, metavar="M", help="height (m), likewise")
     p.add_argument("--static", metavar="FILE.c3d",
-                   help="the session's static trial: body mass and height from it where the trial has none")
+                   help="the session's static trial: body mass and height from it where the trial has none, and "
+                        "the calibration of a marker set's clusters (--frames FILE.toml)")
     p.add_argument("--plate-units", metavar="FORCE[,MOMENT]",
                    help="units of the plates' channels when their labels are not units or wrong: N (N and N × the "
                         "point unit, what ANALOG:SCALE gives), N,Nmm, N,Nm, kN,Nm")

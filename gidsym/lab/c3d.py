@@ -38,6 +38,9 @@ Segment frames, ``frames=``:
 * ``"markers"``: Plug-in Gait markers (``ASI PSI KNE ANK HEE TOE``), knee and ankle joint
   centres given as points (``RKJC``, ``RAJC``), hip joint centres by the Harrington et al.
   (2007) regression on pelvis width and depth (:func:`gidsym.lab.frames.lower_limb_from_markers`).
+* a marker set: ``"plug-in-gait"`` (CGM1.0 rebuilt from markers and ``PROCESSING``), ``"isb"``
+  or a ``FILE.toml`` (:mod:`gidsym.lab.markerset`, docs/method.md §10); ``static=`` also
+  calibrates its clusters.
 """
 
 from __future__ import annotations
@@ -54,6 +57,7 @@ from .forceplate import (DEFAULT_THRESHOLD_N, Assignment, Foot, Plate, PlateData
                          frame_list, grounded, known_unit, on_plate, parse_plate_units,
                          plate_channels, process_plate, unit_alias)
 from .frames import frame_from_axis_points, lower_limb_from_markers
+from .markerset import MarkerSet, build_leg, load_markerset, nan_note, presets, processing_values
 from .notes import Note, info, warning
 from .trial import Load, Trial
 
@@ -433,20 +437,16 @@ def _leg_markers(f: C3DFile, s: str, side: str) -> Dict[str, np.ndarray]:
             "p_pelvis": (m["RASI"] + m["LASI"]) / 2}
 
 
-def _markerset(frames: str) -> Any:
+def _markerset(frames: str) -> MarkerSet:
     """``frames=`` naming a marker set (:func:`gidsym.lab.markerset.load_markerset`)."""
-    from .markerset import load_markerset, presets
-
     if not (str(frames).lower().endswith(".toml") or frames in presets()):
         raise DataError(f"frames {frames!r}: expected one of {FRAMES + tuple(presets())} or a marker-set FILE.toml")
     return load_markerset(frames)
 
 
-def _leg_markerset(f: C3DFile, ms: Any, side: str, measurements: Dict[str, float] | None,
+def _leg_markerset(f: C3DFile, ms: MarkerSet, side: str, measurements: Dict[str, float] | None,
                    notes: List[Note], static: Union[str, Path, None] = None) -> Dict[str, np.ndarray]:
     """One leg's frames from a marker set (:func:`gidsym.lab.markerset.build_leg`), its notes added to ``notes``."""
-    from .markerset import build_leg, nan_note, processing_values
-
     st = C3DFile(static).points if static is not None and ms.clusters else None
     leg, extra = build_leg(ms, f.points, processing_values(f.params), side, f.T, measurements, where=str(f.path), static=st)
     notes += extra + nan_note(leg, side, ms)

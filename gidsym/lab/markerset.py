@@ -41,6 +41,7 @@ import numpy as np
 
 from ..errors import DataError
 from .arrays import unit
+from .clusters import describe, fit_pose, reference_shape, reject, score
 from .frames import harrington_offsets
 from .notes import Note, info, warning
 from .pig import asis_trochanter_regression, bell_offsets, chord, davis_offsets, rotation
@@ -371,8 +372,6 @@ class _Evaluation:
         and at the calibration frames (the static trial's, else the trial's): (R, origin)."""
         if name in self._clusters:
             return self._clusters[name]
-        from .clusters import describe, fit_pose, reference_shape, reject
-
         key = name if name in self.ms.clusters else "{S}" + name[1:]
         side = None if key == name else name[0]
         names = [m.replace("{S}", side) if side else m for m in self.ms.clusters[key]]
@@ -408,8 +407,6 @@ class _Evaluation:
         return o + np.einsum("tij,j->ti", R, np.median(local[ok], axis=0))
 
     def _score(self, key: str, pair: List[str], user: str) -> np.ndarray:
-        from .clusters import score
-
         (Rp, tp, _, _), (Rd, td, _, _) = self.cluster(pair[0], user), self.cluster(pair[1], user)
         cp, cd, centre, cond = score(Rp, tp, Rd, td)
         with np.errstate(invalid="ignore"):
