@@ -19,7 +19,9 @@ A marker-set file says, per segment (``pelvis``, ``thigh``, ``shank``, ``foot``)
     secondary = { axis = "lateral", from = "{S}KNM", to = "{S}KNE" }  # made orthogonal to it
     rotate = [{ axis = "Y", angle = "-TibialTorsion" }]              # about the frame's own axes
 
-A name that is not a point is a marker of the trial. Axes: ``X``, ``Y``, ``Z`` (or ``-X``…),
+A name that is not a point is a marker of the trial; a point with ``fallback = NAME`` is that
+point or marker instead when one of its markers is not in the trial (``SACR`` for the PSIS).
+Axes: ``X``, ``Y``, ``Z`` (or ``-X``…),
 ``lateral`` / ``medial`` (``+Z`` / ``−Z`` on the right side, ``−Z`` / ``+Z`` on the left: the
 mirroring); a direction is ``from``/``to`` points or another segment's axis (``segment``,
 ``along``). The third axis completes a right-handed frame. Rotations about X and Y change sign
@@ -200,9 +202,11 @@ def _check_point(key: str, p: Any, err: Any) -> None:
                "regression": {"regression", "frame", "origin"},
                "chord": {"chord", "joint", "wand", "width", "rotation"},
                "landmark": {"landmark", "cluster"}, "score": {"score"}}[kind]
-    extra = sorted(set(p) - allowed)
+    extra = sorted(set(p) - allowed - {"fallback"})
     if extra:
         raise err(f"unknown field(s) {extra} for a {kind} point (expected {sorted(allowed)})")
+    if "fallback" in p and not isinstance(p["fallback"], str):
+        raise err("fallback: expected a point or marker name (used when a marker of this point is not in the trial)")
     if kind == "midpoint" and not (isinstance(p["midpoint"], list) and len(p["midpoint"]) >= 2
                                    and all(isinstance(x, str) for x in p["midpoint"])):
         raise err("midpoint: expected a list of two or more point or marker names")
@@ -283,6 +287,9 @@ class _Evaluation:
                  overrides: Dict[str, float], T: int, static: Optional[Dict[str, np.ndarray]] = None) -> None:
         self.ms, self.markers, self.processing, self.overrides, self.T = ms, markers, processing, overrides, T
         self.static = static
+        #: the measurements read as angles (rad): those of the rotations and the chord offsets
+        self.angles = {str(r["angle"]).lstrip("-") for sg in ms.segments.values() for r in sg.get("rotate", [])} | {
+            str(p["rotation"]) for p in ms.points.values() if "rotation" in p}
         self._clusters: Dict[str, Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
         self.missing_markers: Dict[str, List[str]] = {}
         self.missing_measures: Dict[str, List[str]] = {}
@@ -293,15 +300,26 @@ class _Evaluation:
 
     # -- names -------------------------------------------------------------------------------------------
     def measure(self, name: str, side: str, user: str) -> float:
+        """A subject measurement: the user's, else PROCESSING's (``{S}Name``, then ``Name``, case
+        ignored), else the set's optional default (noted); an optional one whose default is NaN
+        (computed when absent) is also absent when stored as 0, as Plug-in Gait stores it."""
         s = SIDE_LETTER[side]
+        computed = name in self.ms.optional and not np.isfinite(self.ms.optional[name])
         for key in (s + name, name):
             for src in (self.overrides, self.processing):
-                if key in src and np.isfinite(src[key]):
-                    return float(src[key])
+                k = key if key in src else next((n for n in src if n.lower() == key.lower()), None)
+                if k is not None and np.isfinite(src[k]) and not (computed and src[k] == 0):
+                    v = float(src[k])
+                    if name in self.angles and abs(v) > np.pi:
+                        raise DataError(f"{key} = {v:g}: the marker set {self.ms.name!r} ({self.ms.path}) reads it as an "
+                                        "angle in radians, and it exceeds π: degrees? give it in radians "
+                                        "(--measurement NAME=VALUE)")
+                    return v
         if name in self.ms.optional:
             v = self.ms.optional[name]
             if np.isfinite(v):
-                self._note(info(f"marker set {self.ms.name!r}: {s}{name} not in PROCESSING: {v:g} (the default)"))
+                self._note(warning(f"marker set {self.ms.name!r}: {s}{name} not in PROCESSING (nor given): {v:g} "
+                                   "assumed (the set's default)"))
             return v
         self.missing_measures.setdefault(s + name, []).append(user)
         return float("nan")
@@ -326,7 +344,14 @@ class _Evaluation:
                                  f"({' → '.join(self._stack + [name])})")
         self._stack.append(name)
         try:
-            out = self._build(key, self.ms.points[key], side)
+            p = self.ms.points[key]
+            before = {k: list(v) for k, v in self.missing_markers.items()}
+            out = self._build(key, p, side)
+            if "fallback" in p and self.missing_markers != before:  # a marker of it is not in the trial
+                self.missing_markers = before
+                fb = self._sub(p["fallback"], side)
+                out = self.point(fb, f"point {key!r} ({self.ms.where('points', key)})")
+                self._note(info(f"marker set {self.ms.name!r}: point {name} from its fallback {fb}"))
         finally:
             self._stack.pop()
         self._points[name] = out

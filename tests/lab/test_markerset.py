@@ -277,3 +277,38 @@ def test_cli_run_with_the_plug_in_gait_preset(tmp_path):
     assert main(["run", str(WALK), "--out", str(out), "--preset", "lower_limb", "--frames", str(tmp_path / "no.toml")]) == 2
     assert main(["run", str(WALK), "--out", str(out), "--preset", "lower_limb", "--frames", "plug-in-gait",
                  "--measurement", "MarkerDiameter"]) == 2
+
+
+@needs_walk
+def test_sacr_instead_of_psis_and_zero_means_computed(tmp_path):
+    def sacr(c):
+        labels = c["parameters"]["POINT"]["LABELS"]["value"]
+        i, j = labels.index("RPSI"), labels.index("LPSI")
+        pts = c["data"]["points"]
+        pts[:3, i] = (pts[:3, i] + pts[:3, j]) / 2  # RPSI becomes SACR, their mid-point; LPSI is renamed away
+        c["parameters"]["POINT"]["LABELS"]["value"] = [("SACR" if x == "RPSI" else "XPSI" if x == "LPSI" else x)
+                                                       for x in labels]
+        c["parameters"]["PROCESSING"]["InterAsisDistance"]["value"] = [0.0]
+
+    p = _rewrite(tmp_path, "sacr.c3d", sacr)
+    f = C3DFile(p)
+    leg, notes = build_leg(load_markerset("plug-in-gait"), f.points, processing_values(f.params), "right", f.T,
+                           WALK_MARKERS)
+    ref, _ = build_leg(load_markerset("plug-in-gait"), C3DFile(WALK).points, processing_values(C3DFile(WALK).params),
+                       "right", f.T, dict(WALK_MARKERS, InterAsisDistance=float(np.nanmedian(
+                           np.linalg.norm(f.points["RASI"] - f.points["LASI"], axis=1)) * 1000)))
+    for seg in SEGS:
+        assert np.nanmax(np.abs(leg[f"R_{seg}"] - ref[f"R_{seg}"])) < 1e-6, seg  # float32 storage of SACR
+        assert np.nanmax(np.abs(leg[f"p_{seg}"] - ref[f"p_{seg}"])) < 1e-6, seg
+    text = " ".join(map(str, notes))
+    assert "point MPSI from its fallback SACR" in text and "InterAsisDistance not in PROCESSING" in text
+
+
+def test_angle_in_degrees_is_refused():
+    ms = load_markerset("plug-in-gait")
+    T = 2
+    m = {n: np.random.default_rng(0).normal(size=(T, 3)) for n in
+         ("LASI", "RASI", "LPSI", "RPSI", "RKNE", "RTHI", "RANK", "RTIB", "RTOE", "LKNE")}
+    meas = dict(LegLength=900, KneeWidth=100, AnkleWidth=70, StaticPlantFlex=0.2, StaticRotOff=0.0, RTibialTorsion=15.0)
+    with pytest.raises(DataError, match=r"RTibialTorsion = 15: .* exceeds π: degrees\?"):
+        build_leg(ms, m, meas, "right", T)
