@@ -7,8 +7,8 @@ trial, functional joint centres (docs/method.md §10).
   (Söderkvist & Wedin 1993, J. Biomech. 26:1473-1477), ``det R = +1`` enforced; a frame with
   fewer than three visible markers is NaN. The residual RMS ``sqrt(Σ |R r_i + t − x_i|² / n)``
   is the cluster's deformation (soft tissue, a marker swap) at that frame.
-* Technical frame of a cluster: origin at its first marker, X towards the second, Y in the plane
-  of the third, Z = X × Y; its reference shape is the median of its markers expressed in that
+* Technical frame of a cluster: origin at the centroid of its markers, X from the first marker
+  towards the second, Y in the plane of the third, Z = X × Y; its reference shape is the median of its markers expressed in that
   frame over the calibration frames (the static trial; without one, the trial itself).
 * Landmarks (anatomical points measured in the static trial): the median of their coordinates
   in the cluster's technical frame over the static frames, rebuilt at every frame of the trial
@@ -31,7 +31,7 @@ from .frames import frame_from_xy
 
 def technical_frame(x: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
     """(T, 3, 3), (T, 3): the technical frame of the markers ``x`` (T, n, 3) (module docstring)."""
-    return frame_from_xy(x[:, 1] - x[:, 0], x[:, 2] - x[:, 0]), x[:, 0]
+    return frame_from_xy(x[:, 1] - x[:, 0], x[:, 2] - x[:, 0]), x.mean(axis=1)
 
 
 def reference_shape(x: np.ndarray) -> np.ndarray:
@@ -79,7 +79,8 @@ def score(Rp: np.ndarray, tp: np.ndarray, Rd: np.ndarray, td: np.ndarray
     technical frames, the per-frame centre (T, 3) (NaN where either pose is), and the ratio of
     the smallest to the largest singular value of the system (near 0: the motion does not fix
     the centre, e.g. a hinge, whose centre slides along its axis; the least-norm solution is
-    returned then)."""
+    returned then: the point of the axis nearest both clusters' centroids, the technical
+  origins)."""
     ok = np.isfinite(Rp).all(axis=(1, 2)) & np.isfinite(Rd).all(axis=(1, 2)) & np.isfinite(tp).all(1) & np.isfinite(td).all(1)
     A = np.concatenate([Rp[ok], -Rd[ok]], axis=2).reshape(-1, 6)
     b = (td[ok] - tp[ok]).reshape(-1)
