@@ -287,6 +287,7 @@ class _Evaluation:
                  overrides: Dict[str, float], T: int, static: Optional[Dict[str, np.ndarray]] = None) -> None:
         self.ms, self.markers, self.processing, self.overrides, self.T = ms, markers, processing, overrides, T
         self.static = static
+        self.asked: set = set()  # the measurement names looked up
         #: the measurements read as angles (rad): those of the rotations and the chord offsets
         self.angles = {str(r["angle"]).lstrip("-") for sg in ms.segments.values() for r in sg.get("rotate", [])} | {
             str(p["rotation"]) for p in ms.points.values() if "rotation" in p}
@@ -304,6 +305,7 @@ class _Evaluation:
         ignored), else the set's optional default (noted); an optional one whose default is NaN
         (computed when absent) is also absent when stored as 0, as Plug-in Gait stores it."""
         s = SIDE_LETTER[side]
+        self.asked.add(name)
         computed = name in self.ms.optional and not np.isfinite(self.ms.optional[name])
         for key in (s + name, name):
             for src in (self.overrides, self.processing):
@@ -533,6 +535,10 @@ def build_leg(ms: MarkerSet, markers: Dict[str, np.ndarray], processing: Dict[st
         user = f"segment {seg!r} ({ms.where('segments.' + seg)})"
         out[f"R_{seg}"] = ev.axes(seg, side, user)
         out[f"p_{seg}"] = ev.point(ev._sub(ms.segments[seg]["origin"], None if seg == "pelvis" else side), user)
+    unused = sorted(k for k in ev.overrides if k not in ev.asked and not (k[:1] in "RL" and k[1:] in ev.asked))
+    if unused:
+        raise DataError(f"{where}: measurement(s) {unused} given, but the marker set {ms.name!r} ({ms.path}) uses no "
+                        f"such measurement (it uses {sorted(ev.asked)}, with or without the side letter R/L)")
     if ev.missing_markers:
         parts = [f"{m} (for {', '.join(dict.fromkeys(u))})" for m, u in ev.missing_markers.items()]
         raise MarkerSetError(f"{where}: the marker set {ms.name!r} ({ms.path}) needs the marker(s) "

@@ -312,3 +312,11 @@ def test_angle_in_degrees_is_refused():
     meas = dict(LegLength=900, KneeWidth=100, AnkleWidth=70, StaticPlantFlex=0.2, StaticRotOff=0.0, RTibialTorsion=15.0)
     with pytest.raises(DataError, match=r"RTibialTorsion = 15: .* exceeds π: degrees\?"):
         build_leg(ms, m, meas, "right", T)
+
+
+@needs_walk
+def test_a_misspelt_measurement_is_refused(walk_file):
+    f = walk_file
+    with pytest.raises(DataError, match=r"measurement\(s\) \['MarkerDiamter'\] given, but the marker set 'plug-in-gait'"):
+        build_leg(load_markerset("plug-in-gait"), f.points, processing_values(f.params), "right", f.T,
+                  {"MarkerDiamter": 9.5})
