@@ -320,8 +320,8 @@ class _Evaluation:
         if name in self.ms.optional:
             v = self.ms.optional[name]
             if np.isfinite(v):
-                self._note(warning(f"marker set {self.ms.name!r}: {s}{name} not in PROCESSING (nor given): {v:g} "
-                                   "assumed (the set's default)"))
+                self._note(warning(f"marker set {self.ms.name!r}: {name} not in PROCESSING (as {s}{name} or {name}) "
+                                   f"nor given: {v:g} assumed (the set's default)"))
             return v
         self.missing_measures.setdefault(s + name, []).append(user)
         return float("nan")

@@ -320,3 +320,20 @@ def test_a_misspelt_measurement_is_refused(walk_file):
     with pytest.raises(DataError, match=r"measurement\(s\) \['MarkerDiamter'\] given, but the marker set 'plug-in-gait'"):
         build_leg(load_markerset("plug-in-gait"), f.points, processing_values(f.params), "right", f.T,
                   {"MarkerDiamter": 9.5})
+
+
+def test_offset_point_along_a_direction_by_measured_widths():
+    text = GOOD.replace('"{S}KJC" = { midpoint = ["{S}KNE", "{S}KNM"] }',
+                        '"{S}KJC" = { offset = "{S}KNE", toward = "{S}KNM", distance = ["KneeWidth", "MarkerDiameter"], '
+                        'scale = 0.5 }').replace('name = "t"', 'name = "t"\n[measurements]\nrequired = ["KneeWidth"]\n'
+                                                 'optional = { MarkerDiameter = 14.0 }')
+    ms = parse_markerset(text, "o.toml")
+    rng = np.random.default_rng(5)
+    m = {n: rng.normal(size=(3, 3)) for n in ("LASI", "RASI", "LPSI", "RPSI", "RKNE", "RKNM", "RANK", "RMED", "RHEE", "RTOE")}
+    leg, notes = build_leg(ms, m, {"RKneeWidth": 100.0}, "right", 3, {"InterAsisDistance": 250.0})
+    d = np.linalg.norm(leg["p_shank"] - m["RKNE"], axis=1)
+    assert np.allclose(d, 0.057, rtol=0, atol=1e-15)  # (100 + 14) / 2 mm
+    u = (m["RKNM"] - m["RKNE"]) / np.linalg.norm(m["RKNM"] - m["RKNE"], axis=1, keepdims=True)
+    assert np.allclose(leg["p_shank"], m["RKNE"] + 0.057 * u, rtol=0, atol=1e-15)
+    text = "MarkerDiameter not in PROCESSING (as RMarkerDiameter or MarkerDiameter) nor given: 14 assumed"
+    assert any(text in str(n) for n in notes)
