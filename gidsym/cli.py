@@ -164,6 +164,19 @@ def _add_c3d_args(p: argparse.ArgumentParser) -> None:
                         "from the feet's markers and the centre of pressure")
 
 
+def _add_convention_args(p: argparse.ArgumentParser) -> None:
+    """``gidsym run``'s --convention and --filter-loads (gidsym.lab.conventions, gidsym.lab.forceplate)."""
+    p.add_argument("--convention", choices=("axes", "plug-in-gait", "isb-internal"), default="axes",
+                   help="sign convention of the moments (columns by plane: J_M_sagittal, J_M_frontal, J_M_transverse): "
+                        "axes = internal moment, components as the frame's axes give (default); plug-in-gait = "
+                        "external moment in the distal frame, + as the joint angles (flexion, adduction, internal "
+                        "rotation, dorsiflexion) on both sides, N·m/kg; isb-internal = internal moment in the JCS, "
+                        "+ extensor, abductor, external rotator, plantarflexor on both sides")
+    p.add_argument("--filter-loads", action="store_true",
+                   help="low-pass the force plate loads with the kinematics' filter and cut-off (removes the "
+                        "foot-strike spikes of the knee and hip moments; smooths the impact peak)")
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     """Process a trial (or a folder of trials) and write CSV, .sto and PNG outputs."""
     from ._fs import recover
@@ -171,11 +184,15 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     for note in recover(args.out):  # a write into it that was killed: completed or rolled back first
         print(f"gidsym: note: {note}", file=sys.stderr)
+    from .lab import conventions
+
+    conventions.resolve(conventions.convention(args.convention), args.frame, args.projection)  # fails once, here
     paths = runner.find_trials(Path(args.trial))
     opts = runner.RunOptions(out=args.out, chain_file=args.chain, preset=args.preset, frame=args.frame,
                              projection=args.projection, derivatives=args.derivatives, cutoff_hz=args.cutoff,
                              backend=args.backend, side=args.side, plots=not args.no_plots,
-                             uncertainty=runner.parse_uncertainty(args.uncertainty or []), **_c3d_args(args))
+                             uncertainty=runner.parse_uncertainty(args.uncertainty or []),
+                             convention=args.convention, filter_loads=args.filter_loads, **_c3d_args(args))
     runner.user_chain(opts)  # a bad chain file fails once, here, not once per trial
     progress = runner.Progress(len(paths)) if len(paths) > 1 else None
     reports = runner.run_many(paths, opts, jobs=max(1, args.jobs), progress=progress)
@@ -249,10 +266,11 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("trial", help="a .c3d file, a folder of Dumas's toolbox (Segment.mat, Joint.mat), "
                                  "or a folder of such trials")
     p.add_argument("-o", "--out", required=True, help="output folder (created if needed)")
-    p.add_argument("--frame", choices=("jcs", "ics", "proximal", "distal"), default="jcs",
-                   help="frame of the written forces and moments (default: jcs)")
-    p.add_argument("--projection", choices=("non-orthogonal", "orthogonal"), default="non-orthogonal",
+    p.add_argument("--frame", choices=("jcs", "ics", "proximal", "distal"),
+                   help="frame of the written forces and moments (default: the convention's; jcs for 'axes')")
+    p.add_argument("--projection", choices=("non-orthogonal", "orthogonal"),
                    help="projection on the JCS axes (default: non-orthogonal)")
+    _add_convention_args(p)
     p.add_argument("--derivatives", choices=("differentiate-then-filter", "filter-then-differentiate"),
                    help="order of numerical differentiation and low-pass filtering (default: gidsym.process's)")
     p.add_argument("--cutoff", type=float, metavar="HZ", help="low-pass cut-off frequency (Hz)")

@@ -50,7 +50,7 @@ opposite sign of its knee and hip forces on ``walk.c3d``): they are not claimed 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Dict, Optional, Sequence, Tuple
+from typing import TYPE_CHECKING, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -232,8 +232,9 @@ _FORCE_MEANING = {"sagittal": ("lateral", "medial"), "frontal": ("anterior", "po
 
 def meaning(conv: Convention, joint: str, plane: str, side: Optional[str], quantity: str = "M",
             axis: str = "") -> Tuple[str, str]:
-    """What a positive and a negative value mean: ``("extensor", "flexor")`` (internal
-    moments named by the motion they tend to produce; external conventions add it),
+    """What a positive and a negative value mean: ``("extensor", "flexor")`` (the internal
+    moment named by the motion it tends to produce, also for the external conventions, whose
+    ``+`` is then the opposite external moment, :func:`external_name`),
     ``("about +e1", "about −e1")`` where no anatomy is known; forces by direction."""
     kind = joint_kind(joint)
     if quantity == "F":
@@ -251,9 +252,18 @@ def meaning(conv: Convention, joint: str, plane: str, side: Optional[str], quant
     # the column is f × (internal moment about the plane's axis) = f × s × (internal moment towards the angle's motion)
     toward_angle = moment_factor(conv, joint, plane, side) * angle_sign(kind, plane, side)
     pos, neg = (m.name, m.opposite) if toward_angle > 0 else (m.opposite, m.name)
-    if conv.external:
-        return f"{AGENT[pos]} (external {neg} moment)", f"{AGENT[neg]} (external {pos} moment)"
     return AGENT[pos], AGENT[neg]
+
+
+def external_name(agent: str) -> str:
+    """The external moment that an internal ``agent`` moment balances: ``"extensor"`` →
+    ``"external flexion moment"``."""
+    for motion, who in AGENT.items():
+        if who == agent:
+            for m in (m for planes in MOTIONS.values() for m in planes.values()):
+                if motion in (m.name, m.opposite):
+                    return f"external {m.opposite if motion == m.name else m.name} moment"
+    return f"external moment opposite to the {agent}"
 
 
 @dataclass
@@ -295,19 +305,27 @@ class JointMoments:
         signs = self.signs_M if quantity == "M" else self.signs_F
         return out * (1.0 if std else signs[None]) * self.scale
 
-    def header(self) -> list[str]:
-        """Lines saying the convention, the units and what ``+`` means per column (no comment
-        marks): the CSV, .sto and notes headers."""
+    def header(self) -> List[Tuple[str, str]]:
+        """``(key, text)`` pairs saying the convention, the frame, the units and what ``+``
+        means per joint and component: the CSV (``# key: text``), .sto (``key=text``) and notes
+        headers. Keys: ``convention``, ``frame``, ``units``, then ``{joint}_M`` and ``{joint}_F``."""
         c = self.convention
         proj = f", {self.projection} projection" if self.frame == "jcs" else ""
-        lines = [f"convention {c.name}: {c.description}",
-                 f"frame {self.frame}{proj}; side {self.side or 'unknown'}; units: force {self.unit_F}, "
-                 f"moment {self.unit_M}, power {self.unit_power} (> 0 generation)"]
+        out = [("convention", f"{c.name}: {c.description}"),
+               ("frame", f"{self.frame}{proj}; side {self.side or 'not given'}"),
+               ("units", f"force {self.unit_F}, moment {self.unit_M}, power {self.unit_power} (> 0: generation)")]
         for i, j in enumerate(self.joints):
             for q, pos in (("M", self.positive_M[i]), ("F", self.positive_F[i])):
-                lines.append(f"{j}_{q}: " + "; ".join(
-                    f"{comp} ({ax}) + = {p[0]}" for comp, ax, p in zip(self.components, self.axes[i], pos)))
-        return lines
+                out.append((f"{j}_{q}", "; ".join(f"{comp} ({ax}) + = {self._said(q, p[0])}, − = {self._said(q, p[1])}"
+                                                  for comp, ax, p in zip(self.components, self.axes[i], pos))))
+        return out
+
+
+    def _said(self, quantity: str, what: str) -> str:
+        """``what`` a sign means, with the external moment it is for an external convention."""
+        if quantity == "M" and self.convention.external and what in AGENT.values():
+            return f"{what} (internal; {external_name(what)})"
+        return what
 
 
 def _frame_axes(frame: str) -> Tuple[str, str, str]:

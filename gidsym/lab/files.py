@@ -2,16 +2,22 @@
 power, and PNG plots, written atomically.
 
 Table columns: ``time`` (s), then per joint ``J`` (chain order, :func:`gidsym.lab.outputs.joint_names`)
-``J_F_a`` (N) and ``J_M_a`` (N·m) for the three components ``a`` of the chosen frame (``e1 e2
-e3`` in the JCS, ``X Y Z`` in the ICS, ``x y z`` in a segment's SCS), and ``J_power`` (W), then,
-when an uncertainty was propagated, ``J_F_a_std`` and ``J_M_a_std`` (first-order standard
-deviations of the same components, N, N·m). SI units, not normalised. The wrench is the one
-exerted BY the proximal segment ON the distal one (:mod:`gidsym.lab.outputs` names the other
-conventions). Missing values are written ``NaN``.
+``J_F_c`` and ``J_M_c`` for the three components ``c`` named by plane, ``sagittal``, ``frontal``,
+``transverse`` (the frame's axes they are about, e.g. the knee's ``e1 e2 e3``, the ankle's
+``e1 e3 e2``, are in the header; the laboratory frame ``ics`` has no planes: ``X Y Z``), in a
+named sign convention (:mod:`gidsym.lab.conventions`: ``axes`` by default, the components as
+the axes give, N and N·m; ``plug-in-gait``, per kg; ``isb-internal``), and ``J_power`` (W, W/kg
+per kg), then, when an uncertainty was propagated, ``J_F_c_std`` and ``J_M_c_std``
+(first-order standard deviations of the same components). Missing values are written ``NaN``.
+Earlier versions named the columns by axis (``knee_M_e1``); the header lines say which
+axis each plane column holds (``knee_M: sagittal (e1) + = extensor; ...``).
 
-``.sto`` (OpenSim storage, version 1): the header ``version=1``, ``nRows=R``, ``nColumns=C``
-(time included), ``inDegrees=no``, ``endheader``, then the tab-separated column labels and rows,
-the time column first.
+The CSV starts with ``#`` lines (the convention, frame, units and the meaning of ``+`` per
+joint and component: :meth:`gidsym.lab.conventions.JointMoments.header`), then the column
+labels (``pandas.read_csv(path, comment="#")`` reads it). ``.sto`` (OpenSim storage, version 1):
+the same lines as ``key=value`` (``convention=...``, ``knee_M=...``), then ``version=1``,
+``nRows=R``, ``nColumns=C`` (time included), ``inDegrees=no``, ``endheader``, then the
+tab-separated column labels and rows, the time column first.
 
 Nothing is half written: all contents are rendered before the first file is written, every
 file goes to a temporary name, then all are renamed into place; if anything fails the old
@@ -28,7 +34,9 @@ import numpy as np
 
 from .._fs import write_files
 from .arrays import frame_ranges
-from .outputs import axis_labels, cycle_frames, joint_names, joint_power, joint_wrench, joint_wrench_std, result_cycle
+from .conventions import DEFAULT as DEFAULT_CONVENTION
+from .conventions import JointMoments, convention as named_convention, joint_moments, resolve
+from .outputs import cycle_frames, joint_power, joint_wrench_std, result_cycle
 from .plots import moments_png, power_png
 from .process import Result
 
@@ -39,24 +47,27 @@ def _fmt(x: float) -> str:
     return "NaN" if not np.isfinite(x) else format(float(x), ".10g")
 
 
-def table(result: Result, frame: str = "jcs", projection: str = "non-orthogonal",
-          std: Optional[Dict[str, Array]] = None) -> Tuple[List[str], Array]:
-    """Column labels and the (T, 1 + 7 n) array of the output tables (module docstring);
-    with ``std`` (``{"F", "M"}`` (T, n, 3), the standard deviations of the components in
-    ``frame``: :func:`gidsym.lab.outputs.joint_wrench_std`) each joint also gets ``J_F_a_std``,
-    ``J_M_a_std`` after ``J_power`` (T, 1 + 13 n)."""
-    w = joint_wrench(result, frame, projection)
-    P = joint_power(result)
+def table(result: Result, frame: Optional[str] = None, projection: Optional[str] = None,
+          std: Optional[Dict[str, Array]] = None, convention: str = DEFAULT_CONVENTION,
+          moments: Optional[JointMoments] = None) -> Tuple[List[str], Array]:
+    """Column labels and the (T, 1 + 7 n) array of the output tables (module docstring) in the
+    named ``convention`` (``frame``, ``projection``: as :func:`gidsym.lab.conventions.joint_moments`;
+    ``moments``: its result when already computed); with ``std`` (``{"F", "M"}`` (T, n, 3),
+    the standard deviations of the components in the frame's axis order:
+    :func:`gidsym.lab.outputs.joint_wrench_std`) each joint also gets ``J_F_c_std``,
+    ``J_M_c_std`` after ``J_power`` (T, 1 + 13 n)."""
+    jm = moments if moments is not None else joint_moments(result, convention, frame, projection)
+    P = joint_power(result) * jm.scale
     t = np.asarray(result.time, dtype=float)
-    axes = axis_labels(frame)
+    sd = None if std is None else {k: jm.apply(std[k], k, std=True) for k in ("F", "M")}
     labels = ["time"]
     cols = [t[:, None]]
-    for i, j in enumerate(joint_names(result)):
-        labels += [f"{j}_F_{a}" for a in axes] + [f"{j}_M_{a}" for a in axes] + [f"{j}_power"]
-        cols += [w["F"][:, i], w["M"][:, i], P[:, i : i + 1]]
-        if std is not None:
-            labels += [f"{j}_F_{a}_std" for a in axes] + [f"{j}_M_{a}_std" for a in axes]
-            cols += [std["F"][:, i], std["M"][:, i]]
+    for i, j in enumerate(jm.joints):
+        labels += [f"{j}_F_{c}" for c in jm.components] + [f"{j}_M_{c}" for c in jm.components] + [f"{j}_power"]
+        cols += [jm.F[:, i], jm.M[:, i], P[:, i : i + 1]]
+        if sd is not None:
+            labels += [f"{j}_F_{c}_std" for c in jm.components] + [f"{j}_M_{c}_std" for c in jm.components]
+            cols += [sd["F"][:, i], sd["M"][:, i]]
     return labels, np.concatenate(cols, axis=1)
 
 
@@ -90,35 +101,42 @@ def nan_summary(result: Result, labels: Sequence[str], data: Array, frame: str,
     return lines
 
 
-def notes_text(result: Result, nan_lines: Sequence[str]) -> str:
-    """``STEM_notes.txt``: the processing settings, then the NaN rows per joint of the tables,
-    then the text of every note of the reading and processing (``result.notes``), one per line."""
+def notes_text(result: Result, nan_lines: Sequence[str], header: Sequence[Tuple[str, str]] = ()) -> str:
+    """``STEM_notes.txt``: the processing settings, the convention of the tables (``header``:
+    :meth:`gidsym.lab.conventions.JointMoments.header`), then the NaN rows per joint of the
+    tables, then the text of every note of the reading and processing (``result.notes``), one
+    per line."""
     lines = ["# gidsym run notes", "settings: " + ", ".join(f"{k}={v}" for k, v in result.settings.items())]
+    if header:
+        lines += ["# the tables' convention, units and signs"] + [f"{k}: {v}" for k, v in header]
     lines += ["# NaN in the tables"] + (list(nan_lines) or ["none"])
     lines += ["# notes of the reading and processing"] + ([n.text for n in result.notes] or ["none"])
     return "\n".join(lines) + "\n"
 
 
-def csv_text(labels: Sequence[str], data: Array) -> str:
-    """Comma-separated text: a header row of ``labels``, one row per frame."""
-    lines = [",".join(labels)]
+def csv_text(labels: Sequence[str], data: Array, header: Sequence[Tuple[str, str]] = ()) -> str:
+    """Comma-separated text: ``# key: value`` lines of ``header``, a row of ``labels``, one
+    row per frame."""
+    lines = [f"# {k}: {v}" for k, v in header] + [",".join(labels)]
     lines += [",".join(_fmt(v) for v in row) for row in np.asarray(data, dtype=float)]
     return "\n".join(lines) + "\n"
 
 
-def sto_text(labels: Sequence[str], data: Array) -> str:
-    """OpenSim storage text (version 1, tab-separated); ``labels[0]`` must be ``"time"``."""
+def sto_text(labels: Sequence[str], data: Array, header: Sequence[Tuple[str, str]] = ()) -> str:
+    """OpenSim storage text (version 1, tab-separated), ``header`` as ``key=value`` lines first;
+    ``labels[0]`` must be ``"time"``."""
     if not labels or labels[0] != "time":
         raise ValueError("an OpenSim .sto table starts with the 'time' column")
     data = np.asarray(data, dtype=float)
-    head = f"version=1\nnRows={data.shape[0]}\nnColumns={data.shape[1]}\ninDegrees=no\nendheader\n"
+    head = "".join(f"{k}={v}\n" for k, v in header)
+    head += f"version=1\nnRows={data.shape[0]}\nnColumns={data.shape[1]}\ninDegrees=no\nendheader\n"
     body = ["\t".join(labels)] + ["\t".join(_fmt(v) for v in row) for row in data]
     return head + "\n".join(body) + "\n"
 
 
 def read_csv(path: Union[str, Path]) -> Tuple[List[str], Array]:
-    """Labels and data of a CSV written by :func:`csv_text`."""
-    lines = Path(path).read_text().splitlines()
+    """Labels and data of a CSV written by :func:`csv_text` (its ``#`` lines skipped)."""
+    lines = [ln for ln in Path(path).read_text().splitlines() if not ln.startswith("#")]
     return lines[0].split(","), np.array([[float(v) for v in ln.split(",")] for ln in lines[1:]])
 
 
@@ -132,32 +150,37 @@ def read_sto(path: Union[str, Path]) -> Tuple[Dict[str, str], List[str], Array]:
     return header, labels, data
 
 
-def render(result: Result, stem: str, frame: str = "jcs", projection: str = "non-orthogonal",
+def render(result: Result, stem: str, frame: Optional[str] = None, projection: Optional[str] = None,
            uncertainty: Optional[Mapping[str, Any]] = None, plots: bool = True,
-           side: Optional[str] = None) -> Dict[str, bytes]:
+           side: Optional[str] = None, convention: str = DEFAULT_CONVENTION) -> Dict[str, bytes]:
     """Every output file of ``result`` as name → bytes, nothing written: ``STEM.csv``,
     ``STEM.sto``, ``STEM_notes.txt`` (:func:`notes_text`: settings, NaN rows per joint, the
     notes of the reading and processing), and with ``plots`` ``STEM_moments.png`` (per joint and axis, per kg,
     time-normalised to the first complete gait cycle of the events, or to the whole trial)
     and ``STEM_power.png``. ``uncertainty``: the output of ``result.propagate(...)``
     (:func:`gidsym.propagate`): the tables get the standard deviation columns and the moment
-    plot a ± 1 SD band, all in ``frame``."""
+    plot a ± 1 SD band, all in ``frame``. ``convention``: the sign convention of the tables and
+    the moment plot (:mod:`gidsym.lab.conventions`; it may fix the frame)."""
+    frame, projection = resolve(named_convention(convention), frame, projection)
     std = None if uncertainty is None else joint_wrench_std(result, uncertainty, frame, projection)
-    labels, data = table(result, frame, projection, std)
-    files = {f"{stem}.csv": csv_text(labels, data).encode(), f"{stem}.sto": sto_text(labels, data).encode(),
-             f"{stem}_notes.txt": notes_text(result, nan_summary(result, labels, data, frame, side)).encode()}
+    jm = joint_moments(result, convention, frame, projection)
+    labels, data = table(result, std=std, moments=jm)
+    head = jm.header()
+    files = {f"{stem}.csv": csv_text(labels, data, head).encode(), f"{stem}.sto": sto_text(labels, data, head).encode(),
+             f"{stem}_notes.txt": notes_text(result, nan_summary(result, labels, data, frame, side), head).encode()}
     if plots:
         cyc = result_cycle(result, side)
         files[f"{stem}_moments.png"] = moments_png(result, frame, projection,
-                                                   std_M=None if std is None else std["M"], cycle=cyc)
+                                                   std_M=None if std is None else std["M"], cycle=cyc,
+                                                   convention=convention)
         files[f"{stem}_power.png"] = power_png(result, cycle=cyc)
     return files
 
 
-def write_outputs(result: Result, out_dir: Union[str, Path], stem: Optional[str] = None, frame: str = "jcs",
-                  projection: str = "non-orthogonal", uncertainty: Optional[Mapping[str, Any]] = None,
-                  plots: bool = True, side: Optional[str] = None) -> List[Path]:
+def write_outputs(result: Result, out_dir: Union[str, Path], stem: Optional[str] = None, frame: Optional[str] = None,
+                  projection: Optional[str] = None, uncertainty: Optional[Mapping[str, Any]] = None,
+                  plots: bool = True, side: Optional[str] = None, convention: str = DEFAULT_CONVENTION) -> List[Path]:
     """Render (:func:`render`) then write (:func:`write_files`) every output of ``result``;
     ``stem`` defaults to the trial's name. Returns the paths written."""
     stem = stem or result.trial.name or "trial"
-    return write_files(out_dir, render(result, stem, frame, projection, uncertainty, plots, side))
+    return write_files(out_dir, render(result, stem, frame, projection, uncertainty, plots, side, convention))

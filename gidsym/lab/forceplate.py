@@ -39,13 +39,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Dict, List, Sequence, Tuple
+from typing import Callable, Dict, List, Mapping, Sequence, Tuple
 
 import numpy as np
 
 from ..errors import DataError
 from .arrays import finite_runs
 from .notes import Note, info, warning
+from .trial import Load
 
 PLATE_TYPES = (1, 2, 3, 4)
 CHANNELS = {1: 6, 2: 6, 3: 8, 4: 6}
@@ -501,3 +502,46 @@ def parse_plate_units(spec: str, position_scale: float) -> Dict[str, float]:
         raise DataError(f"plate units {spec!r}: expected FORCE or FORCE,MOMENT among N, kN and Nmm, Nm "
                         "(e.g. 'N' = N and N × the point unit, 'N,Nmm')") from None
     return {"force": force, "moment": moment, "length": position_scale}
+
+
+# -- filtering the loads as the kinematics -----------------------------------------------------------------
+def filtered_load(load: Load, low_pass: Callable[[np.ndarray, str], np.ndarray], up: np.ndarray, name: str,
+                  threshold_n: float = DEFAULT_THRESHOLD_N) -> Load:
+    """``load`` (a :class:`gidsym.lab.trial.Load`) low-passed by ``low_pass`` (the trial's
+    kinematic filter, :meth:`gidsym.lab.kinematics.Differentiator.filter`: the same Butterworth,
+    order and cut-off, zero lag, run by run of finite frames), ``--filter-loads``
+    (docs/method.md §11).
+
+    What is filtered is the wrench at a point ``O`` fixed in the laboratory (the median point of
+    application of the loaded frames): the force ``F`` and ``M_O = grm + (cop − O) × F``, both
+    linear in the plate's channels, so this is the filter applied to the plate signals (any
+    fixed point gives the same filtered wrench). The CoP is not filtered (a ratio, undefined
+    off the plate): the point of application of the filtered wrench is its centre of pressure
+    on the horizontal plane through ``O``, ``O + (up × M_O) / (F·up)``, where ``|F·up| ≥
+    threshold_n``, with the free moment ``M_O − (cop − O) × F`` there; elsewhere ``O`` and
+    ``M_O`` (the same wrench). Missing (NaN) frames stay NaN."""
+    cop, grf, grm = (np.asarray(a, float) for a in (load.cop, load.grf, load.grm))
+    loaded = np.all(np.isfinite(cop), axis=1) & (np.linalg.norm(np.nan_to_num(grf), axis=1) > 0)
+    pts = cop[loaded] if loaded.any() else cop[np.all(np.isfinite(cop), axis=1)]
+    O = np.median(pts, axis=0) if len(pts) else np.zeros(3)
+    M_O = grm + np.cross(cop - O, grf)
+    FM = low_pass(np.concatenate([grf, M_O], axis=1), f"load {name!r}")
+    F, M = FM[:, :3], FM[:, 3:]
+    up = np.asarray(up, float) / np.linalg.norm(up)
+    Fv = F @ up
+    with np.errstate(invalid="ignore"):
+        on = np.abs(Fv) >= threshold_n
+    r = np.zeros_like(F)
+    r[on] = np.cross(up, M[on]) / Fv[on, None]
+    new_cop = O + r
+    new_grm = M - np.cross(r, F)
+    nan = ~np.all(np.isfinite(FM), axis=1)
+    new_cop[nan] = np.nan
+    return Load(cop=new_cop, grf=F, grm=new_grm, segment=load.segment)
+
+
+def filtered_loads(loads: Mapping[str, Load], low_pass: Callable[[np.ndarray, str], np.ndarray],
+                   gravity: np.ndarray, threshold_n: float = DEFAULT_THRESHOLD_N) -> Dict[str, Load]:
+    """Every load of a trial through :func:`filtered_load`, ``up`` = ``−gravity``."""
+    up = -np.asarray(gravity, float)
+    return {k: filtered_load(ld, low_pass, up, k, threshold_n) for k, ld in loads.items()}

@@ -17,8 +17,9 @@ from typing import Any, List, Mapping, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from .events import Cycle
-from .outputs import (CycleSpec, axis_labels, body_mass, cycle_window, joint_names, joint_power, joint_sequences,
-                      joint_wrench, normalise, plate_cycles, time_normalise)
+from .conventions import DEFAULT as DEFAULT_CONVENTION
+from .conventions import JointMoments, joint_moments
+from .outputs import (CycleSpec, body_mass, cycle_window, joint_names, joint_power, normalise, plate_cycles, time_normalise)
 from .process import Result
 
 Array = np.ndarray
@@ -27,12 +28,13 @@ Array = np.ndarray
 def curves_figure(curves: Array, joints: Sequence[str], axes: Sequence[str], std: Optional[Array] = None,
                   x: Optional[Array] = None, ylabel: str = "moment (N·m)", xlabel: str = "% gait cycle",
                   title: str = "", titles: Optional[Sequence[Sequence[str]]] = None,
-                  each: Optional[Array] = None) -> Any:
+                  each: Optional[Array] = None, ylabels: Optional[Sequence[Sequence[str]]] = None) -> Any:
     """A grid figure, one row per joint, one column per axis: ``curves`` (P, n, k) against
     ``x`` (P,) (default 0–100), with a shaded band ``curves ± std`` when ``std`` (P, n, k) is
     given; ``each`` (C, P, n, k): C curves drawn thin under it (the cycles ``curves`` is the
-    mean of); ``titles`` (n × k) of the panels, default ``"joint axis"``. Returns a
-    ``matplotlib.figure.Figure``."""
+    mean of); ``titles`` (n × k) of the panels, default ``"joint axis"``; ``ylabels`` (n × k):
+    every panel's own y label (e.g. what ``+`` means), default ``ylabel`` on the first column.
+    Returns a ``matplotlib.figure.Figure``."""
     from matplotlib.figure import Figure
 
     curves = np.asarray(curves, dtype=float)
@@ -59,7 +61,9 @@ def curves_figure(curves: Array, joints: Sequence[str], axes: Sequence[str], std
             ax.set_title(titles[i][j] if titles is not None else f"{joints[i]} {axes[j]}".strip(), fontsize=9)
             ax.grid(True, linewidth=0.3)
             ax.tick_params(labelsize=8)
-            if j == 0:
+            if ylabels is not None:
+                ax.set_ylabel(ylabels[i][j], fontsize=7)
+            elif j == 0:
                 ax.set_ylabel(ylabel, fontsize=8)
             if i == n - 1:
                 ax.set_xlabel(xlabel, fontsize=8)
@@ -75,29 +79,6 @@ def png_bytes(fig: Any) -> bytes:
     buf = io.BytesIO()
     FigureCanvasAgg(fig).print_png(buf)
     return buf.getvalue()
-
-
-#: What each JCS axis carries at the joints gidsym's readers name (docs/method.md §7; Wu et al. 2002):
-#: the ankle (``zyx``: e3 the foot's X axis), the knee and hip (``zxy``: e3 the distal Y axis).
-JCS_AXIS_NAMES = {
-    "ankle": ("dorsi-/plantarflexion", "int./ext. rotation", "inversion–eversion"),
-    "knee": ("flexion–extension", "ab-/adduction", "int./ext. rotation"),
-    "hip": ("flexion–extension", "ab-/adduction", "int./ext. rotation"),
-}
-#: Other joints: what the axes are (``zyx``: e3 the distal X axis, ``zxy``: its Y axis).
-JCS_AXES = {"zyx": ("proximal Z", "floating", "distal X"), "zxy": ("proximal Z", "floating", "distal Y")}
-
-
-def _panel_titles(result: Result, frame: str) -> List[List[str]]:
-    """One title per (joint, axis): ``"knee e1: flexion–extension"`` in the JCS."""
-    joints = joint_names(result)
-    axes = axis_labels(frame)
-    if frame != "jcs":
-        where = {"ics": "ICS", "proximal": "proximal SCS", "distal": "distal SCS"}[frame]
-        return [[f"{j} {a} ({where})" for a in axes] for j in joints]
-    seqs = joint_sequences(result)
-    return [[f"{j} {a}: {nm}" for a, nm in zip(axes, JCS_AXIS_NAMES.get(j.lower(), JCS_AXES[s]))]
-            for j, s in zip(joints, seqs)]
 
 
 def _per_kg(result: Result, *arrays: Optional[Array]) -> Tuple[List[Optional[Array]], str]:
@@ -117,10 +98,22 @@ def _xlabel(cycle: Optional[Cycle]) -> str:
     return f"% cycle ({cycle.event} to the next)"
 
 
-def moments_png(result: Result, frame: str = "jcs", projection: str = "non-orthogonal",
-                std_M: Optional[Array] = None, cycle: CycleSpec = None, points: int = 101) -> bytes:
-    """Joint moment curves per joint and axis of ``result`` in ``frame``, per kg of body mass
-    when the trial has one, time-normalised to ``cycle`` (see
+def _moment_labels(jm: JointMoments, unit: str) -> Tuple[List[List[str]], List[List[str]]]:
+    """Panel titles (``"knee sagittal (e1)"``) and y labels saying what each sign means
+    (``"+ extensor / − flexor (N·m/kg)"``) of the moment plot."""
+    titles = [[f"{j} {c} ({a})" for c, a in zip(jm.components, jm.axes[i])] for i, j in enumerate(jm.joints)]
+    ext = " (internal)" if jm.convention.external else ""
+    ylabels = [[f"+ {pos}{ext}\n− {neg}\n({unit})" for pos, neg in jm.positive_M[i]] for i in range(len(jm.joints))]
+    return titles, ylabels
+
+
+def moments_png(result: Result, frame: Optional[str] = None, projection: Optional[str] = None,
+                std_M: Optional[Array] = None, cycle: CycleSpec = None, points: int = 101,
+                convention: str = DEFAULT_CONVENTION) -> bytes:
+    """Joint moment curves per joint and plane of ``result`` in the sign ``convention``
+    (:func:`gidsym.lab.conventions.joint_moments`; ``frame``, ``projection`` as it takes them),
+    per kg of body mass when the trial has one, each panel's y axis labelled with what ``+``
+    and ``−`` mean, the title naming the convention; time-normalised to ``cycle`` (see
     :func:`gidsym.lab.outputs.cycle_window`: default the first complete gait cycle with a plate
     under its stance, else the first, else the whole trial); a ± 1 SD band from ``std_M``
     (T, n, 3): the standard deviations of the components in ``frame``
@@ -128,13 +121,21 @@ def moments_png(result: Result, frame: str = "jcs", projection: str = "non-ortho
     cycles of the side with a plate under their stance
     (:func:`gidsym.lab.outputs.plate_cycles`): each cycle drawn thin, and their mean ± 1 SD
     (across the cycles, ``std_M`` unused)."""
-    M_si = joint_wrench(result, frame, projection)["M"]
-    if std_M is not None and np.shape(std_M) != M_si.shape:
-        raise ValueError(f"std_M {np.shape(std_M)}: expected the shape of the moments {M_si.shape}")
-    (M, std), per = _per_kg(result, M_si, std_M)
+    jm = joint_moments(result, convention, frame, projection)
+    if std_M is not None and np.shape(std_M) != jm.M.shape:
+        raise ValueError(f"std_M {np.shape(std_M)}: expected the shape of the moments {jm.M.shape}")
+    std_c = None if std_M is None else jm.apply(std_M, "M", std=True)
+    M: Optional[Array] = jm.M
+    std, unit = std_c, jm.unit_M
+    if not jm.convention.per_kg:
+        (M, std), per = _per_kg(result, jm.M, std_c)
+        unit = f"{jm.unit_M}{per}"
     assert M is not None  # given, so normalised
+    frame, projection = jm.frame, jm.projection
     what = f"JCS, {projection} projection" if frame == "jcs" else {"ics": "ICS", "proximal": "proximal SCS",
                                                                    "distal": "distal SCS"}[frame]
+    sense = "external" if jm.convention.external else "internal, on the distal segment by the proximal one"
+    titles, ylabels = _moment_labels(jm, unit)
     name = result.trial.name
     plated = list(plate_cycles(result)) if cycle is None else []
     each = None
@@ -150,10 +151,9 @@ def moments_png(result: Result, frame: str = "jcs", projection: str = "non-ortho
         Mc = time_normalise(M, result.time, a, b, points)
         sc = None if std is None else time_normalise(std, result.time, a, b, points)
         band = ", band ± 1 SD" if std is not None else ""
-    fig = curves_figure(Mc, joint_names(result), axis_labels(frame), sc, ylabel=f"moment (N·m{per})",
-                        xlabel=_xlabel(cyc), title=f"{name}: net joint moments, {what}{band} "
-                        "(on the distal segment by the proximal one)", titles=_panel_titles(result, frame),
-                        each=each)
+    fig = curves_figure(Mc, jm.joints, jm.components, sc, ylabel=f"moment ({unit})",
+                        xlabel=_xlabel(cyc), title=f"{name}: net joint moments, convention {jm.convention.name} "
+                        f"({sense}; {what}){band}", titles=titles, each=each, ylabels=ylabels)
     return png_bytes(fig)
 
 

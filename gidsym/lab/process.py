@@ -30,11 +30,13 @@ from ..errors import DataError
 from ..model.bsp import lower_limb, upper_limb
 from ..model.chain import Chain
 from .arrays import frame_ranges
+from .conventions import DEFAULT as DEFAULT_CONVENTION, JointMoments, joint_moments
+from .forceplate import filtered_loads
 from .kinematics import (DERIVATIVES, Differentiator, differentiate_then_filter, filter_then_differentiate,
                          matrix_from_quaternion, quaternions)
-from .notes import WRENCH_NAN, Note, warning
+from .notes import WRENCH_NAN, Note, info, warning
 from .outputs import CycleSpec, cycle_curves, joint_power, joint_wrench
-from .trial import Trial
+from .trial import Load, Trial
 
 log = logging.getLogger("gidsym")
 
@@ -145,6 +147,13 @@ class Result:
         (see :func:`gidsym.lab.outputs.joint_wrench`)."""
         return joint_wrench(self, frame=frame, projection=projection)
 
+    def joint_moments(self, convention: str = DEFAULT_CONVENTION, frame: str | None = None,
+                      projection: str | None = None) -> JointMoments:
+        """Joint moments and forces in a named sign convention (``"axes"``, ``"plug-in-gait"``,
+        ``"isb-internal"``), components by plane (sagittal, frontal, transverse): ``.M``, ``.F``
+        (T, n, 3), their units and what ``+`` means per joint (:func:`gidsym.lab.conventions.joint_moments`)."""
+        return joint_moments(self, convention, frame, projection)
+
     def power(self) -> np.ndarray:
         """Joint powers (T, n), W (see :func:`gidsym.lab.outputs.joint_power`)."""
         return joint_power(self)
@@ -248,6 +257,7 @@ def process(
     backend: str = "numpy",
     differentiator: str = "central",
     spline_lam: float | None = None,
+    filter_loads: bool = False,
 ) -> Result:
     """Joint forces and moments of a trial (module docstring).
 
@@ -255,7 +265,9 @@ def process(
     α, centre-of-mass acceleration formed, then filtered) or ``"filter-then-differentiate"``;
     ``cutoff_hz``, ``order``: the zero-lag Butterworth (``None``: unfiltered);
     ``differentiator``: ``"central"`` (MATLAB gradient) or ``"spline"`` (smoothing spline,
-    ``spline_lam`` or GCV); ``backend``: ``"numpy"``, ``"casadi"`` or ``"c"``.
+    ``spline_lam`` or GCV); ``backend``: ``"numpy"``, ``"casadi"`` or ``"c"``; ``filter_loads``:
+    the loads low-passed by the same filter as the kinematics
+    (:func:`gidsym.lab.forceplate.filtered_loads`, docs/method.md §11).
     """
     if derivatives not in DERIVATIVES:
         raise DataError(f"derivatives {derivatives!r}: expected one of {DERIVATIVES}")
@@ -268,7 +280,10 @@ def process(
     notes += _missing_frame_notes(trial)
     diff = Differentiator(trial.rate, cutoff_hz, order, differentiator, spline_lam, notes)
     q = quaternions(trial.R, f"trial {trial.name!r} R", trial.segments)
-    loads = load_inputs(trial)
+    loads = load_inputs(trial, filtered_loads(trial.loads, diff.filter, trial.gravity) if filter_loads else None)
+    if filter_loads:
+        notes.append(info("loads filtered as the kinematics (" + (f"Butterworth order {order} at {cutoff_hz:g} Hz, zero lag)"
+                                                                  if cutoff_hz is not None else "no cut-off: unfiltered)")))
     for name, ld in trial.loads.items():
         bad = ~np.all(np.isfinite(np.concatenate([ld.cop, ld.grf, ld.grm], axis=1)), axis=1)
         if bad.any():
@@ -312,7 +327,7 @@ def process(
     for note in notes:
         log.info("%s: %s", trial.name, note.text)
     settings = dict(derivatives=derivatives, cutoff_hz=cutoff_hz, order=order, backend=backend,
-                    differentiator=differentiator, spline_lam=spline_lam)
+                    differentiator=differentiator, spline_lam=spline_lam, filter_loads=filter_loads)
     return Result(trial=trial, chain=chain, F=out["F"], M=out["M"], q=q_used, R=R_used, omega=omega,
                   p=p_used, pdot=pdot, omega_above=omega_above, pdot_above=pdot_above, time=trial.time,
                   missing=missing, notes=list(trial.notes) + notes, settings=settings, entry=entry,
@@ -353,10 +368,10 @@ def _missing_frame_notes(trial: Trial) -> List[Note]:
     return out
 
 
-def load_inputs(trial: Trial) -> Dict[str, np.ndarray]:
-    """The trial's loads as batch inputs of :func:`gidsym.evaluate`: ``cop_L``, ``grf_L``,
-    ``grm_L`` (T, 3) ICS for each load ``L``."""
+def load_inputs(trial: Trial, loads: Mapping[str, Load] | None = None) -> Dict[str, np.ndarray]:
+    """The trial's loads (or ``loads``, e.g. filtered) as batch inputs of :func:`gidsym.evaluate`:
+    ``cop_L``, ``grf_L``, ``grm_L`` (T, 3) ICS for each load ``L``."""
     out: Dict[str, np.ndarray] = {}
-    for name, ld in trial.loads.items():
+    for name, ld in (trial.loads if loads is None else loads).items():
         out[f"cop_{name}"], out[f"grf_{name}"], out[f"grm_{name}"] = ld.cop, ld.grf, ld.grm
     return out

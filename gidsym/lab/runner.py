@@ -31,6 +31,9 @@ from .._fs import recover
 from ..errors import DataError, GidsymError
 from ..model.chain import Chain
 from .c3d import read_c3d
+from .conventions import DEFAULT as DEFAULT_CONVENTION
+from .conventions import convention as named_convention
+from .conventions import resolve
 from .files import nan_summary, table, write_outputs
 from .notes import WRENCH_NAN
 from .outputs import result_cycle
@@ -48,13 +51,16 @@ class RunOptions:
 
     ``uncertainty``: ``(name, std)`` pairs of :func:`gidsym.propagate` (``("mass", "10%")``,
     ``("com", "0.02")``): propagated to every joint force and moment (CSV/.sto ``_std``
-    columns, a ± 1 SD band on the moment plot); empty: none."""
+    columns, a ± 1 SD band on the moment plot); empty: none. ``convention``: the sign
+    convention of the tables and plots (:mod:`gidsym.lab.conventions`); ``frame``,
+    ``projection``: ``None`` for the convention's (``axes``: ``jcs``, ``non-orthogonal``);
+    ``filter_loads``: the loads filtered as the kinematics (``gidsym.process(filter_loads=True)``)."""
 
     out: str
     chain_file: Optional[str] = None
     preset: Optional[str] = None
-    frame: str = "jcs"
-    projection: str = "non-orthogonal"
+    frame: Optional[str] = None
+    projection: Optional[str] = None
     derivatives: Optional[str] = None
     cutoff_hz: Optional[float] = None
     backend: Optional[str] = None
@@ -67,6 +73,8 @@ class RunOptions:
     static: Optional[str] = None
     plate_units: Optional[str] = None
     plates: Optional[str] = None
+    convention: str = DEFAULT_CONVENTION
+    filter_loads: bool = False
 
 
 def parse_uncertainty(specs: List[str]) -> Tuple[Tuple[str, str], ...]:
@@ -226,7 +234,7 @@ def process_trial(trial: Trial, opts: RunOptions, chain: Optional[Chain] = None)
     options not given keep ``gidsym.process``'s defaults)."""
     kw: Dict[str, Any] = {k: v for k, v in (("derivatives", opts.derivatives), ("cutoff_hz", opts.cutoff_hz),
                                             ("backend", opts.backend)) if v is not None}
-    return process(trial, chain=trial_chain(trial, opts, chain), **kw)
+    return process(trial, chain=trial_chain(trial, opts, chain), filter_loads=opts.filter_loads, **kw)
 
 
 #: The steps of a trial, as a crash report names them (:func:`run_trial`'s ``stage``).
@@ -286,7 +294,7 @@ def _run_leg(p: Path, side: Optional[str], opts: RunOptions, stem: str, rep: Tri
             unc = result.propagate(std={k: _std_value(v) for k, v in opts.uncertainty})
         step(STAGE_WRITE)
         files = write_outputs(result, opts.out, stem=stem, frame=opts.frame, projection=opts.projection,
-                              uncertainty=unc, plots=opts.plots, side=side)
+                              uncertainty=unc, plots=opts.plots, side=side, convention=opts.convention)
         rep.files += [str(f) for f in files]
         cyc = result_cycle(result, side)
         lead = f"{side}: " if side and opts.side is None and p.suffix.lower() == ".c3d" else ""
@@ -294,8 +302,9 @@ def _run_leg(p: Path, side: Optional[str], opts: RunOptions, stem: str, rep: Tri
             f"{cyc.describe()} {cyc.start:.3f}-{cyc.end:.3f} s" if cyc else "no complete gait cycle in the events"))
         if unc is not None:
             rep.summary.append(f"uncertainty of {len(unc['params'])} inputs propagated")
-        labels, data = table(result, opts.frame, opts.projection)
-        rep.warnings += [lead + w for w in nan_summary(result, labels, data, opts.frame, side)]
+        labels, data = table(result, opts.frame, opts.projection, convention=opts.convention)
+        frame = resolve(named_convention(opts.convention), opts.frame, opts.projection)[0]
+        rep.warnings += [lead + w for w in nan_summary(result, labels, data, frame, side)]
         rep.warnings += [lead + n.text for n in result.notes
                          if n.level == "warning" and n.topic != WRENCH_NAN]  # the per-joint lines above say it
     except GidsymError as e:
