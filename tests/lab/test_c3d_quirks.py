@@ -432,6 +432,7 @@ def test_moments_plot_draws_each_plated_cycle_and_their_mean_sd(monkeypatch):
     monkeypatch.setattr(plots, "curves_figure", spy)
     assert plots.moments_png(r).startswith(b"\x89PNG")
     M = joint_wrench(r, "jcs", "non-orthogonal")["M"] / r.trial.body_mass
+    M[:, 0] = M[:, 0][:, [0, 2, 1]]  # by plane (convention 'axes'): the ankle's (zyx) e1 e3 e2
     each = np.stack([time_normalise(M, r.time, c.start, c.end, 101) for c in cycles])
     assert seen["each"].shape == each.shape and np.allclose(seen["each"], each, equal_nan=True)
     assert np.allclose(seen["curves"], np.nanmean(each, axis=0), equal_nan=True)

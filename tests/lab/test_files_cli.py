@@ -37,10 +37,15 @@ def test_table_layout_and_roundtrip(tmp_path):
     labels, data = export.table(r, "jcs")
     n = r.F.shape[1]
     assert labels[0] == "time" and len(labels) == 1 + 7 * n == data.shape[1]
-    assert labels[1:8] == ["ankle_F_e1", "ankle_F_e2", "ankle_F_e3", "ankle_M_e1", "ankle_M_e2", "ankle_M_e3",
-                           "ankle_power"]
+    assert labels[1:8] == ["ankle_F_sagittal", "ankle_F_frontal", "ankle_F_transverse", "ankle_M_sagittal",
+                           "ankle_M_frontal", "ankle_M_transverse", "ankle_power"]
     w = outputs.joint_wrench(r, "jcs")
-    np.testing.assert_array_equal(data[:, labels.index("hip_M_e2")], w["M"][:, 2, 1])
+    # the default convention 'axes': the JCS components as they are, named by plane: e1 e2 e3 at the
+    # hip (zxy), e1 e3 e2 at the ankle (zyx: e3 the foot's long axis X, e2 floating ≈ the shank's Y)
+    np.testing.assert_array_equal(data[:, labels.index("hip_M_frontal")], w["M"][:, 2, 1])
+    np.testing.assert_array_equal(data[:, labels.index("hip_M_transverse")], w["M"][:, 2, 2])
+    np.testing.assert_array_equal(data[:, labels.index("ankle_M_frontal")], w["M"][:, 0, 2])
+    np.testing.assert_array_equal(data[:, labels.index("ankle_F_transverse")], w["F"][:, 0, 1])
     np.testing.assert_array_equal(data[:, labels.index("knee_power")], outputs.joint_power(r)[:, 1])
     assert export.table(r, "ics")[0][1:4] == ["ankle_F_X", "ankle_F_Y", "ankle_F_Z"]
     data[3, 5] = np.nan
@@ -177,18 +182,21 @@ def test_demo_end_to_end(tmp_path, capsys):
     labels, data = export.read_csv(tmp_path / "demo.csv")
     h, l2, d2 = export.read_sto(tmp_path / "demo.sto")
     T = 201  # one cycle and 0.5 s before and after, at 100 Hz
-    assert h == {"version": "1", "nRows": str(T), "nColumns": str(len(labels)), "inDegrees": "no"}
+    assert {k: h[k] for k in ("version", "nRows", "nColumns", "inDegrees")} == {
+        "version": "1", "nRows": str(T), "nColumns": str(len(labels)), "inDegrees": "no"}
+    assert h["convention"].startswith("axes: internal moment") and h["units"].startswith("force N, moment N·m")
+    assert h["knee_M"].startswith("sagittal (e1) + = extensor, − = flexor; frontal (e2) + = adductor")  # right leg
     assert l2 == labels and d2.shape == data.shape == (T, 22)
     np.testing.assert_allclose(d2, data, rtol=1e-12)
     np.testing.assert_allclose(data[:, 0], -0.5 + np.arange(T) / 100.0, atol=1e-12)
     # the processed trial, not the exact one: the files are gidsym.process's output
     res = gidsym.process(gait(margin_s=0.5))
-    np.testing.assert_allclose(data[:, labels.index("knee_M_e1")], res.joint_wrench()["M"][:, 1, 0], rtol=1e-9)
+    np.testing.assert_allclose(data[:, labels.index("knee_M_sagittal")], res.joint_wrench()["M"][:, 1, 0], rtol=1e-9)
     # the printed peak ankle e1 moment per kg is the one in the file, over the gait cycle
     m = re.search(r"ankle\s+moment \(N·m/kg\) e1\s+(-?\d+\.\d+) \.\.\s+(-?\d+\.\d+)", out)
     assert m, out
     cyc = (data[:, 0] >= -1e-9) & (data[:, 0] <= 1 + 1e-9)
-    col = data[cyc, labels.index("ankle_M_e1")] / 75.0
+    col = data[cyc, labels.index("ankle_M_sagittal")] / 75.0
     assert abs(float(m.group(1)) - col.min()) < 6e-4 and abs(float(m.group(2)) - col.max()) < 6e-4
     # the self-check lines: processed vs exact, and the backend vs the numpy reference
     exact = gait_result(margin_s=0.5).joint_wrench()["M"][cyc, 2, :] / 75.0
@@ -257,12 +265,12 @@ def test_run_one_c3d_with_options(tmp_path, monkeypatch, capsys):
         f"walk_{sd}{x}" for sd in ("right", "left")
         for x in (".csv", ".sto", "_moments.png", "_notes.txt", "_power.png"))
     labels, data = export.read_csv(out / "walk_right.csv")
-    assert "hip_M_x" in labels
+    assert "hip_M_frontal" in labels  # the proximal SCS: sagittal z, frontal x, transverse y
     t = gait(body_mass=60.0)
     chain = scaled_preset(t, "lower_limb")  # the preset scaled to the subject: mass, lengths, side
     assert chain.segment("thigh").mass == gidsym.lower_limb(body_mass=60.0).segment("thigh").mass
     r = gidsym.process(t, chain=chain, derivatives="filter-then-differentiate", cutoff_hz=8.0, backend="numpy")
-    np.testing.assert_allclose(data[:, labels.index("hip_M_z")], outputs.joint_wrench(r, "proximal")["M"][:, 2, 2],
+    np.testing.assert_allclose(data[:, labels.index("hip_M_sagittal")], outputs.joint_wrench(r, "proximal")["M"][:, 2, 2],
                                rtol=1e-9, atol=1e-9)
     assert "right gait cycle 0.000-1.000 s" in capsys.readouterr().out
 
@@ -307,7 +315,9 @@ def test_run_with_uncertainty_bands(tmp_path, monkeypatch, capsys):
                           if s.name == "thigh" else s for s in chain.segments], name=chain.name)
     var += ((gidsym.process(t, chain=stiff).joint_wrench()["M"] - base) / 1e-3 * 0.01) ** 2
     labels, data = export.read_csv(outs["jcs"] / "w_right.csv")
-    std = np.stack([np.stack([data[:, labels.index(f"{j}_M_e{k}_std")] for k in (1, 2, 3)], 1)
+    planes = {"ankle": ("sagittal", "transverse", "frontal"), "knee": ("sagittal", "frontal", "transverse"),
+              "hip": ("sagittal", "frontal", "transverse")}  # e1, e2, e3 of each joint
+    std = np.stack([np.stack([data[:, labels.index(f"{j}_M_{p}_std")] for p in planes[j]], 1)
                     for j in ("ankle", "knee", "hip")], 1)
     np.testing.assert_allclose(std, np.sqrt(var), rtol=1e-6, atol=1e-9 * np.abs(base).max())
     png = (outs["jcs"] / "w_right_moments.png").read_bytes()
@@ -420,7 +430,7 @@ def test_run_real_c3d(tmp_path, capsys):
     assert rc == 0, capsys.readouterr().err
     h, labels, data = export.read_sto(tmp_path / "walk_right.sto")
     assert int(h["nRows"]) == len(data) and int(h["nColumns"]) == len(labels) == data.shape[1]
-    assert np.mean(np.isfinite(data[:, labels.index("ankle_M_e1")])) > 0.5
+    assert np.mean(np.isfinite(data[:, labels.index("ankle_M_sagittal")])) > 0.5
 
 
 @pytest.mark.skipif(not (DATA / "dumas_sample" / "Lower_Limb_Gait").is_dir(), reason=f"no {DATA / 'dumas_sample'}")
