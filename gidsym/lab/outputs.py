@@ -19,7 +19,9 @@ moment convention used in some clinical reports (e.g. "external knee adduction m
 moment of the ground reaction and inertia about the joint), and the action of the distal
 segment on the proximal one, are both ``−M``: negate to read them. A positive JCS component
 ``M_k`` turns the distal segment in the positive sense about ``e_k`` (right-hand rule);
-anatomical names (flexion, adduction, ...) depend on the side and are for the reader to apply.
+what that is anatomically (flexion, adduction, ...) depends on the joint and the side:
+:mod:`gidsym.lab.conventions` names it, and gives the moments in named sign conventions
+(``Result.joint_moments(convention=...)``).
 
 **NaN.** A NaN frame stays NaN in its frame only, and so does a frame where a JCS is
 degenerate (``e1`` parallel to ``e3``: the floating axis is undefined); nothing warns.

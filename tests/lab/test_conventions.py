@@ -234,8 +234,8 @@ def _curvature_peaks(res):
 @pytest.mark.parametrize("side", ["right", "left"])
 def test_filter_loads_removes_the_foot_strike_spikes(side):
     """walk.c3d, 6 Hz kinematics: without --filter-loads the knee and hip moments bend at foot
-    strike more than 10 times as sharply as anywhere in mid stance (measured 19-45 ×: the
-    spikes); with the loads filtered as the kinematics, no more than twice (measured 0.9-1.6 ×),
+    strike more than 10 times as sharply as anywhere in mid stance (measured 22-46 ×: the
+    spikes); with the loads filtered as the kinematics, no more than twice (measured 0.9-1.5 ×),
     i.e. no spike. The filtered loads are the raw ones low-passed: the same wrench where the
     signal is flat (mid stance: within 2 % of the vertical force, measured 1.0-1.3 %). Seen
     failing with the loads left unfiltered."""
