@@ -296,6 +296,12 @@ class JointMoments:
     positive_M: Tuple[Tuple[Tuple[str, str], ...], ...]
     positive_F: Tuple[Tuple[Tuple[str, str], ...], ...]
 
+    def __getitem__(self, quantity: str) -> Array:
+        """``jm["M"]``, ``jm["F"]``: as :meth:`gidsym.lab.process.Result.joint_wrench`'s dict."""
+        if quantity not in ("M", "F"):
+            raise KeyError(f"{quantity!r}: expected 'M' or 'F'")
+        return self.M if quantity == "M" else self.F
+
     def apply(self, x: Array, quantity: str = "M", std: bool = False) -> Array:
         """An array (T, n, 3) of components in the frame's axis order as the columns:
         reordered, signed (not for ``std``: a standard deviation keeps its sign) and scaled."""

@@ -126,6 +126,7 @@ def test_known_moments_have_their_signs_in_every_convention(static, side):
     np.testing.assert_allclose(isb.M, np.broadcast_to(np.abs(jcs), (T, 3, 3)), **tol)
     pig = res.joint_moments("plug-in-gait")
     assert pig.unit_M == "N·m/kg" and pig.frame == "distal"
+    assert pig["M"] is pig.M and pig["F"] is pig.F
     np.testing.assert_allclose(pig.M * 70.0, np.broadcast_to(np.abs(distal), (T, 3, 3)), **tol)
     assert [p[0] for p in isb.positive_M[1]] == ["extensor", "abductor", "external rotator"]
     assert [p[0] for p in isb.positive_M[0]] == ["plantarflexor", "evertor", "external rotator"]
