@@ -187,6 +187,65 @@ def test_cli_rejects_a_frame_the_convention_contradicts(tmp_path, capsys):
     assert rc == 2 and "convention 'isb-internal' gives its moments in the 'jcs' frame" in capsys.readouterr().err
 
 
+@pytest.mark.skipif(__import__("multiprocessing").get_start_method() != "fork",
+                    reason="the stand-in reader reaches the worker processes by fork only")
+def test_cli_convention_and_filter_loads_end_to_end(static, tmp_path, monkeypatch, capsys):
+    """``gidsym run --convention isb-internal --filter-loads`` on the static legs (a stand-in
+    reader): both legs' CSV columns are Result.joint_moments' (all nine +), the CSV, .sto and
+    notes headers say the convention, the units and the signs, the settings say the loads were
+    filtered (a constant load is its own low-pass: the values are the unfiltered ones)."""
+    from gidsym.lab import runner
+
+    monkeypatch.setattr(runner, "read_c3d", lambda path, side="right", **kw: _leg(side)[0])
+    (tmp_path / "s.c3d").write_bytes(b"")
+    rc = cli.main(["run", str(tmp_path / "s.c3d"), "-o", str(tmp_path / "o"), "--convention", "isb-internal",
+                   "--filter-loads"])
+    assert rc == 0, capsys.readouterr().err
+    for side in ("right", "left"):
+        stem = tmp_path / "o" / f"s_{side}"
+        labels, data = export.read_csv(stem.with_suffix(".csv"))
+        want = static[side][0].joint_moments("isb-internal").M
+        for i, j in enumerate(("ankle", "knee", "hip")):
+            for k, plane in enumerate(cv.PLANES):
+                np.testing.assert_allclose(data[:, labels.index(f"{j}_M_{plane}")], want[:, i, k], rtol=1e-9)
+                assert np.all(data[:, labels.index(f"{j}_M_{plane}")] > 0)
+        head, _, _ = export.read_sto(stem.with_suffix(".sto"))
+        assert head["convention"].startswith("isb-internal: internal moment in the JCS")
+        assert head["frame"] == f"jcs, non-orthogonal projection; side {side}"
+        assert head["units"].startswith("force N, moment N·m, power W")
+        assert head["knee_M"].startswith("sagittal (e1) + = extensor, − = flexor; frontal (e2) + = abductor")
+        assert head["ankle_M"].startswith("sagittal (e1) + = plantarflexor, − = dorsiflexor; frontal (e3) + = evertor")
+        notes = (tmp_path / "o" / f"s_{side}_notes.txt").read_text()
+        assert "filter_loads=True" in notes and "loads filtered as the kinematics (Butterworth order 4 at 6 Hz" in notes
+        assert "convention: isb-internal" in notes and "hip_M: sagittal (e1) + = extensor" in notes
+        assert stem.with_suffix(".csv").read_text().startswith("# convention: isb-internal")
+
+
+def test_moment_plot_says_the_convention_and_each_sign(static, monkeypatch):
+    """The moment PNG: title naming the convention, panels named by plane and axis, each y axis
+    with what + and − mean and the unit."""
+    from gidsym.lab import plots
+
+    seen = {}
+    real = plots.curves_figure
+
+    def spy(curves, *a, **k):
+        seen.update(k, curves=curves)
+        return real(curves, *a, **k)
+
+    monkeypatch.setattr(plots, "curves_figure", spy)
+    res = static["left"][0]
+    assert plots.moments_png(res, convention="plug-in-gait").startswith(b"\x89PNG")
+    assert "convention plug-in-gait (external; distal SCS)" in seen["title"]
+    assert seen["titles"][1] == ["knee sagittal (z)", "knee frontal (x)", "knee transverse (y)"]
+    assert seen["ylabels"][1][0] == "+ extensor (internal)\n− flexor\n(N·m/kg)"
+    np.testing.assert_allclose(seen["curves"][0], res.joint_moments("plug-in-gait").M[0], rtol=1e-9)
+    plots.moments_png(res)
+    assert "convention axes (internal, on the distal segment by the proximal one; JCS" in seen["title"]
+    assert seen["ylabels"][2][1] == "+ abductor\n− adductor\n(N·m/kg)"  # the left hip's +e2
+    assert seen["titles"][0] == ["ankle sagittal (e1)", "ankle frontal (e3)", "ankle transverse (e2)"]
+
+
 # -- walk.c3d: the lab's own moments, and the foot-strike spikes -------------------------------------------------
 @needs_walk
 def test_plug_in_gait_matches_the_labs_stored_moments(tmp_path, capsys):
