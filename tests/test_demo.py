@@ -82,7 +82,7 @@ def test_demo_writes_gidsym_demo_in_the_working_folder(tmp_path, monkeypatch, ca
     # the files are the processed trial's
     labels, data = export.read_csv(folder / "demo.csv")
     assert data.shape[0] == 221
-    np.testing.assert_allclose(data[:, labels.index("knee_M_e1")], walk_result.joint_wrench()["M"][:, 1, 0], rtol=1e-9)
+    np.testing.assert_allclose(data[:, labels.index("knee_M_sagittal")], walk_result.joint_wrench()["M"][:, 1, 0], rtol=1e-9)
     # the printed normative peaks are the Result's
     peaks = walking_peaks(walk_result, 1.6605, 2.74)
     for line, key in (("ankle push-off power", "ankle"), ("knee sagittal moment", "knee"), ("hip frontal moment", "hip")):

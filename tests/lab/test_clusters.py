@@ -11,6 +11,7 @@ from tests.helpers import DATA
 
 from gidsym.lab.clusters import fit_pose, score
 from gidsym.lab.markerset import build_leg, parse_markerset
+from gidsym.lab import files as export
 
 ROOT = Path(__file__).resolve().parents[2]
 SAMPLE = DATA / "c3dorg_sample01" / "Eb015pi.c3d"
@@ -143,11 +144,9 @@ def test_c3dorg_sample_runs_end_to_end_from_its_markerset_file(tmp_path):
     out = tmp_path / "out"
     assert main(["run", str(SAMPLE), "--preset", "lower_limb", "--frames", str(ex), "-o", str(out), "--side", "right",
                  "--no-plots"]) == 0
-    with open(out / "Eb015pi_right.csv") as fh:
-        header = fh.readline().strip().split(",")
-        table = np.genfromtxt(fh, delimiter=",")
+    header, table = export.read_csv(out / "Eb015pi_right.csv")
     assert table.shape == (450, len(header))
-    knee = table[:, header.index("knee_M_e1")]
+    knee = table[:, header.index("knee_M_sagittal")]
     assert np.isfinite(knee).sum() > 300  # NaN only where a cluster is unseen or deformed, or the load unknown
     notes = (out / "Eb015pi_right_notes.txt").read_text()
     assert "SCoRE functional centre" in notes and "residual RMS" in notes
