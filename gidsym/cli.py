@@ -191,8 +191,12 @@ def cmd_generate(args: argparse.Namespace) -> int:
     """Write the standalone C folder of a chain."""
     from .codegen.folder import write_folder
 
+    from .codegen.folder_derivatives import check_layout, parse_jacobians
+
     chain = _chain(args)
-    written = write_folder(chain, args.output, entry=args.entry, form=args.form, name=args.name)
+    written = write_folder(chain, args.output, entry=args.entry, form=args.form, name=args.name,
+                           jacobians=parse_jacobians(args.jacobians), regressor=args.regressor,
+                           jacobian_layout=check_layout(args.jacobian_layout), simd=args.simd, mex=args.mex)
     print(f"gidsym generate: chain {chain.name!r} ({chain.n} segments, entry {args.entry!r}) -> {args.output}/")
     for p in written.paths:
         print(f"  {p.name}")
@@ -202,6 +206,10 @@ def cmd_generate(args: argparse.Namespace) -> int:
         print(f"  kept {p.name}: gidsym wrote it before and it is not part of this folder now, but it was "
               "edited since, so it is yours now (delete it if it is not needed)")
     print(f"build and run the example: make -C {args.output} run")
+    if args.jacobians or args.regressor or args.simd:
+        print(f"self-test: make -C {args.output} check")
+    if args.mex:
+        print(f"MATLAB / Octave: cd {args.output}; build_mex")
     return 0
 
 
@@ -271,6 +279,15 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--entry", choices=("quaternion", "motion"), default="quaternion")
     p.add_argument("--form", choices=("lean", "paper"), default="lean")
     p.add_argument("--name", default=None, help="C symbol prefix and file names (default: the chain name)")
+    p.add_argument("--jacobians", metavar="GROUP[,...]",
+                   help="add NAME_jacobian_GROUP for these groups (bsp, kinematics, loads, gravity) and make check")
+    p.add_argument("--regressor", action="store_true", help="add NAME_regressor (Y, W_loads: W = Y pi + W_loads)")
+    p.add_argument("--jacobian-layout", choices=("dense", "sparse"), default="dense",
+                   help="per-frame derivative outputs: dense column-major (default) or CasADi's compressed-column "
+                        "nonzeros (pattern in the header)")
+    p.add_argument("--simd", action="store_true",
+                   help="add NAME_simd.c/.h: SIMD over frames when built with -DGIDSYM_SIMD (plain C99 without)")
+    p.add_argument("--mex", action="store_true", help="add MATLAB / GNU Octave gateways NAME_mex.c and build_mex.m")
     p.set_defaults(func=cmd_generate)
     p = sub.add_parser("bench", help="benchmark the compiled solver against CasADi, numpy and Pinocchio",
                        add_help=False)

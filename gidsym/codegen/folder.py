@@ -26,7 +26,9 @@ from ..core import spatial
 from ..core.signature import Signature
 from ..errors import InputError
 from ..model.chain import Chain
+from . import folder_check, folder_derivatives, folder_simd
 from .library import chain_context, chain_origin, check_c_name, model_library_sources
+from .mex import mex_sources
 from .templates import render
 
 #: Number of frames in the example input of a standalone folder.
@@ -97,22 +99,47 @@ def _c_string_rows(names: Sequence[str], per_row: int = 6) -> List[str]:
 
 
 def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
-                   name: Optional[str] = None) -> Dict[str, str]:
-    """``{filename: text}`` of the standalone folder of a chain (see the module docstring)."""
+                   name: Optional[str] = None, jacobians: Sequence[str] = (), regressor: bool = False,
+                   jacobian_layout: str = "dense", simd: bool = False, mex: bool = False) -> Dict[str, str]:
+    """``{filename: text}`` of the standalone folder of a chain (see the module docstring).
+
+    ``jacobians`` (groups ``bsp``, ``kinematics``, ``loads``, ``gravity``), ``regressor``,
+    ``jacobian_layout``: the derivative functions of :mod:`gidsym.codegen.folder_derivatives`
+    and the self-test ``check.c`` (:mod:`gidsym.codegen.folder_check`, ``make check``);
+    ``simd``: ``NAME_simd.h/.c`` (:mod:`gidsym.codegen.folder_simd`); ``mex``: the MATLAB/Octave
+    gateways (:mod:`gidsym.codegen.mex`)."""
     name = check_c_name(chain, name)
     functions, files = model_library_sources(chain, entry, form, name)
     origin = chain_origin(chain, entry, form)
     csv, cols = example_csv(chain, entry, origin)
     sig = Signature(chain, entry=entry)
     per_frame = [{"name": s.name, "size": s.size(chain.n)} for s in sig.inputs if s.per_frame]
+    sources = [f"{name}.c", f"{name}_batch.c"]
+    derivatives = folder_derivatives.derivative_functions(chain, entry, form, name, jacobians, regressor,
+                                                          jacobian_layout)
+    if derivatives:
+        files.update(folder_derivatives.derivative_sources(chain, derivatives, entry, form, name, jacobian_layout))
+        sources += [f"{name}_derivatives.c", f"{name}_derivatives_batch.c"]
+    if simd:
+        files.update(folder_simd.simd_sources(chain, entry, form, name, origin))
+        sources.append(f"{name}_simd.c")
+    check = bool(derivatives) or simd
+    if check:
+        files["check.c"] = folder_check.check_source(chain, name, origin, [p.name for p in functions[0].inputs],
+                                                     example_inputs(chain, entry), derivatives, jacobian_layout,
+                                                     simd, entry)
+    if mex:
+        files.update(mex_sources(chain, entry, form, name, origin, derivatives, jacobian_layout))
     ctx = dict(origin=origin, name=name, chain=chain_context(chain), entry=entry,
                column_rows=_c_string_rows(cols), n_columns=len(cols), per_frame=per_frame,
-               inputs=[p.name for p in functions[0].inputs], sources=[f"{name}.c", f"{name}_batch.c"])
+               inputs=[p.name for p in functions[0].inputs], sources=sources, check=check, simd=simd, mex=mex,
+               derivatives=[{"name": d.spec.name, "doc": d.c.doc} for d in derivatives])
     files["example.c"] = render("example.c.j2", **ctx)
     files["example_input.csv"] = csv
     files["Makefile"] = render("Makefile.j2", **ctx)
     files["CMakeLists.txt"] = render("CMakeLists.txt.j2", **ctx)
-    files["README.md"] = render("README.md.j2", functions=[{"name": fn.name, "doc": fn.doc} for fn in functions], **ctx)
+    files["README.md"] = render("README.md.j2", functions=[{"name": fn.name, "doc": fn.doc} for fn in functions]
+                                + ctx["derivatives"], **ctx)
     return dict(sorted(files.items()))
 
 
@@ -186,9 +213,10 @@ class Written:
 
 
 def write_folder(chain: Chain, out_dir: Union[str, Path], entry: str = "quaternion", form: str = "lean",
-         name: Optional[str] = None) -> Written:
+         name: Optional[str] = None, **options: Any) -> Written:
     """Write the standalone folder of ``chain`` into ``out_dir`` (each file atomically) and the
-    :data:`MANIFEST` of what it wrote.
+    :data:`MANIFEST` of what it wrote. ``options``: those of :func:`folder_sources`
+    (``jacobians``, ``regressor``, ``jacobian_layout``, ``simd``, ``mex``).
 
     ``out_dir`` is created if needed. An existing folder must be empty or one gidsym wrote (a
     manifest, or files with gidsym's banner). Only files gidsym wrote under their own names
@@ -208,7 +236,7 @@ def write_folder(chain: Chain, out_dir: Union[str, Path], entry: str = "quaterni
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise InputError(f"output folder {out}: exists and is not a folder; give a new or empty folder")
-    files = folder_sources(chain, entry, form, name)
+    files = folder_sources(chain, entry, form, name, **options)
     new = {fname: _sha256(text.encode()) for fname, text in files.items()}
     recorded = read_manifest(out) if out.is_dir() else {}
     if out.is_dir():

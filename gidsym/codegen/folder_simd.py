@@ -1,0 +1,27 @@
+"""SIMD over frames in the standalone folder (``gidsym generate --simd``): ``NAME_simd.h`` and
+``NAME_simd.c``.
+
+``NAME_simd.c`` holds, behind the macro ``GIDSYM_SIMD``, the lanes kernels of the compiled
+library (:func:`gidsym.codegen.simd.lanes_source`, unchanged: GNU C vector extensions, bitwise
+equal to the whole-chain functions); without the macro (the default, plain C99) the same four
+functions call the scalar drivers, so a program links and gives the same numbers either way.
+Built with ``make CFLAGS="... -DGIDSYM_SIMD"`` (and ``-march=...`` for wider vectors). Text only.
+"""
+
+from __future__ import annotations
+
+from typing import Dict
+
+from ..model.chain import Chain
+from .casadi_c import CASADI_INT, CASADI_REAL
+from .simd import lanes_source
+from .templates import render
+
+
+def simd_sources(chain: Chain, entry: str, form: str, name: str, origin: str) -> Dict[str, str]:
+    """``{NAME_simd.h, NAME_simd.c}`` (module docstring)."""
+    ctx = dict(origin=origin, name=name, casadi_real=CASADI_REAL, casadi_int=CASADI_INT)
+    return {
+        f"{name}_simd.h": render("simd.h.j2", guard=f"GIDSYM_{name.upper()}_SIMD_H", **ctx),
+        f"{name}_simd.c": render("simd.c.j2", lanes=lanes_source(chain, entry, form, name, origin).rstrip(), **ctx),
+    }
