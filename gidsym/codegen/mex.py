@@ -1,11 +1,123 @@
-"""MATLAB / GNU Octave gateways of a standalone folder (placeholder, filled below)."""
+"""MATLAB / GNU Octave gateways of a standalone folder (``gidsym generate --mex``).
+
+For the model ``NAME`` and each derivative function ``F`` of the folder, ``F_mex.c``
+(``templates/mex.c.j2``): ``out = F_mex(in)``, ``in`` a struct whose fields are the batch names
+of :func:`gidsym.evaluate` (``p``, ``pddot``, ``q``, ``qdot``, ``qddot`` or ``omega``, ``alpha``,
+``acom``; ``cop_L``, ``grf_L``, ``grm_L`` per load, ``cop``/``grf``/``grm`` for a load named
+``ground``; ``gravity``; optional ``mass``, ``com``, ``inertia``, required where the chain
+declares them free), arrays with the frame index last (``[3, n, T]``, ``[4, n, T]``, ``[3, T]``:
+MATLAB's column-major storage of these is the batch layout, so they go to C without a copy;
+``inertia`` ``[3, 3, n]`` is the one input converted, to the six tensor elements). ``out.F``,
+``out.M`` are ``[3, n, T]``; a Jacobian ``out.J`` is ``[6n, k, T]`` (dense layout) or
+``[nnz, T]`` with ``out.J_row``, ``out.J_col`` (sparse layout, 1-based), with ``out.rows`` and
+``out.columns`` (cell arrays of names); the regressor gives ``out.Y``, ``out.W_loads`` likewise.
+
+Bad input raises a MATLAB error with an identifier ``gidsym:F:<what>`` (the template lists
+them) and a message naming the field, the expected size and what was found, the segment and
+frame of a quaternion that is not of unit norm (:data:`gidsym.backends.batch.QUAT_NORM_TOL`, NaN
+passes as in Python). The MEX checks of ``inertia`` are finiteness and symmetry (Python's
+:func:`gidsym.evaluate` also checks that it is positive definite).
+
+``build_mex.m`` compiles the folder's sources once (``mex -c``) and links each gateway, with
+MATLAB's ``mex`` or Octave's (the same commands). Text only.
+"""
+
 from __future__ import annotations
 
-from typing import Dict, Sequence
+from typing import Dict, List, Sequence
 
+from ..backends.batch import QUAT_NORM_TOL
+from ..core.signature import Signature
 from ..model.chain import Chain
+from .folder_derivatives import Derivative
+from .library import CFunction, chain_context, model_functions
+from .templates import render
 
 
-def mex_sources(chain: Chain, entry: str, form: str, name: str, origin: str, derivatives: Sequence[object],
+def _string_rows(names: Sequence[str], per_row: int = 4) -> List[str]:
+    quoted = [f'"{nm}"' for nm in names]
+    rows = [", ".join(quoted[i:i + per_row]) for i in range(0, len(quoted), per_row)]
+    return [r + ("," if i < len(rows) - 1 else "") for i, r in enumerate(rows)]
+
+
+def _inputs(chain: Chain, fn: CFunction) -> List[Dict[str, object]]:
+    n = chain.n
+    out = []
+    for p in fn.inputs:
+        s = p.slot
+        if s.per_frame:
+            dims = f"[{s.rows}, {n}, T]" if s.per_segment else f"[{s.rows}, T]"
+        else:
+            dims = {"gravity": "[3, 1]", "mass": f"[1, {n}]", "com": f"[3, {n}]", "inertia": f"[3, 3, {n}]"}[s.name]
+        alias = None
+        if s.load == "ground":
+            alias = s.name[: -len("_ground")]
+        out.append({"name": s.name, "dims": dims, "rows": s.rows, "per_frame": s.per_frame,
+                    "per_segment": s.per_segment, "alias": alias, "frame": s.frame, "unit": s.unit,
+                    "description": s.description, "optional": s.group == "bsp"})
+    return out
+
+
+def _gateway(chain: Chain, fn: CFunction, header: str, origin: str, derivative: Derivative | None,
+             layout: str) -> str:
+    n = chain.n
+    inputs = _inputs(chain, fn)
+    names = [str(s["name"]) for s in inputs]
+    aliases = [{"name": s["name"], "alias": s["alias"]} for s in inputs if s["alias"]]
+    outputs = []
+    cells = []
+    indices = []
+    extra: List[str] = []
+    if derivative is None:
+        for p in fn.outputs:
+            outputs.append({"name": p.name, "slot": p.name, "dims": f"[3, {n}, T]", "c_dims": [3, n, "T"],
+                            "description": f"{p.description} ({p.frame}, {p.unit})"})
+    else:
+        for p in fn.outputs:
+            sp = derivative.patterns[p.name]
+            if layout == "dense":
+                c_dims: List[object] = [p.rows, p.cols, "T"] if p.cols > 1 else [p.rows, "T"]
+            else:
+                c_dims = [sp.nnz(), "T"]
+            outputs.append({"name": p.name, "slot": p.name, "dims": "[" + ", ".join(map(str, c_dims)) + "]",
+                            "c_dims": c_dims, "description": p.description})
+            if layout == "sparse":
+                for kind in ("row", "col"):
+                    indices.append({"name": f"{p.name}_{kind}", "kind": kind, "nnz": sp.nnz(), "cols": p.cols,
+                                    "array": f"{fn.name}_{p.name}_{'row' if kind == 'row' else 'colind'}"})
+                extra.append(f"out.{p.name}_row, out.{p.name}_col [{sp.nnz()}, 1]: the 1-based row and column of "
+                             f"each of the {sp.nnz()} values of out.{p.name} per frame")
+        spec = derivative.spec
+        cells = [{"name": "rows", "names": spec.rows, "rows": _string_rows(spec.rows)},
+                 {"name": "columns", "names": spec.columns, "rows": _string_rows(spec.columns)}]
+        extra += [f"out.rows {{{len(spec.rows)} x 1}}, out.columns {{{len(spec.columns)} x 1}}: the names of the "
+                  "rows and columns (as gidsym.jacobian / gidsym.regressor give them)"]
+    ctx = chain_context(chain)
+    bsp = None
+    if "mass" in names:
+        bsp = {"mass": ctx["mass"], "com": [x for row in ctx["com"] for x in row],  # type: ignore[attr-defined]
+               "inertia": [x for row in ctx["inertia"] for x in row]}  # type: ignore[attr-defined]
+    per_frame = [s for s in inputs if s["per_frame"]]
+    return render(
+        "mex.c.j2", origin=origin, fn=fn.name, header=header, n=n, chain_name=chain.name,
+        segments=chain.names, inputs=inputs, aliases=aliases, outputs=outputs, cells=cells, indices=indices,
+        extra=extra, bsp=bsp, quat_tol=repr(QUAT_NORM_TOL), first_frame_slot=per_frame[0]["name"],
+        field_names=names + [str(a["alias"]) for a in aliases], n_required=len(per_frame),
+        out_fields=[o["name"] for o in outputs] + [c["name"] for c in cells] + [c["name"] for c in indices],
+    )
+
+
+def mex_sources(chain: Chain, entry: str, form: str, name: str, origin: str, derivatives: Sequence[Derivative],
                 layout: str) -> Dict[str, str]:
-    return {}
+    """``{NAME_mex.c, F_mex.c for each derivative F, build_mex.m}`` (module docstring)."""
+    Signature(chain, entry=entry)  # the entry is checked
+    model = model_functions(chain, entry, form, name)[0]
+    files = {f"{name}_mex.c": _gateway(chain, model, f"{name}.h", origin, None, layout)}
+    for d in derivatives:
+        files[f"{d.spec.name}_mex.c"] = _gateway(chain, d.c, f"{name}_derivatives.h", origin, d, layout)
+    gateways = [{"name": f"{name}_mex", "objects": [name, f"{name}_batch"]}]
+    gateways += [{"name": f"{d.spec.name}_mex", "objects": [f"{name}_derivatives", f"{name}_derivatives_batch"]}
+                 for d in derivatives]
+    objects = [name, f"{name}_batch"] + ([f"{name}_derivatives", f"{name}_derivatives_batch"] if derivatives else [])
+    files["build_mex.m"] = render("build_mex.m.j2", origin=origin, name=name, gateways=gateways, objects=objects)
+    return files
