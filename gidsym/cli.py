@@ -141,7 +141,29 @@ def cmd_info(args: argparse.Namespace) -> int:
     ops = model.operation_count()
     print(f"operations: {ops} ({ops / chain.n:.0f} per segment); with BSPs folded in: "
           f"{model.operation_count(bsp='constant')}")
+    _print_generated_functions(chain)
     return 0
+
+
+def _print_generated_functions(chain: Chain) -> None:
+    """``gidsym info``'s list of the C functions ``gidsym generate`` writes: the model's and the
+    derivatives' (``--jacobians GROUP,... --regressor``), their slots, and the rows and columns
+    of the derivative matrices (names as :func:`gidsym.jacobian` gives them)."""
+    from .codegen.folder_derivatives import JACOBIAN_GROUPS, derivative_specs, wrap_names
+    from .core.signature import Signature
+
+    sig = Signature(chain, scs=True)
+    ins = " ".join(s.name for s in sig.inputs)
+    print("generated functions (gidsym generate; each with NAME_batch, NAME_batch_work and the slot enums):")
+    print(f"  {chain.name}: in {ins}; out F M (3x{chain.n} each)")
+    print(f"  {chain.name}_scs: in {ins}; out F M F_scs M_scs (3x{chain.n} each)")
+    print("  derivatives (--jacobians " + ",".join(JACOBIAN_GROUPS) + " --regressor; per frame dense column-major, "
+          "or --jacobian-layout sparse):")
+    for d in derivative_specs(chain, jacobians=JACOBIAN_GROUPS, regressor=True):
+        outs = " ".join(f"{o} ({r}x{c})" for o, r, c in d.outputs)
+        print(f"  {d.name}: in {' '.join(s.name for s in d.inputs)}; out {outs}")
+        for line in wrap_names("    rows:", d.rows) + wrap_names("    columns:", d.columns):
+            print(line)
 
 
 def _c3d_args(args: argparse.Namespace) -> dict:

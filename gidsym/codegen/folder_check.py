@@ -2,9 +2,10 @@
 SIMD drivers, on the example's frames.
 
 * each ``NAME_jacobian_<group>``: every column against central differences of ``NAME_batch``
-  (step ``cbrt(eps) max(1, |x|)``; pass when ``max |J − difference| ≤ 1e-6 max(1, |J|, |W|)``);
+  (step ``cbrt(eps) max(1, |x|)``; pass when ``max |J − difference| ≤ 1e-8 max(1, |J|, |W|)``: the rounding of the
+  difference is about ``eps |W| / h ≈ 4e-11 |W|``);
 * ``NAME_regressor``: ``Y π + W_loads`` against the wrench of ``NAME_batch``, π from the BSPs
-  (pass within ``1e-10 max(1, |W|)``: the identity is exact up to rounding for unit quaternions,
+  (pass within ``1e-12 max(1, |W|)``: the identity is exact up to rounding for unit quaternions,
   so the check normalises the example's rounded quaternions first);
 * with ``--simd``: ``NAME_batch_lanes`` and ``NAME_scs_batch_lanes`` bitwise equal to the scalar
   drivers on the example's frames repeated (:data:`SIMD_FRAMES`).

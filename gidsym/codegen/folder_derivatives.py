@@ -157,7 +157,7 @@ def derivative_functions(chain: Chain, entry: str = "quaternion", form: str = "l
     return out
 
 
-def _wrapped(prefix: str, names: Sequence[str], width: int = 92) -> List[str]:
+def wrap_names(prefix: str, names: Sequence[str], width: int = 92) -> List[str]:
     """``names`` as comment lines of at most ``width`` characters, numbered by their index."""
     lines: List[str] = []
     line = prefix
@@ -185,14 +185,14 @@ def _layout_lines(d: Derivative, layout: str) -> List[str]:
         store = (f"dense column-major {r} x {c} ({r * c} values: entry (row, col) at col*{r} + row)"
                  if layout == "dense" else f"{sp.nnz()} compressed-column nonzeros ({oname} pattern below)")
         lines.append(f"{oname} per frame: {store}; {sp.nnz()} structural nonzeros of {r * c}.")
-    lines += _wrapped("Rows:", spec.rows)
+    lines += wrap_names("Rows:", spec.rows)
     if spec.kind == "jacobian":
-        lines += _wrapped("Columns:", spec.columns)
+        lines += wrap_names("Columns:", spec.columns)
         lines += ["inertia.xy etc.: the independent tensor elements (a change of I_xy moves I[0][1] and",
                   "I[1][0]); q.s etc.: the quaternion as a free 4-vector (project on the tangent space",
                   "for a perturbation that keeps |q| = 1)."]
     else:
-        lines += _wrapped("Columns of Y (pi_i per segment):", spec.columns)
+        lines += wrap_names("Columns of Y (pi_i per segment):", spec.columns)
         lines += ["pi_i = (m, m c, I_P): I_P the inertia about P_i in the SCS, tensor elements; exact for",
                   "unit quaternions. W_loads: the wrench of the massless chain (rows as Y)."]
     return lines
