@@ -8,7 +8,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(full_body LANGUAGES C)
 
-add_library(full_body full_body.c full_body_batch.c)
+add_library(full_body full_body.c full_body_batch.c full_body_derivatives.c full_body_derivatives_batch.c)
 set_target_properties(full_body PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_include_directories(full_body PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 if(NOT MSVC)
@@ -18,3 +18,10 @@ endif()
 add_executable(full_body_example example.c)
 set_target_properties(full_body_example PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_link_libraries(full_body_example PRIVATE full_body)
+
+# the self-test (make check's): ctest, or ./build/full_body_check
+add_executable(full_body_check check.c)
+set_target_properties(full_body_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_link_libraries(full_body_check PRIVATE full_body)
+enable_testing()
+add_test(NAME full_body_check COMMAND full_body_check)

@@ -6,6 +6,7 @@
 # libm only. Honours CC, CFLAGS and LDFLAGS, e.g.
 #   make CC=clang CFLAGS="-std=c99 -O3 -march=native"
 #   make CFLAGS="-std=c99 -Wall -Wextra -Werror -pedantic -O2"
+# make check: builds and runs the self-test check.c (exit status 0 when every check passes).
 
 CC ?= cc
 CFLAGS ?= -std=c99 -O2 -Wall -Wextra -pedantic
@@ -13,7 +14,7 @@ LDFLAGS ?=
 LDLIBS = -lm
 AR ?= ar
 
-OBJS = full_body.o full_body_batch.o
+OBJS = full_body.o full_body_batch.o full_body_derivatives.o full_body_derivatives_batch.o
 
 all: example libfull_body.a
 
@@ -29,13 +30,28 @@ full_body.o: full_body.c
 full_body_batch.o: full_body_batch.c full_body.h
 	$(CC) $(CFLAGS) -c -o full_body_batch.o full_body_batch.c
 
+full_body_derivatives.o: full_body_derivatives.c
+	$(CC) $(CFLAGS) -c -o full_body_derivatives.o full_body_derivatives.c
+
+full_body_derivatives_batch.o: full_body_derivatives_batch.c full_body_derivatives.h
+	$(CC) $(CFLAGS) -c -o full_body_derivatives_batch.o full_body_derivatives_batch.c
+
 example.o: example.c full_body.h
 	$(CC) $(CFLAGS) -c -o example.o example.c
 
 run: example
 	./example example_input.csv
 
-clean:
-	rm -f example example.o $(OBJS) libfull_body.a
+check.o: check.c full_body.h full_body_derivatives.h
+	$(CC) $(CFLAGS) -c -o check.o check.c
 
-.PHONY: all run clean
+check_program: check.o $(OBJS)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o check_program check.o $(OBJS) $(LDLIBS)
+
+check: check_program
+	./check_program
+
+clean:
+	rm -f example example.o $(OBJS) libfull_body.a check_program check.o
+
+.PHONY: all run clean check

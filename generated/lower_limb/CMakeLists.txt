@@ -8,7 +8,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(lower_limb LANGUAGES C)
 
-add_library(lower_limb lower_limb.c lower_limb_batch.c)
+add_library(lower_limb lower_limb.c lower_limb_batch.c lower_limb_derivatives.c lower_limb_derivatives_batch.c)
 set_target_properties(lower_limb PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_include_directories(lower_limb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 if(NOT MSVC)
@@ -18,3 +18,10 @@ endif()
 add_executable(lower_limb_example example.c)
 set_target_properties(lower_limb_example PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_link_libraries(lower_limb_example PRIVATE lower_limb)
+
+# the self-test (make check's): ctest, or ./build/lower_limb_check
+add_executable(lower_limb_check check.c)
+set_target_properties(lower_limb_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_link_libraries(lower_limb_check PRIVATE lower_limb)
+enable_testing()
+add_test(NAME lower_limb_check COMMAND lower_limb_check)

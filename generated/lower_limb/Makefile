@@ -6,6 +6,7 @@
 # libm only. Honours CC, CFLAGS and LDFLAGS, e.g.
 #   make CC=clang CFLAGS="-std=c99 -O3 -march=native"
 #   make CFLAGS="-std=c99 -Wall -Wextra -Werror -pedantic -O2"
+# make check: builds and runs the self-test check.c (exit status 0 when every check passes).
 
 CC ?= cc
 CFLAGS ?= -std=c99 -O2 -Wall -Wextra -pedantic
@@ -13,7 +14,7 @@ LDFLAGS ?=
 LDLIBS = -lm
 AR ?= ar
 
-OBJS = lower_limb.o lower_limb_batch.o
+OBJS = lower_limb.o lower_limb_batch.o lower_limb_derivatives.o lower_limb_derivatives_batch.o
 
 all: example liblower_limb.a
 
@@ -29,13 +30,28 @@ lower_limb.o: lower_limb.c
 lower_limb_batch.o: lower_limb_batch.c lower_limb.h
 	$(CC) $(CFLAGS) -c -o lower_limb_batch.o lower_limb_batch.c
 
+lower_limb_derivatives.o: lower_limb_derivatives.c
+	$(CC) $(CFLAGS) -c -o lower_limb_derivatives.o lower_limb_derivatives.c
+
+lower_limb_derivatives_batch.o: lower_limb_derivatives_batch.c lower_limb_derivatives.h
+	$(CC) $(CFLAGS) -c -o lower_limb_derivatives_batch.o lower_limb_derivatives_batch.c
+
 example.o: example.c lower_limb.h
 	$(CC) $(CFLAGS) -c -o example.o example.c
 
 run: example
 	./example example_input.csv
 
-clean:
-	rm -f example example.o $(OBJS) liblower_limb.a
+check.o: check.c lower_limb.h lower_limb_derivatives.h
+	$(CC) $(CFLAGS) -c -o check.o check.c
 
-.PHONY: all run clean
+check_program: check.o $(OBJS)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o check_program check.o $(OBJS) $(LDLIBS)
+
+check: check_program
+	./check_program
+
+clean:
+	rm -f example example.o $(OBJS) liblower_limb.a check_program check.o
+
+.PHONY: all run clean check

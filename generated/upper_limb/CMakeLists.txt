@@ -8,7 +8,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(upper_limb LANGUAGES C)
 
-add_library(upper_limb upper_limb.c upper_limb_batch.c)
+add_library(upper_limb upper_limb.c upper_limb_batch.c upper_limb_derivatives.c upper_limb_derivatives_batch.c)
 set_target_properties(upper_limb PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_include_directories(upper_limb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 if(NOT MSVC)
@@ -18,3 +18,10 @@ endif()
 add_executable(upper_limb_example example.c)
 set_target_properties(upper_limb_example PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_link_libraries(upper_limb_example PRIVATE upper_limb)
+
+# the self-test (make check's): ctest, or ./build/upper_limb_check
+add_executable(upper_limb_check check.c)
+set_target_properties(upper_limb_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_link_libraries(upper_limb_check PRIVATE upper_limb)
+enable_testing()
+add_test(NAME upper_limb_check COMMAND upper_limb_check)

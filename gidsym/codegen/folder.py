@@ -130,16 +130,17 @@ def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
                                                      simd, entry)
     if mex:
         files.update(mex_sources(chain, entry, form, name, origin, derivatives, jacobian_layout))
+    documented = [{"name": fn.name, "doc": fn.doc} for fn in functions]
+    derived = [{"name": d.spec.name, "doc": d.c.doc} for d in derivatives]
     ctx = dict(origin=origin, name=name, chain=chain_context(chain), entry=entry,
                column_rows=_c_string_rows(cols), n_columns=len(cols), per_frame=per_frame,
                inputs=[p.name for p in functions[0].inputs], sources=sources, check=check, simd=simd, mex=mex,
-               derivatives=[{"name": d.spec.name, "doc": d.c.doc} for d in derivatives])
+               derivatives=derived)
     files["example.c"] = render("example.c.j2", **ctx)
     files["example_input.csv"] = csv
     files["Makefile"] = render("Makefile.j2", **ctx)
     files["CMakeLists.txt"] = render("CMakeLists.txt.j2", **ctx)
-    files["README.md"] = render("README.md.j2", functions=[{"name": fn.name, "doc": fn.doc} for fn in functions]
-                                + ctx["derivatives"], **ctx)
+    files["README.md"] = render("README.md.j2", functions=documented + derived, **ctx)
     return dict(sorted(files.items()))
 
 
