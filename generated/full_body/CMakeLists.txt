@@ -20,7 +20,7 @@ set_target_properties(full_body_example PROPERTIES C_STANDARD 99 C_STANDARD_REQU
 target_link_libraries(full_body_example PRIVATE full_body)
 
 # the self-test (make check's): ctest, or ./build/full_body_check
-add_executable(full_body_check check.c)
+add_executable(full_body_check full_body_check.c)
 set_target_properties(full_body_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_link_libraries(full_body_check PRIVATE full_body)
 enable_testing()

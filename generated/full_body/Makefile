@@ -6,7 +6,7 @@
 # libm only. Honours CC, CFLAGS and LDFLAGS, e.g.
 #   make CC=clang CFLAGS="-std=c99 -O3 -march=native"
 #   make CFLAGS="-std=c99 -Wall -Wextra -Werror -pedantic -O2"
-# make check: builds and runs the self-test check.c (exit status 0 when every check passes).
+# make check: builds and runs the self-test full_body_check.c (exit status 0 when every check passes).
 
 CC ?= cc
 CFLAGS ?= -std=c99 -O2 -Wall -Wextra -pedantic
@@ -42,16 +42,16 @@ example.o: example.c full_body.h
 run: example
 	./example example_input.csv
 
-check.o: check.c full_body.h full_body_derivatives.h
-	$(CC) $(CFLAGS) -c -o check.o check.c
+full_body_check.o: full_body_check.c full_body.h full_body_derivatives.h
+	$(CC) $(CFLAGS) -c -o full_body_check.o full_body_check.c
 
-check_program: check.o $(OBJS)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o check_program check.o $(OBJS) $(LDLIBS)
+full_body_check: full_body_check.o $(OBJS)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o full_body_check full_body_check.o $(OBJS) $(LDLIBS)
 
-check: check_program
-	./check_program
+check: full_body_check
+	./full_body_check
 
 clean:
-	rm -f example example.o $(OBJS) libfull_body.a check_program check.o
+	rm -f example example.o $(OBJS) libfull_body.a full_body_check full_body_check.o
 
 .PHONY: all run clean check

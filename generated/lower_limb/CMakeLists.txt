@@ -20,7 +20,7 @@ set_target_properties(lower_limb_example PROPERTIES C_STANDARD 99 C_STANDARD_REQ
 target_link_libraries(lower_limb_example PRIVATE lower_limb)
 
 # the self-test (make check's): ctest, or ./build/lower_limb_check
-add_executable(lower_limb_check check.c)
+add_executable(lower_limb_check lower_limb_check.c)
 set_target_properties(lower_limb_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_link_libraries(lower_limb_check PRIVATE lower_limb)
 enable_testing()

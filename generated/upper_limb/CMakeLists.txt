@@ -20,7 +20,7 @@ set_target_properties(upper_limb_example PROPERTIES C_STANDARD 99 C_STANDARD_REQ
 target_link_libraries(upper_limb_example PRIVATE upper_limb)
 
 # the self-test (make check's): ctest, or ./build/upper_limb_check
-add_executable(upper_limb_check check.c)
+add_executable(upper_limb_check upper_limb_check.c)
 set_target_properties(upper_limb_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_link_libraries(upper_limb_check PRIVATE upper_limb)
 enable_testing()

@@ -6,7 +6,7 @@
 # libm only. Honours CC, CFLAGS and LDFLAGS, e.g.
 #   make CC=clang CFLAGS="-std=c99 -O3 -march=native"
 #   make CFLAGS="-std=c99 -Wall -Wextra -Werror -pedantic -O2"
-# make check: builds and runs the self-test check.c (exit status 0 when every check passes).
+# make check: builds and runs the self-test upper_limb_check.c (exit status 0 when every check passes).
 
 CC ?= cc
 CFLAGS ?= -std=c99 -O2 -Wall -Wextra -pedantic
@@ -42,16 +42,16 @@ example.o: example.c upper_limb.h
 run: example
 	./example example_input.csv
 
-check.o: check.c upper_limb.h upper_limb_derivatives.h
-	$(CC) $(CFLAGS) -c -o check.o check.c
+upper_limb_check.o: upper_limb_check.c upper_limb.h upper_limb_derivatives.h
+	$(CC) $(CFLAGS) -c -o upper_limb_check.o upper_limb_check.c
 
-check_program: check.o $(OBJS)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o check_program check.o $(OBJS) $(LDLIBS)
+upper_limb_check: upper_limb_check.o $(OBJS)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o upper_limb_check upper_limb_check.o $(OBJS) $(LDLIBS)
 
-check: check_program
-	./check_program
+check: upper_limb_check
+	./upper_limb_check
 
 clean:
-	rm -f example example.o $(OBJS) libupper_limb.a check_program check.o
+	rm -f example example.o $(OBJS) libupper_limb.a upper_limb_check upper_limb_check.o
 
 .PHONY: all run clean check

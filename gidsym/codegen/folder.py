@@ -105,7 +105,7 @@ def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
 
     ``jacobians`` (groups ``bsp``, ``kinematics``, ``loads``, ``gravity``), ``regressor``,
     ``jacobian_layout``: the derivative functions of :mod:`gidsym.codegen.folder_derivatives`
-    and the self-test ``check.c`` (:mod:`gidsym.codegen.folder_check`, ``make check``);
+    and the self-test ``NAME_check.c`` (:mod:`gidsym.codegen.folder_check`, ``make check``);
     ``simd``: ``NAME_simd.h/.c`` (:mod:`gidsym.codegen.folder_simd`); ``mex``: the MATLAB/Octave
     gateways (:mod:`gidsym.codegen.mex`)."""
     name = check_c_name(chain, name)
@@ -125,7 +125,7 @@ def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
         sources.append(f"{name}_simd.c")
     check = bool(derivatives) or simd
     if check:
-        files["check.c"] = folder_check.check_source(chain, name, origin, [p.name for p in functions[0].inputs],
+        files[f"{name}_check.c"] = folder_check.check_source(chain, name, origin, [p.name for p in functions[0].inputs],
                                                      example_inputs(chain, entry), derivatives, jacobian_layout,
                                                      simd, entry)
     if mex:

@@ -1,4 +1,4 @@
-"""``check.c`` of a standalone folder (``make check``): the C self-test of its derivatives and
+"""``NAME_check.c`` of a standalone folder (``make check``): the C self-test of its derivatives and
 SIMD drivers, on the example's frames.
 
 * each ``NAME_jacobian_<group>``: every column against central differences of ``NAME_batch``
@@ -50,7 +50,7 @@ def _rows(values: Sequence[object], per_row: int = 6) -> List[str]:
 
 def check_source(chain: Chain, name: str, origin: str, slot_names: Sequence[str], arrays: Mapping[str, np.ndarray],
                  derivatives: Sequence[Derivative], layout: str, simd: bool, entry: str = "quaternion") -> str:
-    """``check.c``. ``slot_names``: ``NAME``'s inputs in slot order; ``arrays``: the example's
+    """``NAME_check.c``. ``slot_names``: ``NAME``'s inputs in slot order; ``arrays``: the example's
     batch inputs (:func:`gidsym.codegen.folder.example_inputs`)."""
     values = dict(arrays)
     values.update(check_bsps(chain))

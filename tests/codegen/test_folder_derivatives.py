@@ -111,7 +111,7 @@ class Library:
     """The folder's sources built as a shared library, its batch drivers called with ctypes."""
 
     def __init__(self, folder, tmp):
-        srcs = [str(p) for p in sorted(folder.glob("*.c")) if p.name not in ("example.c", "check.c")
+        srcs = [str(p) for p in sorted(folder.glob("*.c")) if p.name != "example.c" and not p.name.endswith("_check.c")
                 and not p.name.endswith("_mex.c")]
         so = tmp / "libfolder.so"
         res = subprocess.run(["cc", "-std=c99", "-O1", "-shared", "-fPIC", "-o", str(so), *srcs, "-lm"],
@@ -257,7 +257,7 @@ def test_generate_and_info_commands(tmp_path, capsys):
     out = tmp_path / "leg"
     assert main(["generate", "--preset", "lower_limb", "-o", str(out), "--jacobians", "bsp,loads", "--regressor",
                  "--jacobian-layout", "sparse"]) == 0
-    for f in ("lower_limb_derivatives.h", "lower_limb_derivatives.c", "lower_limb_derivatives_batch.c", "check.c"):
+    for f in ("lower_limb_derivatives.h", "lower_limb_derivatives.c", "lower_limb_derivatives_batch.c", "lower_limb_check.c"):
         assert (out / f).is_file()
     assert "make -C" in capsys.readouterr().out
     assert main(["generate", "--preset", "lower_limb", "-o", str(out), "--jacobians", "bsp,hands"]) == 2
@@ -272,3 +272,18 @@ def test_generate_and_info_commands(tmp_path, capsys):
     assert "lower_limb_regressor: in p pddot q qdot qddot gravity cop_ground grf_ground grm_ground; out Y (18x30) " \
            "W_loads (18x1)" in text
     assert "0:foot.F.x" in text and "29:thigh.inertia_P.yz" in text
+
+
+def test_every_new_file_says_it_is_generated_and_emission_is_deterministic():
+    chain = gidsym.upper_limb()
+    opts = dict(jacobians=["loads"], regressor=True, simd=True, mex=True, jacobian_layout="sparse")
+    a, b = c_folder.folder_sources(chain, **opts), c_folder.folder_sources(chain, **opts)
+    assert a == b
+    new = set(a) - set(c_folder.folder_sources(chain))
+    assert new == {"upper_limb_derivatives.h", "upper_limb_derivatives.c", "upper_limb_derivatives_batch.c",
+                   "upper_limb_simd.h", "upper_limb_simd.c", "upper_limb_check.c", "upper_limb_mex.c",
+                   "upper_limb_jacobian_loads_mex.c", "upper_limb_regressor_mex.c", "build_mex.m"}
+    for name in new:
+        head = "\n".join(a[name].splitlines()[:3])
+        assert "GENERATED FILE: DO NOT EDIT" in head and chain.content_hash() in head, name
+        assert re.search(r"gidsym/codegen/templates/\S+\.j2", head), name

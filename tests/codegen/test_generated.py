@@ -58,8 +58,8 @@ def test_generated_folder_passes_make_check(preset, tmp_path):
     import subprocess
 
     folder = GENERATED / preset
-    if not (folder / "check.c").is_file():
-        pytest.fail(f"{folder}: no check.c (regenerate generated/ with --update-golden)")
+    if not (folder / f"{preset}_check.c").is_file():
+        pytest.fail(f"{folder}: no {preset}_check.c (regenerate generated/ with --update-golden)")
     work = tmp_path / preset
     shutil.copytree(folder, work)
     res = subprocess.run(["make", "CFLAGS=-std=c99 -Wall -Wextra -Werror -pedantic -O0", "check"], cwd=work,
