@@ -178,3 +178,27 @@ def test_mex_of_a_chain_with_free_bsps_needs_them(tmp_path):
     assert "segment 'b': field 'com' is declared free" in second
     ref = gidsym.evaluate(chain, **bsp, **arrays)
     assert rel_err(_read(tmp_path, "M", (3, 2, 3)), ref["M"]) <= 1e-12
+
+
+def test_mex_sparse_jacobian_of_a_tree_with_named_loads(tmp_path):
+    """A tree whose loads are named (cop_pa, grf_hand ...: the batch names) and the sparse
+    layout: out.J [nnz, T] with out.J_row / out.J_col (1-based) as gidsym.jacobian's sparse
+    values, row and col."""
+    from gidsym.reference.cases import random_tree
+
+    chain = random_tree(np.random.default_rng(11))
+    c_folder.write_folder(chain, tmp_path, jacobians=["loads"], jacobian_layout="sparse", mex=True)
+    _octave(tmp_path, "build_mex();\n", "build.m")
+    arrays = c_folder.example_inputs(chain, T=4)
+    assert {"cop_pa", "grf_pb", "grm_hand"} <= set(arrays)
+    script = _write_inputs(chain, tmp_path, arrays)
+    fn = f"{chain.name}_jacobian_loads_mex"
+    script += (f"j = {fn}(in);\nwr('J.bin', j.J); wr('R.bin', j.J_row); wr('C.bin', j.J_col);\n"
+               "printf('%d %d\\n', size(j.J));\n")
+    out = _octave(tmp_path, script)
+    ref = gidsym.jacobian(chain, "loads", layout="sparse", **arrays)
+    nnz = ref["values"].shape[1]
+    assert out.split() == [str(nnz), "4"]
+    assert rel_err(_read(tmp_path, "J", (4, nnz)), ref["values"]) <= 1e-12
+    assert np.array_equal(_read(tmp_path, "R", (nnz,)), ref["row"] + 1)
+    assert np.array_equal(_read(tmp_path, "C", (nnz,)), ref["col"] + 1)
