@@ -28,6 +28,7 @@ from typing import Dict, List, Sequence
 
 from ..backends.batch import QUAT_NORM_TOL
 from ..core.signature import Signature
+from ..errors import InputError
 from ..model.chain import Chain
 from .folder_derivatives import Derivative
 from .library import CFunction, chain_context, model_functions
@@ -107,10 +108,18 @@ def _gateway(chain: Chain, fn: CFunction, header: str, origin: str, derivative: 
     )
 
 
+#: The longest function name MATLAB calls (``namelengthmax``).
+MATLAB_NAME_MAX = 63
+
+
 def mex_sources(chain: Chain, entry: str, form: str, name: str, origin: str, derivatives: Sequence[Derivative],
                 layout: str) -> Dict[str, str]:
     """``{NAME_mex.c, F_mex.c for each derivative F, build_mex.m}`` (module docstring)."""
     Signature(chain, entry=entry)  # the entry is checked
+    long = [f"{fn}_mex" for fn in [name] + [d.spec.name for d in derivatives] if len(fn) + 4 > MATLAB_NAME_MAX]
+    if long:
+        raise InputError(f"--mex: the gateway name(s) {', '.join(long)} exceed MATLAB's {MATLAB_NAME_MAX} characters; "
+                         "choose a shorter C prefix with --name")
     model = model_functions(chain, entry, form, name)[0]
     files = {f"{name}_mex.c": _gateway(chain, model, f"{name}.h", origin, None, layout)}
     for d in derivatives:
