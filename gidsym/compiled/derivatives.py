@@ -19,7 +19,7 @@ from __future__ import annotations
 import threading
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Dict, Optional, Sequence, Tuple, Union
+from typing import Dict, Mapping, Optional, Sequence, Tuple, Union
 
 import casadi as ca
 import numpy as np
@@ -53,6 +53,18 @@ _OUTPUT_DOCS = {
     "W": ("ICS", "N, N*m", "the wrench rows: segment by segment, F x y z then M x y z"),
     "Y": ("ICS", "mixed", "regressor dW/dpi, nonzeros (layout at the top)"),
     "W_loads": ("ICS", "N, N*m", "external loads carried to each proximal point (rows as Y)"),
+    "Jv": ("ICS", "mixed", "J v: the tangent of the wrench rows (rows as W)"),
+    "JTr": ("-", "mixed", "J^T r: one value per column (layout at the top)"),
+    "value": ("-", "N^2, N*m^2 mixed", "0.5 |W - W_meas|^2"),
+    "gradient": ("-", "mixed", "J^T (W - W_meas): one value per column (layout at the top)"),
+}
+
+#: Inputs of the reduced kernels (:mod:`gidsym.derivatives.reduced`) beside the model's slots:
+#: given once per frame.
+_EXTRA_INPUT_DOCS = {
+    "v": ("-", "mixed", "tangent: one value per column (layout at the top)"),
+    "r": ("ICS", "mixed", "cotangent: one value per wrench row (rows as W)"),
+    "W_meas": ("ICS", "N, N*m", "target wrench rows (rows as W)"),
 }
 
 
@@ -79,10 +91,14 @@ class CompiledFunction:
         """gcc's time for this library in this process (0 when it came from the cache)."""
         return float(self.library.built.seconds)
 
-    def run(self, batch: Batch, threads: int = 1) -> Dict[str, np.ndarray]:
-        """Every output over the frames of ``batch``: ``{name: (T, nnz)}``."""
+    def run(self, batch: Batch, threads: int = 1, extra: Optional[Mapping[str, np.ndarray]] = None
+            ) -> Dict[str, np.ndarray]:
+        """Every output over the frames of ``batch``: ``{name: (T, nnz)}``. ``extra``: the
+        per-frame inputs that are not model slots (a reduced kernel's ``v``, ``r``,
+        ``W_meas``), ``(T, nnz)`` each."""
         slots = batch.slot_arrays()  # per-frame slots (T, cols, rows): T blocks, column-major
         inputs = {name: slots[name] for name in self.function.name_in() if name in slots}
+        inputs.update(extra or {})
         return self.library.call(self.name, batch.T, inputs, threads=threads)
 
 
@@ -127,7 +143,11 @@ def compiled(
     for name in f.name_out():
         frame, unit, desc = _OUTPUT_DOCS.get(name, ("-", "-", ""))
         slots[name] = Slot(name, f.size1_out(name), False, True, "out", frame, unit, desc)
-    per_frame = [s.name for s in sig.inputs if s.per_frame and s.name in f.name_in()]
+    for name in f.name_in():
+        if name not in slots and name in _EXTRA_INPUT_DOCS:
+            frame, unit, desc = _EXTRA_INPUT_DOCS[name]
+            slots[name] = Slot(name, f.size1_in(name), False, True, "in", frame, unit, desc)
+    per_frame = [nm for nm in f.name_in() if nm in slots and slots[nm].per_frame]
     name = str(f.name())
     doc = f"outputs {', '.join(f.name_out())} per frame (layout at the top of this header)"
     described = c_function(f, per_frame, slots, doc)
