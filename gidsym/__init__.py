@@ -10,6 +10,7 @@ from .compiled.solver import Solver, compile
 from .backends.casadi_model import CASADI_VERSION, SymbolicModel, count_operations, load_function, save_function
 from .derivatives.jacobians import jacobian, jacobian_function
 from .derivatives.regressor import bsp_to_pi, pi_to_bsp, regressor, regressor_function
+from .derivatives.reduced import jvp, value_and_gradient, vjp
 from .model.bsp import full_body, lower_limb, preset, upper_limb
 from .derivatives.uncertainty import propagate
 from .errors import ChainError, CompilerError, DataError, GidsymError, InputError
@@ -26,5 +27,6 @@ __all__ = [
     "lower_limb", "preset", "save_function", "upper_limb",
     "bsp_to_pi", "jacobian", "jacobian_function", "pi_to_bsp", "regressor", "regressor_function",
     "plot_band", "plot_bands", "propagate",
+    "jvp", "value_and_gradient", "vjp",
     "DataError", "Load", "Result", "Trial", "process", "read_c3d", "read_dumas_mat",
 ]

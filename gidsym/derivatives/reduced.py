@@ -8,9 +8,12 @@ proximal wrenches segment by segment, ``F x y z`` then ``M x y z`` (ICS, N and N
 expressions differentiated by automatic differentiation and shared with the nominal values
 (``cse``):
 
-* :func:`jvp`: forward mode, ``(W, J v)``: one directional derivative, the cost of about one
-  to two evaluations (figures in benchmarks/RESULTS.md, "Reduced derivative kernels");
-* :func:`vjp`: reverse mode, ``(W, Jᵀ r)``: one adjoint sweep;
+* :func:`jvp`: forward mode, ``J v``: one directional derivative, the cost of one to two
+  evaluations (figures in benchmarks/RESULTS.md, "Reduced derivative kernels");
+* :func:`vjp`: reverse mode, ``Jᵀ r``: one adjoint sweep;
+* with ``value=True`` both also return the wrench rows ``W`` from the same kernel (the nominal
+  values are computed anyway; by default only the derivative is written: the inner loop of a
+  matrix-free solver, at a fixed point whose ``W`` is known, needs no more);
 * :func:`value_and_gradient`: ``f = ½ Σ_t ‖W_t − W_meas,t‖²`` and its gradient
   ``Σ_t J_tᵀ (W_t − W_meas,t)`` (the reverse sweep of :func:`vjp` seeded with the residual).
 
@@ -61,7 +64,7 @@ KINDS: Dict[str, Tuple[str, Tuple[str, str]]] = {
 # -- symbolic kernels ------------------------------------------------------------------------------
 @lru_cache(maxsize=64)
 def _reduced_function(
-    chain: Chain, entry: str, form: str, cols: Tuple[Tuple[str, int, int], ...], kind: str, name: str
+    chain: Chain, entry: str, form: str, cols: Tuple[Tuple[str, int, int], ...], kind: str, with_value: bool, name: str
 ) -> ca.Function:
     ins, outs, sig = SymbolicModel(chain, form, entry).expressions(bsp="input")
     syms = dict(zip([s.name for s in sig.inputs], ins))
@@ -79,35 +82,44 @@ def _reduced_function(
             e = W - seed
             value = 0.5 * ca.dot(e, e)
             res = [value, ca.gradient(value, x)]  # reverse mode seeded with the residual: Jᵀ e
-    res = [ca.densify(a) for a in res]  # every entry written, structural zeros included
-    return ca.Function(name, ins + [seed], res, [s.name for s in sig.inputs] + [extra], list(names_out),
-                       {"cse": True})
+    keep = [0, 1] if with_value or kind == "value_and_gradient" else [1]
+    return ca.Function(name, ins + [seed], [ca.densify(res[i]) for i in keep],  # dense: structural zeros written
+                       [s.name for s in sig.inputs] + [extra], [names_out[i] for i in keep], {"cse": True})
 
 
 def reduced_function(
-    chain: Chain, wrt: Union[str, Sequence[str]], kind: str, entry: str = "quaternion", form: str = "lean"
+    chain: Chain,
+    wrt: Union[str, Sequence[str]],
+    kind: str,
+    entry: str = "quaternion",
+    form: str = "lean",
+    value: bool = False,
 ) -> ca.Function:
-    """One frame's kernel as a named ``casadi.Function`` (``NAME_jvp_bsp``, ...).
+    """One frame's kernel as a named ``casadi.Function`` (``NAME_jvp_bsp``, ``NAME_vjp_W_q``,
+    ``NAME_vgrad_bsp``).
 
     Inputs: the model's slots (:mod:`gidsym.core.signature`, BSPs as inputs) and, by ``kind``:
-    ``"jvp"``: ``v`` (``k × 1``, in the order of ``columns(chain, wrt)``) → ``W`` (``6n × 1``),
-    ``Jv`` (``6n × 1``); ``"vjp"``: ``r`` (``6n × 1``, rows) → ``W``, ``JTr`` (``k × 1``);
-    ``"value_and_gradient"``: ``W_meas`` (``6n × 1``) → ``value`` (``1 × 1``,
-    ``½ ‖W − W_meas‖²``), ``gradient`` (``k × 1``, ``Jᵀ (W − W_meas)``). All outputs dense.
+    ``"jvp"``: ``v`` (``k × 1``, in the order of ``columns(chain, wrt)``) → ``Jv`` (``6n × 1``);
+    ``"vjp"``: ``r`` (``6n × 1``, rows) → ``JTr`` (``k × 1``); both preceded by ``W``
+    (``6n × 1``, the wrench rows) when ``value``; ``"value_and_gradient"``: ``W_meas``
+    (``6n × 1``) → ``value`` (``1 × 1``, ``½ ‖W − W_meas‖²``), ``gradient`` (``k × 1``,
+    ``Jᵀ (W − W_meas)``). All outputs dense.
     """
     if kind not in KINDS:
         raise ValueError(f"kind {kind!r}: expected one of {tuple(KINDS)}")
     cols = columns(chain, wrt, entry)
     items = [wrt] if isinstance(wrt, str) else list(wrt)
-    name = function_name(f"{chain.name}_{kind.replace('value_and_gradient', 'vgrad')}_{'_'.join(items)}")
-    return _reduced_function(chain, entry, form, tuple((c.slot, c.row, c.col) for c in cols), kind, name)
+    stem = "vgrad" if kind == "value_and_gradient" else kind + ("_W" if value else "")
+    name = function_name(f"{chain.name}_{stem}_{'_'.join(items)}")
+    key = tuple((c.slot, c.row, c.col) for c in cols)
+    return _reduced_function(chain, entry, form, key, kind, bool(value) and kind != "value_and_gradient", name)
 
 
 def reduced_description(chain: Chain, cols: Sequence[Column], kind: str, entry: str, form: str) -> List[str]:
     """The layout of a kernel's inputs and outputs, as lines (the C header's description)."""
     what = {
-        "jvp": "W and Jv = J v (forward mode) for the tangent v (k values per frame, in column order)",
-        "vjp": "W and JTr = J^T r (reverse mode) for the cotangent r (6n values per frame, in row order)",
+        "jvp": "Jv = J v (forward mode) for the tangent v (k values per frame, in column order)",
+        "vjp": "JTr = J^T r (reverse mode) for the cotangent r (6n values per frame, in row order)",
         "value_and_gradient": "value = 0.5 |W - W_meas|^2 and gradient = J^T (W - W_meas) (reverse mode)",
     }[kind]
     lines = [
@@ -123,7 +135,8 @@ def reduced_description(chain: Chain, cols: Sequence[Column], kind: str, entry: 
             lines.append(line)
             line = " "
         line += " " + c.name
-    return lines + [line, "Every output is dense (structural zeros written as 0)."]
+    return lines + [line, "Every output is dense (structural zeros written as 0); W, when an output, is the",
+                    "wrench rows (6n x 1)."]
 
 
 # -- evaluation over frames ------------------------------------------------------------------------
@@ -189,10 +202,12 @@ def _measured_rows(chain: Chain, W_meas: object, T: int) -> np.ndarray:
 
 
 def _setup(chain: Chain, wrt: Union[str, Sequence[str]], kind: str, backend: str, entry: str, form: str,
-           arrays: Mapping[str, object]) -> Tuple[List[Column], ca.Function, Batch, List[str]]:
+           arrays: Mapping[str, object], value: bool = False) -> Tuple[List[Column], ca.Function, Batch, List[str]]:
     check_options(backend, "dense")
+    if not isinstance(value, bool):
+        raise InputError(f"value {value!r}: expected True (also return W) or False")
     cols = columns(chain, wrt, entry)
-    f = reduced_function(chain, wrt, kind, entry, form)
+    f = reduced_function(chain, wrt, kind, entry, form, value)
     batch = prepare(chain, arrays, entry=entry)
     return cols, f, batch, reduced_description(chain, cols, kind, entry, form)
 
@@ -203,6 +218,7 @@ def jvp(
     v: object,
     *,
     backend: str = "casadi",
+    value: bool = False,
     entry: str = "quaternion",
     form: str = "lean",
     threads: int = 1,
@@ -213,13 +229,18 @@ def jvp(
     ``wrt``: as :func:`gidsym.jacobian` (a group, slot, load or entry name, or a list), ``k``
     columns. ``v``: the tangent, ``(T, k)`` (one per frame) or ``(k,)`` (the same in every
     frame), in the order of ``columns``. ``arrays``: the batch inputs of
-    :func:`gidsym.evaluate`. Returns ``Jv`` ``(T, 6n)`` (``= J[t] @ v[t]``), ``W`` ``(T, 6n)``
-    (the wrench rows, free with the derivative), ``rows`` (6n names), ``columns`` (k names).
+    :func:`gidsym.evaluate`. ``backend``: ``"casadi"`` or ``"c"`` (compiled, ``threads``
+    threads). Returns ``Jv`` ``(T, 6n)`` (``= J[t] @ v[t]``), ``rows`` (6n names), ``columns``
+    (k names) and, when ``value``, ``W`` ``(T, 6n)``: the wrench rows from the same kernel (the
+    nominal pass is computed anyway; writing it costs a few per cent more).
     """
-    cols, f, batch, desc = _setup(chain, wrt, "jvp", backend, entry, form, arrays)
+    cols, f, batch, desc = _setup(chain, wrt, "jvp", backend, entry, form, arrays, value)
     seed = _per_frame("v", v, batch.T, len(cols), f"one tangent entry per column of wrt {wrt!r}")
     out = _run(f, batch, seed, backend, threads, desc, form)
-    return {"Jv": out["Jv"], "W": out["W"], "rows": row_names(chain), "columns": [c.name for c in cols]}
+    res: Dict[str, object] = {"Jv": out["Jv"], "rows": row_names(chain), "columns": [c.name for c in cols]}
+    if value:
+        res["W"] = out["W"]
+    return res
 
 
 def vjp(
@@ -228,6 +249,7 @@ def vjp(
     r: object,
     *,
     backend: str = "casadi",
+    value: bool = False,
     entry: str = "quaternion",
     form: str = "lean",
     threads: int = 1,
@@ -237,13 +259,16 @@ def vjp(
 
     ``r``: the cotangent, ``(T, 6n)`` (one per frame) or ``(6n,)`` (the same in every frame),
     in the order of ``rows``. Returns ``JTr`` ``(T, k)`` (``= J[t].T @ r[t]``, per frame also for
-    BSPs: sum over frames for the batch's total), ``W`` ``(T, 6n)``, ``rows``, ``columns``.
-    Other arguments as :func:`jvp`.
+    BSPs: sum over frames for the batch's total), ``rows``, ``columns`` (and ``W`` ``(T, 6n)``
+    when ``value``). Other arguments as :func:`jvp`.
     """
-    cols, f, batch, desc = _setup(chain, wrt, "vjp", backend, entry, form, arrays)
+    cols, f, batch, desc = _setup(chain, wrt, "vjp", backend, entry, form, arrays, value)
     seed = _per_frame("r", r, batch.T, 6 * chain.n, "one entry per wrench row, segment by segment F x y z then M x y z")
     out = _run(f, batch, seed, backend, threads, desc, form)
-    return {"JTr": out["JTr"], "W": out["W"], "rows": row_names(chain), "columns": [c.name for c in cols]}
+    res: Dict[str, object] = {"JTr": out["JTr"], "rows": row_names(chain), "columns": [c.name for c in cols]}
+    if value:
+        res["W"] = out["W"]
+    return res
 
 
 def _kind_of_columns(chain: Chain, cols: Sequence[Column], wrt: object, entry: str) -> bool:

@@ -24,7 +24,7 @@ Jacobian is with respect to the six independent elements) and keep the tensor va
 
 from __future__ import annotations
 
-from typing import Dict, List, Sequence
+from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -34,6 +34,7 @@ from gidsym.backends.batch import prepare
 from gidsym.core.spatial import SYM6_INDEX
 STEP = 1e-3  # inputs the model is at most quadratic in: central differences are exact
 Q_STEP = 1e-5  # the quaternion components: truncation error ~1e-10
+OBJECTIVE_SCALES = {"com": 0.05, "qdot": 0.05}  # fd_objective_gradient: where the objective is quartic
 
 
 def wrench_rows(out: Dict[str, np.ndarray]) -> np.ndarray:
@@ -54,20 +55,23 @@ def _step(c, values: np.ndarray) -> float:
     return rel * max(float(np.max(np.abs(owner))), 1e-3)
 
 
-def fd_jacobian(chain: gidsym.Chain, inputs: Dict[str, object], cols: Sequence, entry: str = "quaternion") -> np.ndarray:
-    """(T, 6n, k) central differences for the columns ``cols`` (:class:`gidsym.derivatives.jacobians.Column`)."""
+def _perturbed_rows(chain: gidsym.Chain, inputs: Dict[str, object], cols: Sequence, entry: str,
+                    scales: Optional[Mapping[str, float]] = None) -> List[Tuple[np.ndarray, np.ndarray, float]]:
+    """Per column of ``cols``: the wrench rows ``(T, 6n)`` at ``x + h e_c`` and ``x − h e_c``
+    and ``h`` (the module docstring's step, times ``scales[slot]`` when given)."""
+    scales = scales or {}
     base = dict(inputs)
     bsp = chain.bsp_arrays()
     for f in ("mass", "com", "inertia"):
         base.setdefault(f, bsp[f])
     T = np.asarray(base["q"]).shape[0]
     n6 = 6 * chain.n
-    J = np.zeros((T, n6, len(cols)))
+    out: List[Tuple[np.ndarray, np.ndarray, float]] = [(np.empty(0), np.empty(0), 0.0)] * len(cols)
     frame_cols: List[int] = []
     for j, c in enumerate(cols):
         if c.slot in ("mass", "com", "inertia", "gravity"):
             arr = np.asarray(base[c.slot], dtype=float)
-            h = _step(c, arr)
+            h = scales.get(c.slot, 1.0) * _step(c, arr)
             outs = []
             for sgn in (1.0, -1.0):
                 a = arr.copy()
@@ -83,7 +87,7 @@ def fd_jacobian(chain: gidsym.Chain, inputs: Dict[str, object], cols: Sequence, 
                     if r != k:
                         a[c.col, k, r] += sgn * h
                 outs.append(wrench_rows(gidsym.evaluate(chain, "numpy", entry=entry, **dict(base, **{c.slot: a}))))
-            J[:, :, j] = (outs[0] - outs[1]) / (2 * h)
+            out[j] = (outs[0], outs[1], h)
         else:
             frame_cols.append(j)
     if frame_cols:
@@ -97,15 +101,36 @@ def fd_jacobian(chain: gidsym.Chain, inputs: Dict[str, object], cols: Sequence, 
         steps = []
         for b, j in enumerate(frame_cols):
             c = cols[j]
-            h = _step(c, np.asarray(base[c.slot], dtype=float))
+            h = scales.get(c.slot, 1.0) * _step(c, np.asarray(base[c.slot], dtype=float))
             steps.append(h)
             frames = batch.slot(c.slot)  # (T·2k, cols, rows): per segment or (.., 1, 3) loads
             for s, sgn in enumerate((1.0, -1.0)):
                 sl = slice((2 * b + s) * T, (2 * b + s + 1) * T)
                 frames[sl, c.col, c.row] += sgn * h
         W = wrench_rows(numpy_ref.evaluate(batch)).reshape(k, 2, T, n6)
-        J[:, :, frame_cols] = np.moveaxis((W[:, 0] - W[:, 1]) / np.array(steps)[:, None, None] / 2, 0, -1)
-    return J
+        for b, j in enumerate(frame_cols):
+            out[j] = (W[b, 0], W[b, 1], steps[b])
+    return out
+
+
+def fd_jacobian(chain: gidsym.Chain, inputs: Dict[str, object], cols: Sequence, entry: str = "quaternion") -> np.ndarray:
+    """(T, 6n, k) central differences for the columns ``cols`` (:class:`gidsym.derivatives.jacobians.Column`)."""
+    rows = _perturbed_rows(chain, inputs, cols, entry)
+    return np.stack([(plus - minus) / (2 * h) for plus, minus, h in rows], axis=-1)
+
+
+def fd_objective_gradient(chain: gidsym.Chain, inputs: Dict[str, object], cols: Sequence, W_meas: np.ndarray,
+                          entry: str = "quaternion") -> np.ndarray:
+    """(T, k) central differences of each frame's ``½ ‖W_t − W_meas,t‖²`` (W: the numpy
+    reference) for the columns ``cols``; a BSP or gravity column's frame terms sum to the
+    gradient of the whole objective. Where the model is linear the objective is quadratic and
+    its central differences exact but for rounding: the steps of :func:`fd_jacobian`. Where the
+    model is quadratic (com, qdot) the objective is quartic: a step of 1/20 of those, truncation
+    ~(5e-5)² relative, rounding ~eps/5e-5; the quaternion keeps its step (already small)."""
+    rows = _perturbed_rows(chain, inputs, cols, entry, OBJECTIVE_SCALES)
+    f = [(0.5 * np.sum((plus - W_meas) ** 2, axis=1) - 0.5 * np.sum((minus - W_meas) ** 2, axis=1)) / (2 * h)
+         for plus, minus, h in rows]
+    return np.stack(f, axis=-1)
 
 
 def column_rel_err(J: np.ndarray, ref: np.ndarray) -> np.ndarray:
