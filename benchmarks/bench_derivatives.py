@@ -23,6 +23,17 @@ Ratios are derivative time / plain time, same run, same frames. Compile time: ge
 (CasADi codegen + templates) and gcc, into a fresh cache folder, at the ``-O`` level that
 :func:`gidsym.compiled.derivatives.opt_level_for` picks from the operation count (printed).
 Targets of the issue (lower limb): J bsp ≤ 5×, regressor ≤ 3×, J kinematics ≤ 15×.
+
+``--reduced``: the reduced kernels of :mod:`gidsym.derivatives.reduced` instead (issue 12
+item 4, target ≤ 2× a plain evaluation per frame), per ``wrt`` group: ``jvp`` (J v),
+``jvp+W`` (``value=True``), ``vjp`` (Jᵀ r), ``vjp+W``, ``vgrad`` (value_and_gradient's
+kernel: ½‖W − W_meas‖² and Jᵀ (W − W_meas)), each as the compiled batch loop against the
+solver's plain kernel (as above, seeds preallocated per frame; the solver's default SIMD lanes
+of 2 frames a vector with SSE2, and the scalar whole-chain kernel, ``simd=False``, whose code
+generation the reduced kernels share) and as the CasADi virtual
+machine against ``gidsym.backends.casadi_batch.evaluate`` (both from a validated batch, the
+VM's own chunked map; ``--vm-frames`` frames), each ratio from the two timed alternately
+(best of each: on a loaded machine both see the same load; the plain row gives the first pair).
 """
 
 from __future__ import annotations
@@ -33,7 +44,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
-from typing import Callable, Dict, List, Optional
+from typing import Callable, Dict, List, Optional, Sequence
 
 import numpy as np
 
@@ -106,13 +117,98 @@ def run(n: int, frames: List[int], repeat: int, max_output_mb: float, cache: str
     return rows
 
 
+REDUCED = (("jvp", "jvp", False), ("jvp+W", "jvp", True), ("vjp", "vjp", False), ("vjp+W", "vjp", True),
+           ("vgrad", "value_and_gradient", False))
+
+
+def best_interleaved(fns: Sequence[Callable[[], object]], rounds: int, min_seconds: float) -> List[float]:
+    """Best time of each of ``fns``, run one after the other in rounds (at least ``rounds``
+    rounds and ``min_seconds`` of running): on a loaded machine all see the same load."""
+    for fn in fns:
+        fn()  # warm-up: first touch of the outputs, the code
+    times: List[List[float]] = [[] for _ in fns]
+    while len(times[0]) < rounds or sum(map(sum, times)) < min_seconds:
+        for fn, acc in zip(fns, times):
+            t0 = time.perf_counter()
+            fn()
+            acc.append(time.perf_counter() - t0)
+    return [min(t) for t in times]
+
+
+def run_reduced(n: int, T: int, T_vm: int, repeat: int, cache: str) -> List[Dict[str, object]]:
+    """Per group and kernel: compiled ns/frame with its ratios to the solver's plain kernel
+    (SIMD lanes, the default) and to the scalar plain kernel (``simd=False``: the code
+    generation of the reduced kernels), VM ns/frame with its ratio to the plain VM."""
+    from gidsym.backends import casadi_batch
+    from gidsym.derivatives import reduced as rd
+
+    chain = chain_for(n)
+    batch = tiled_batch(chain, T)
+    vm_batch = tiled_batch(chain, T_vm)
+    plain_runs = []
+    for simd in (True, False):
+        solver = gidsym.compile(chain, cache_dir=cache, simd=simd)
+        names = [p.name for p in solver.library.ports(chain.name)[0]]
+        plain_runs.append(kernel_runner(solver.library, chain.name, names, batch, T))
+
+    def plain_vm_run() -> object:
+        return casadi_batch.evaluate(vm_batch)
+
+    rows: List[Dict[str, object]] = []
+    rng = np.random.default_rng(12)
+    for group in GROUPS:
+        k = len(dv.columns(chain, group))
+        for label, kind, value in REDUCED:
+            f = rd.reduced_function(chain, group, kind, value=value)
+            comp = c_derivatives.compiled(f, chain, rd.reduced_description(chain, dv.columns(chain, group), kind,
+                                                                           "quaternion", "lean"), cache_dir=cache)
+            width = k if kind == "jvp" else 6 * n
+            seed = np.ascontiguousarray(rng.normal(size=(T, width)))
+            names = list(f.name_in())[:-1]
+            ins = [np.ascontiguousarray(a[:T]) for a in slot_arrays(names, batch)] + [seed]
+            outs = [np.empty((T, p.nnz)) for p in comp.library.ports(comp.name)[1]]
+            ps, pn, kc = best_interleaved(plain_runs + [lambda: comp.library.call_arrays(comp.name, T, ins, outs, 1)],
+                                          repeat, 0.6)
+            vm_seed = np.ascontiguousarray(rng.normal(size=(T_vm, width)))
+            pv, kv = best_interleaved([plain_vm_run, lambda: rd._run(f, vm_batch, vm_seed, "casadi", 1, (), "lean")],
+                                      max(2, repeat // 2), 0.6)
+            if not rows:
+                rows.append({"n": n, "group": "-", "kernel": "plain (SIMD; scalar)",
+                             "ops": gidsym.build(chain).operation_count(),
+                             "c": (ps / T * 1e9, 1.0, pn / ps), "vm": (pv / T_vm * 1e9, 1.0)})
+            rows.append({"n": n, "group": group, "kernel": label, "ops": comp.operations,
+                         "c": (kc / T * 1e9, kc / ps, kc / pn), "vm": (kv / T_vm * 1e9, kv / pv)})
+    return rows
+
+
+def main_reduced(args: argparse.Namespace) -> None:
+    import platform
+
+    T = args.frames[0]
+    print(f"# gidsym reduced kernels benchmark: CasADi {gidsym.CASADI_VERSION}, gcc, {platform.machine()}, "
+          f"{os.cpu_count()} cores, 1 thread; ns per frame (× plain, same run); compiled T = {T}, "
+          f"VM T = {args.vm_frames}")
+    print("| n | wrt | kernel | operations | compiled ns (× SIMD plain, × scalar plain) | CasADi VM ns (× plain) |")
+    print("|---|---|---|---|---|---|")
+    with tempfile.TemporaryDirectory(prefix="gidsym-bench-") as cache:
+        for n in args.segments:
+            for r in run_reduced(n, T, args.vm_frames, args.repeat, cache):
+                c, vm = r["c"], r["vm"]
+                print(f"| {r['n']} | {r['group']} | {r['kernel']} | {r['ops']} | "
+                      f"{c[0]:.0f} ({c[1]:.2f}×, {c[2]:.2f}×) | {vm[0]:.0f} ({vm[1]:.2f}×) |", flush=True)  # type: ignore[index]
+
+
 def main(argv: Optional[List[str]] = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--segments", type=int, nargs="+", default=[3, 7, 15])
     ap.add_argument("--frames", type=int, nargs="+", default=[2000, 100_000])
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--max-output-mb", type=float, default=400.0)
+    ap.add_argument("--reduced", action="store_true", help="the reduced kernels (jvp, vjp, value_and_gradient)")
+    ap.add_argument("--vm-frames", type=int, default=2000, help="--reduced: frames of the CasADi VM timing")
     args = ap.parse_args(argv)
+    if args.reduced:
+        return main_reduced(args)
     import platform
 
     print(f"# gidsym derivatives benchmark: CasADi {gidsym.CASADI_VERSION}, gcc, {platform.machine()}, "
