@@ -3,7 +3,9 @@
 The per-frame CasADi functions of :mod:`gidsym.derivatives.jacobians` are emitted and built exactly like
 the model (:mod:`gidsym.codegen.library` templates, :func:`gidsym.compiled.functions.build_functions`:
 the gcc build and content-hash cache, the POSIX-thread batch runner). Kinematics and loads are per-frame
-inputs, BSPs and gravity constants of the batch; every output is written as its structural
+inputs, BSPs and gravity constants of the batch, and so is any input that is not a model slot
+(the seeds ``v``, ``r``, ``W_meas`` of the reduced kernels, :mod:`gidsym.derivatives.reduced`,
+passed to :meth:`CompiledFunction.run` as ``extra``); every output is written as its structural
 non-zeros per frame (CasADi's compressed-column order), the layout the generated header
 describes with the slot tables and the column names.
 
@@ -59,8 +61,8 @@ _OUTPUT_DOCS = {
     "gradient": ("-", "mixed", "J^T (W - W_meas): one value per column (layout at the top)"),
 }
 
-#: Inputs of the reduced kernels (:mod:`gidsym.derivatives.reduced`) beside the model's slots:
-#: given once per frame.
+#: Inputs of the reduced kernels (:mod:`gidsym.derivatives.reduced`) beside the model's slots
+#: (every such input is given once per frame).
 _EXTRA_INPUT_DOCS = {
     "v": ("-", "mixed", "tangent: one value per column (layout at the top)"),
     "r": ("ICS", "mixed", "cotangent: one value per wrench row (rows as W)"),
@@ -144,8 +146,8 @@ def compiled(
         frame, unit, desc = _OUTPUT_DOCS.get(name, ("-", "-", ""))
         slots[name] = Slot(name, f.size1_out(name), False, True, "out", frame, unit, desc)
     for name in f.name_in():
-        if name not in slots and name in _EXTRA_INPUT_DOCS:
-            frame, unit, desc = _EXTRA_INPUT_DOCS[name]
+        if name not in slots:  # not a model slot: a seed, given per frame
+            frame, unit, desc = _EXTRA_INPUT_DOCS.get(name, ("-", "-", ""))
             slots[name] = Slot(name, f.size1_in(name), False, True, "in", frame, unit, desc)
     per_frame = [nm for nm in f.name_in() if nm in slots and slots[nm].per_frame]
     name = str(f.name())
