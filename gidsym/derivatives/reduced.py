@@ -8,8 +8,7 @@ proximal wrenches segment by segment, ``F x y z`` then ``M x y z`` (ICS, N and N
 expressions differentiated by automatic differentiation and shared with the nominal values
 (``cse``):
 
-* :func:`jvp`: forward mode, ``J v``: one directional derivative, the cost of one to two
-  evaluations (figures in benchmarks/RESULTS.md, "Reduced derivative kernels");
+* :func:`jvp`: forward mode, ``J v``: one directional derivative;
 * :func:`vjp`: reverse mode, ``Jᵀ r``: one adjoint sweep;
 * with ``value=True`` both also return the wrench rows ``W`` from the same kernel (the nominal
   values are computed anyway; by default only the derivative is written: the inner loop of a
@@ -34,7 +33,13 @@ row; ``frames_used`` counts the frames summed and ``nan_frames`` lists the exclu
 
 ``backend``: ``"casadi"`` (the virtual machine, frames in chunks of
 :data:`gidsym.backends.casadi_batch.CHUNK_FRAMES`) or ``"c"`` (the same function compiled by
-:mod:`gidsym.compiled.derivatives`, ``threads`` threads).
+:mod:`gidsym.compiled.derivatives`, ``threads`` threads; scalar code, no SIMD lanes).
+
+Cost per frame (benchmarks/RESULTS.md, "Reduced kernels"): for BSPs, loads and gravity at most
+about 2× a plain evaluation (CasADi against CasADi, compiled against the scalar compiled
+model; less than 1× for ``J v`` / ``Jᵀ r`` of loads and gravity, in which the wrench is
+linear); for kinematics about 2.4× the model's operations (the quaternion direction through
+``R(q)``, ω and α), measured 1.7-2.8× (CasADi) and 2.2-4× (compiled, scalar).
 """
 
 from __future__ import annotations
