@@ -29,7 +29,8 @@ NaN frames. A NaN input (or a NaN in ``v``, ``r``) gives NaN in that frame's out
 :func:`gidsym.jacobian`. In :func:`value_and_gradient` a frame whose residual or gradient term
 is not finite (a NaN input, a NaN in ``W_meas``: missing data) is *excluded*: the value and a
 summed gradient are sums over the other frames, a per-frame gradient has NaN in that frame's
-row; ``frames_used`` counts the frames summed and ``nan_frames`` lists the excluded ones.
+row; ``frames_used`` counts the frames summed and ``nan_frames`` lists the excluded ones (with
+no frame left, value and gradient are NaN).
 
 ``backend``: ``"casadi"`` (the virtual machine, frames in chunks of
 :data:`gidsym.backends.casadi_batch.CHUNK_FRAMES`) or ``"c"`` (the same function compiled by
@@ -312,7 +313,8 @@ def value_and_gradient(
     (constants of the batch), ``(T, k)`` (row ``t`` ``= J_tᵀ (W_t − W_meas,t)``) for kinematics
     and loads (per-frame inputs); ``frames_used`` (int) and ``nan_frames`` (indices, ``(m,)``):
     frames with a non-finite residual or gradient term are left out of the sums (their
-    per-frame gradient row is NaN); ``rows``, ``columns``. Other arguments as :func:`jvp`.
+    per-frame gradient row is NaN; no frame left: value and gradient NaN, not a false optimum
+    of 0); ``rows``, ``columns``. Other arguments as :func:`jvp`.
     """
     cols, f, batch, desc = _setup(chain, wrt, "value_and_gradient", backend, entry, form, arrays)
     constant = _kind_of_columns(chain, cols, wrt, entry)
@@ -322,12 +324,12 @@ def value_and_gradient(
     bad = ~(np.isfinite(value) & np.all(np.isfinite(grad), axis=1))
     good = ~bad
     if constant:
-        gradient = grad[good].sum(axis=0)
+        gradient = grad[good].sum(axis=0) if good.any() else np.full(len(cols), np.nan)
     else:
         gradient = grad.copy()
         gradient[bad] = np.nan
     return {
-        "value": float(value[good].sum()),
+        "value": float(value[good].sum()) if good.any() else float("nan"),
         "gradient": gradient,
         "frames_used": int(good.sum()),
         "nan_frames": np.flatnonzero(bad),

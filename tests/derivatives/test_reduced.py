@@ -120,6 +120,9 @@ def test_nan_frames_stay_local(rng):
         else:
             assert np.all(np.isnan(res["gradient"][[1, 3]]))
             assert np.array_equal(res["gradient"][ok], ref["gradient"])
+    none = gidsym.value_and_gradient(chain, "bsp", np.full_like(W, np.nan), **inp)  # nothing measured
+    assert none["frames_used"] == 0 and np.isnan(none["value"]) and np.all(np.isnan(none["gradient"]))
+    assert none["gradient"].shape == (30,) and none["nan_frames"].tolist() == [0, 1, 2, 3, 4]
 
 
 def test_bad_input(rng):
@@ -165,3 +168,18 @@ def test_kernel_functions_are_named_and_chunked(rng, monkeypatch):
     monkeypatch.setattr(casadi_batch, "CHUNK_FRAMES", 3)
     monkeypatch.setattr(rd, "CHUNK_FRAMES", 3)
     assert np.array_equal(gidsym.jvp(chain, "kinematics", v, **inp)["Jv"], whole)
+
+
+def test_motion_entry(rng):
+    """Entry "motion" (omega, alpha, acom inputs): the kernels follow its columns."""
+    chain = random_chain(3, rng)
+    inp = {k: v for k, v in batch_inputs(smooth_motion(chain, 3, rng)).items() if k not in ("pddot", "qdot", "qddot")}
+    inp.update(omega=rng.normal(size=(3, 3, 3)), alpha=rng.normal(size=(3, 3, 3)), acom=rng.normal(size=(3, 3, 3)))
+    jac = gidsym.jacobian(chain, "kinematics", entry="motion", **inp)
+    J = jac["J"]
+    v, W_meas = rng.normal(size=(3, J.shape[2])), rng.normal(size=(3, 18))
+    assert rel(gidsym.jvp(chain, "kinematics", v, entry="motion", **inp)["Jv"], np.einsum("tij,tj->ti", J, v)) < 1e-12
+    res = gidsym.value_and_gradient(chain, "kinematics", W_meas, entry="motion", **inp)
+    W = wrench_rows(gidsym.evaluate(chain, "numpy", entry="motion", **inp))
+    assert rel(res["gradient"], np.einsum("tij,ti->tj", J, W - W_meas)) < 1e-12
+    assert res["columns"] == jac["columns"] and "s0.omega.x" in res["columns"] and res["gradient"].shape == (3, 48)
