@@ -57,7 +57,7 @@ _OUTPUT_DOCS = {
     "W_loads": ("ICS", "N, N*m", "external loads carried to each proximal point (rows as Y)"),
     "Jv": ("ICS", "mixed", "J v: the tangent of the wrench rows (rows as W)"),
     "JTr": ("-", "mixed", "J^T r: one value per column (layout at the top)"),
-    "value": ("-", "N^2, N*m^2 mixed", "0.5 |W - W_meas|^2"),
+    "value": ("-", "N^2 + (N*m)^2", "0.5 |W - W_meas|^2"),
     "gradient": ("-", "mixed", "J^T (W - W_meas): one value per column (layout at the top)"),
 }
 
