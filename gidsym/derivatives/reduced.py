@@ -14,7 +14,12 @@ expressions differentiated by automatic differentiation and shared with the nomi
   values are computed anyway; by default only the derivative is written: the inner loop of a
   matrix-free solver, at a fixed point whose ``W`` is known, needs no more);
 * :func:`value_and_gradient`: ``f = ½ Σ_t ‖W_t − W_meas,t‖²`` and its gradient
-  ``Σ_t J_tᵀ (W_t − W_meas,t)`` (the reverse sweep of :func:`vjp` seeded with the residual).
+  ``Σ_t J_tᵀ (W_t − W_meas,t)`` (reverse mode of the objective: one sweep, seeded with the
+  residual).
+
+Columns keep :func:`gidsym.jacobian`'s meaning: inertia columns are the six independent tensor
+elements, quaternion columns ``q`` as a free 4-vector (a tangent ``v`` along ``q`` off the unit
+sphere is allowed and differentiated as such).
 
 Frames. ``jvp`` and ``vjp`` are per frame: the tangent ``v`` is ``(T, k)`` (or ``(k,)``, the
 same tangent in every frame), the cotangent ``r`` ``(T, 6n)`` (or ``(6n,)``); results are
