@@ -183,3 +183,26 @@ def test_motion_entry(rng):
     W = wrench_rows(gidsym.evaluate(chain, "numpy", entry="motion", **inp))
     assert rel(res["gradient"], np.einsum("tij,ti->tj", J, W - W_meas)) < 1e-12
     assert res["columns"] == jac["columns"] and "s0.omega.x" in res["columns"] and res["gradient"].shape == (3, 48)
+
+
+def test_identification_recovers_mass_and_com(rng):
+    """End to end, against known truth: wrenches computed (numpy) with the preset's masses and
+    centres of mass are fitted from a start 20 % off with value_and_gradient's objective and
+    gradient (scipy L-BFGS-B); the fit returns the preset's values to 1e-9 of the largest."""
+    from scipy.optimize import minimize
+
+    chain = gidsym.lower_limb()
+    n = chain.n
+    inp = batch_inputs(smooth_motion(chain, 8, rng))
+    bsp = chain.bsp_arrays()
+    W_meas = wrench_rows(gidsym.evaluate(chain, "numpy", **inp))
+    truth = np.concatenate([bsp["mass"], bsp["com"].ravel()])  # the columns' order: masses, then com per segment
+
+    def objective(x):
+        res = gidsym.value_and_gradient(chain, ["mass", "com"], W_meas, mass=x[:n], com=x[n:].reshape(n, 3), **inp)
+        return res["value"], res["gradient"]
+
+    start = truth * (1 + 0.2 * rng.normal(size=truth.shape))
+    sol = minimize(objective, start, jac=True, method="L-BFGS-B", bounds=[(0, None)] * n + [(None, None)] * 3 * n,
+                   options={"gtol": 1e-12, "ftol": 1e-300, "maxiter": 500})
+    assert np.max(np.abs(sol.x - truth)) < 1e-9 * np.max(np.abs(truth)), (sol.message, sol.x - truth)
