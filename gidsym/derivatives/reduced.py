@@ -10,9 +10,10 @@ expressions differentiated by automatic differentiation and shared with the nomi
 
 * :func:`jvp`: forward mode, ``J v``: one directional derivative;
 * :func:`vjp`: reverse mode, ``Jᵀ r``: one adjoint sweep;
-* with ``value=True`` both also return the wrench rows ``W`` from the same kernel (the nominal
-  values are computed anyway; by default only the derivative is written: the inner loop of a
-  matrix-free solver, at a fixed point whose ``W`` is known, needs no more);
+* with ``value=True`` both also return the wrench rows ``W`` from the same kernel, sharing the
+  nominal values the derivative needs. By default only the derivative is computed: the inner
+  loop of a matrix-free solver, at a fixed point whose ``W`` is known, needs no more, and the
+  derivative alone may need little of the model (loads, gravity: the wrench is linear in them);
 * :func:`value_and_gradient`: ``f = ½ Σ_t ‖W_t − W_meas,t‖²`` and its gradient
   ``Σ_t J_tᵀ (W_t − W_meas,t)`` (reverse mode of the objective: one sweep, seeded with the
   residual).
@@ -242,8 +243,8 @@ def jvp(
     frame), in the order of ``columns``. ``arrays``: the batch inputs of
     :func:`gidsym.evaluate`. ``backend``: ``"casadi"`` or ``"c"`` (compiled, ``threads``
     threads). Returns ``Jv`` ``(T, 6n)`` (``= J[t] @ v[t]``), ``rows`` (6n names), ``columns``
-    (k names) and, when ``value``, ``W`` ``(T, 6n)``: the wrench rows from the same kernel (the
-    nominal pass is computed anyway; writing it costs a few per cent more).
+    (k names) and, when ``value``, ``W`` ``(T, 6n)``: the wrench rows from the same kernel
+    (the nominal values shared with the derivative; benchmarks/RESULTS.md has both costs).
     """
     cols, f, batch, desc = _setup(chain, wrt, "jvp", backend, entry, form, arrays, value)
     seed = _per_frame("v", v, batch.T, len(cols), f"one tangent entry per column of wrt {wrt!r}")
