@@ -225,7 +225,7 @@ def _template_identifiers() -> FrozenSet[str]:
 def _header_identifiers(command: Tuple[str, ...], probe: str) -> FrozenSet[str]:
     """Every identifier the system headers of ``probe`` (a source's preprocessor lines)
     declare or define, as the compiler ``command`` (with the build's flags) sees them: its
-    macros (``-dM``) and the preprocessed text. Empty when the probe does not preprocess (the
+    macros' names (``-dM``; not their parameters) and the preprocessed text. Empty when the probe does not preprocess (the
     build then reports the compiler's error itself)."""
     with tempfile.TemporaryDirectory(prefix="gidsym-probe-") as tmp:
         Path(tmp, "probe.c").write_text(probe)
@@ -237,7 +237,10 @@ def _header_identifiers(command: Tuple[str, ...], probe: str) -> FrozenSet[str]:
                 return frozenset()
             if res.returncode != 0:
                 return frozenset()
-            found |= _identifiers(res.stdout)
+            if "-dM" in extra:  # the macros' names (their parameters and bodies declare nothing)
+                found |= set(re.findall(r"^\s*#\s*define\s+([A-Za-z_][A-Za-z0-9_]*)", res.stdout, re.M))
+            else:
+                found |= _identifiers(res.stdout)
     return frozenset(found)
 
 
@@ -255,7 +258,9 @@ def check_header_names(files: Mapping[str, str], name: str, kind: str, options: 
         if not fname.endswith(".c"):
             continue
         local = text + "".join(files.get(h, "") for h in _LOCAL_INCLUDE.findall(text))
-        ours = {t for t in _identifiers(local) if (t == name or t.startswith(name + "_")) and t not in fixed}
+        # a template's literal identifier (size_t beside a chain 'size') is not derived from the
+        # name, but the name itself always is (the exported function NAME)
+        ours = {t for t in _identifiers(local) if t == name or (t.startswith(name + "_") and t not in fixed)}
         if not ours:
             continue
         lines = re.sub(r"\\\n", " ", text).splitlines()  # continued directives on one line
