@@ -31,7 +31,8 @@ frames) or for a derivative (1 frame) becomes NaN and is reported.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Callable, Dict, List, Tuple
+from functools import lru_cache
+from typing import Callable, Dict, List, Sequence, Tuple
 
 import numpy as np
 
@@ -83,17 +84,26 @@ def quaternion_from_matrix(R: np.ndarray) -> np.ndarray:
 
 def quaternion_continuity(q: np.ndarray) -> np.ndarray:
     """Flip signs along the frame axis (axis 0) so that consecutive finite frames have
-    ``q_k · q_prev ≥ 0`` (``prev``: the last finite frame, across gaps). ``q`` (T, ..., 4)."""
+    ``q_k · q_prev ≥ 0`` (``prev``: the last finite frame, across gaps). ``q`` (T, ..., 4).
+
+    Vectorised: with ``d_k = q_k · q_prev`` of the frames as given, the sign ``s_k`` given
+    to frame ``k`` is ``−1`` exactly when ``s_prev d_k < 0`` (the flipped previous frame is
+    ``s_prev q_prev``), i.e. ``s_k = s_prev sign(d_k)``, restarting from ``+1`` where
+    ``d_k = 0``: a cumulative product of signs between those restarts."""
     q = np.array(q, dtype=float, copy=True)
     flat = q.reshape(q.shape[0], -1, 4)
     for j in range(flat.shape[1]):
-        prev = None
-        for t in range(flat.shape[0]):
-            if not np.all(np.isfinite(flat[t, j])):
-                continue
-            if prev is not None and np.dot(flat[t, j], prev) < 0:
-                flat[t, j] = -flat[t, j]
-            prev = flat[t, j]
+        idx = np.flatnonzero(np.all(np.isfinite(flat[:, j]), axis=1))
+        if idx.size < 2:
+            continue
+        v = flat[idx, j]
+        d = np.einsum("ti,ti->t", v[1:], v[:-1])
+        step = np.where(d < 0, -1.0, 1.0)  # step[m]: the sign factor of finite frame m + 1
+        sign = np.ones(idx.size)
+        restarts = np.flatnonzero(d == 0) + 1  # s = +1 there, the product starts again
+        for a, b in zip(np.concatenate([[0], restarts]), np.concatenate([restarts, [idx.size]])):
+            sign[a + 1:b] = np.cumprod(step[a:b - 1])
+        flat[idx, j] *= sign[:, None]
     return flat.reshape(q.shape)
 
 
@@ -126,18 +136,25 @@ def quaternions(R: np.ndarray, what: str = "R", names: Tuple[str, ...] | None = 
 
 
 # -- runs of finite frames --------------------------------------------------------------------------
-def by_runs(fn: Callable[[np.ndarray], np.ndarray], x: np.ndarray, min_len: int = 1,
-            notes: List[Note] | None = None, what: str = "signal") -> np.ndarray:
-    """Apply ``fn`` to each run of frames where all of ``x[t]`` is finite (axis 0); frames of
-    runs shorter than ``min_len`` (and missing frames) are NaN in the output, and noted."""
+def finite_frames(x: np.ndarray) -> np.ndarray:
+    """(T,) True where all of ``x[t]`` is finite (``x`` (T, ...))."""
     x = np.asarray(x, dtype=float)
+    return np.all(np.isfinite(x.reshape(x.shape[0], -1)), axis=1)
+
+
+def short_run_notes(finite: np.ndarray, min_len: int, what: str = "signal") -> List[Note]:
+    """The warnings :func:`by_runs` gives for the runs of ``finite`` (T,) shorter than ``min_len``."""
+    return [warning(f"{what}: frames {a}–{b - 1} ({b - a} frame(s) between gaps) "
+                    f"too short to process (needs ≥ {min_len}): set to NaN")
+            for a, b in finite_runs(finite) if b - a < min_len]
+
+
+def _apply_runs(fn: Callable[[np.ndarray], np.ndarray], x: np.ndarray, finite: np.ndarray,
+                min_len: int) -> np.ndarray:
+    """``fn`` on each run of ``finite`` (T,) frames of ``x`` at least ``min_len`` long; NaN elsewhere."""
     out: np.ndarray | None = None
-    finite = np.all(np.isfinite(x.reshape(x.shape[0], -1)), axis=1)
     for a, b in finite_runs(finite):
         if b - a < min_len:
-            if notes is not None:
-                notes.append(warning(f"{what}: frames {a}–{b - 1} ({b - a} frame(s) between gaps) "
-                                     f"too short to process (needs ≥ {min_len}): set to NaN"))
             continue
         y = fn(x[a:b])
         if out is None:
@@ -145,6 +162,44 @@ def by_runs(fn: Callable[[np.ndarray], np.ndarray], x: np.ndarray, min_len: int 
         out[a:b] = y
     if out is None:  # no run long enough: the output has the input's shape (fn keeps widths here)
         out = np.full(x.shape, np.nan)
+    return out
+
+
+def by_runs(fn: Callable[[np.ndarray], np.ndarray], x: np.ndarray, min_len: int = 1,
+            notes: List[Note] | None = None, what: str = "signal") -> np.ndarray:
+    """Apply ``fn`` to each run of frames where all of ``x[t]`` is finite (axis 0); frames of
+    runs shorter than ``min_len`` (and missing frames) are NaN in the output, and noted."""
+    x = np.asarray(x, dtype=float)
+    finite = finite_frames(x)
+    if notes is not None:
+        notes.extend(short_run_notes(finite, min_len, what))
+    return _apply_runs(fn, x, finite, min_len)
+
+
+def by_runs_blocks(fn: Callable[[np.ndarray], np.ndarray], blocks: Sequence[np.ndarray],
+                   min_len: int = 1) -> List[np.ndarray]:
+    """``[by_runs(fn, b, min_len) for b in blocks]`` (no notes: :func:`short_run_notes`), each
+    block (T, ...) with its own finite frames, but the blocks that share their finite frames
+    go through ``fn`` in one call, their columns side by side ((T, Σ widths)). ``fn`` must
+    work column by column along axis 0 and keep the widths (``filtfilt``, ``gradient``): the
+    numbers are then those of the block-by-block calls, bit for bit, with one call of ``fn``
+    per run of frames instead of one per block."""
+    flat = [np.asarray(b, dtype=float).reshape(len(b), -1) for b in blocks]
+    masks = [finite_frames(f) for f in flat]
+    groups: Dict[bytes, List[int]] = {}
+    for k, m in enumerate(masks):
+        groups.setdefault(m.tobytes(), []).append(k)
+    out: List[np.ndarray] = [np.empty(0)] * len(flat)
+    for ks in groups.values():
+        X = flat[ks[0]] if len(ks) == 1 else np.concatenate([flat[k] for k in ks], axis=1)
+        Y = _apply_runs(fn, X, masks[ks[0]], min_len)
+        if Y.shape != X.shape:
+            raise ValueError(f"by_runs_blocks: fn changed the width {X.shape} -> {Y.shape}")
+        at = 0
+        for k in ks:
+            w = flat[k].shape[1]
+            out[k] = Y[:, at:at + w].reshape(np.shape(blocks[k]))
+            at += w
     return out
 
 
@@ -180,9 +235,17 @@ def butter_coefficients(rate: float, cutoff_hz: float, order: int = 4) -> Tuple[
         raise DataError(f"cut-off {cutoff_hz!r} Hz: expected 0 < fc < half the sampling rate ({rate / 2:g} Hz)")
     if int(order) != order or order < 1:
         raise DataError(f"filter order {order!r}: expected a positive integer")
+    b, a = _butter(int(order), cutoff_hz / (rate / 2))
+    return b.copy(), a.copy()
+
+
+@lru_cache(maxsize=64)
+def _butter(order: int, wn: float) -> Tuple[np.ndarray, np.ndarray]:
+    """``scipy.signal.butter(order, wn)``, computed once per design (it costs ~0.1 ms, more than
+    filtering a trial's channels); callers get copies (:func:`butter_coefficients`)."""
     from scipy import signal  # lazy: scipy.signal is slow to import (benchmarks/RESULTS.md)
 
-    b, a = signal.butter(int(order), cutoff_hz / (rate / 2))
+    b, a = signal.butter(order, wn)
     return b, a
 
 
@@ -228,26 +291,64 @@ class Differentiator:
     def dt(self) -> float:
         return 1.0 / self.rate
 
+    @property
+    def derivative_min_len(self) -> int:
+        """The shortest run of frames :meth:`derivatives` differentiates (shorter: NaN)."""
+        return self._min_len if self.method == "central" else max(self._min_len, 4)
+
+    def _low_pass(self, v: np.ndarray) -> np.ndarray:
+        return butterworth(v, self.rate, self.cutoff_hz, self.order)  # type: ignore[arg-type]
+
+    def _gradient(self, v: np.ndarray) -> np.ndarray:
+        return gradient(v, self.dt)
+
     def filter(self, x: np.ndarray, what: str = "signal", note: bool = True) -> np.ndarray:
         """The zero-lag low-pass of ``x`` along axis 0, run by run (runs too short: NaN,
         noted in :attr:`notes` when ``note``)."""
+        return self.filter_blocks([x], [what] if note else None)[0]
+
+    def filter_blocks(self, blocks: Sequence[np.ndarray], whats: Sequence[str] | None = None) -> List[np.ndarray]:
+        """:meth:`filter` of each block (T, ...), each with its own runs of finite frames, the
+        blocks sharing their runs filtered in one ``filtfilt`` call per run
+        (:func:`by_runs_blocks`: the same numbers). ``whats``: the blocks' names for the
+        notes on runs too short (in block order), ``None``: no notes."""
         if self.cutoff_hz is None:
-            return np.array(x, dtype=float)
-        return by_runs(lambda v: butterworth(v, self.rate, self.cutoff_hz, self.order), x,  # type: ignore[arg-type]
-                       self._min_len, self.notes if note else None, what)
+            return [np.array(x, dtype=float) for x in blocks]
+        if whats is not None:
+            self.notes.extend(self.short_run_notes(blocks, whats, self._min_len))
+        return by_runs_blocks(self._low_pass, blocks, self._min_len)
+
+    def short_run_notes(self, blocks: Sequence[np.ndarray], whats: Sequence[str], min_len: int | None = None) -> List[Note]:
+        """The notes :meth:`filter` (``min_len`` None) or :meth:`derivatives`
+        (:attr:`derivative_min_len`) give on the blocks' runs too short, in block order."""
+        n = self._min_len if min_len is None else min_len
+        return [note for x, w in zip(blocks, whats) for note in short_run_notes(finite_frames(x), n, w)]
 
     def derivatives(self, x: np.ndarray, what: str = "signal") -> Tuple[np.ndarray, np.ndarray]:
         """First and second time derivatives, run by run."""
+        d1, d2 = self.derivatives_blocks([x], [what])
+        return d1[0], d2[0]
+
+    def derivatives_blocks(self, blocks: Sequence[np.ndarray], whats: Sequence[str] | None = None
+                           ) -> Tuple[List[np.ndarray], List[np.ndarray]]:
+        """:meth:`derivatives` of each block (T, ..., k); central differences of the blocks
+        that share their runs of finite frames in one call per run (:func:`by_runs_blocks`).
+        ``whats``: names for the notes on runs too short (``None``: no notes)."""
+        if whats is not None:
+            self.notes.extend(self.short_run_notes(blocks, whats, self.derivative_min_len))
         if self.method == "central":
-            d1 = by_runs(lambda v: gradient(v, self.dt), x, self._min_len, self.notes, what)
-            d2 = by_runs(lambda v: gradient(v, self.dt), d1, self._min_len)
-            return d1, d2
-        k = x.shape[-1]
-        both = by_runs(lambda v: np.concatenate(spline_derivatives(v, self.dt, self.lam)[1:], axis=-1),
-                       x, max(self._min_len, 4), self.notes, what)
-        if both.shape[-1] != 2 * k:  # nothing long enough to fit
-            both = np.full(x.shape[:-1] + (2 * k,), np.nan)
-        return both[..., :k], both[..., k:]
+            d1 = by_runs_blocks(self._gradient, blocks, self._min_len)
+            return d1, by_runs_blocks(self._gradient, d1, self._min_len)
+        firsts, seconds = [], []
+        for x in blocks:
+            k = x.shape[-1]
+            both = by_runs(lambda v: np.concatenate(spline_derivatives(v, self.dt, self.lam)[1:], axis=-1),
+                           x, self.derivative_min_len)
+            if both.shape[-1] != 2 * k:  # nothing long enough to fit
+                both = np.full(x.shape[:-1] + (2 * k,), np.nan)
+            firsts.append(both[..., :k])
+            seconds.append(both[..., k:])
+        return firsts, seconds
 
 
 # -- the two orders ------------------------------------------------------------------------------------
@@ -290,52 +391,65 @@ def differentiate_then_filter(diff: Differentiator, p: np.ndarray, q: np.ndarray
     filter is linear), so this is exact: ``acom(c) = acom(0) + acom_com c``; the uncertainty
     propagation needs it, as ``entry="motion"`` takes ``acom`` as an input."""
     T, n = p.shape[:2]
-    out = {k: np.full((T, n, 3), np.nan) for k in ("omega", "alpha", "acom", "pdot")}
-    out["acom_com"] = np.full((T, n, 3, 3), np.nan)
-    zero = np.zeros(T)
-    zero3 = (zero, zero, zero)
+    whats = [f"segment {s!r}" for s in names[:n]]
+    pq = _joined_poses(p, q)  # (T, n, 7)
+    # the derivatives of all segments at once (each segment its own runs), notes after
+    d1s, d2s = diff.derivatives_blocks([pq[:, i] for i in range(n)])
+    d1, d2 = np.stack(d1s, axis=1), np.stack(d2s, axis=1)
+    pdot, pddot = d1[..., :3], d2[..., :3]
+    qdot, qddot = d1[..., 3:], d2[..., 3:]
+    qi = pq[..., 3:]
+    Q, Qd, Qdd = _q_tuple(qi), _q_tuple(qdot), _q_tuple(qddot)
+    omega = angular_velocity(qi, qdot)
+    alpha = angular_acceleration(qi, qdot, qddot)  # Eq. 23 in full, as the toolbox
+    # Eq. 21 through the model's own paper-form kernel (inertia irrelevant here), every segment
+    # at once: its centre of mass broadcast over the frames
     no_inertia = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    c = tuple(np.asarray(com[:n, k], dtype=float) for k in range(3))
+    acom = _stack(dynamics.inertial_terms_paper(_v_tuple(pddot), Q, Qd, Qdd, c, no_inertia).acom)
+    # ∂acom/∂c^s: the relative acceleration of the SCS unit points e_k (an extra axis k)
+    Qk, Qdk, Qddk = (tuple(x[..., None] for x in y) for y in (Q, Qd, Qdd))
+    zero3 = (np.zeros((T, 1, 1)),) * 3
+    eye = tuple(np.eye(3)[j] for j in range(3))  # e_k's component j over k
+    rel = _stack(dynamics.inertial_terms_paper(zero3, Qk, Qdk, Qddk, eye, no_inertia).acom)  # (T, n, 3k, 3j)
+    rel = np.swapaxes(rel, -1, -2)  # (T, n, 3 (j), 3 (k)): column k is e_k's
+    # the notes in the order of the segment-by-segment processing: derivatives, then the filters
+    kinds = ("angular velocity", "angular acceleration", "centre-of-mass acceleration", "velocity")
     for i in range(n):
-        what = f"segment {names[i]!r}"
-        ok = np.all(np.isfinite(p[:, i]), axis=1) & np.all(np.isfinite(q[:, i]), axis=1)
-        pq = np.where(ok[:, None], np.concatenate([p[:, i], q[:, i]], axis=1), np.nan)
-        d1, d2 = diff.derivatives(pq, what)
-        pdot, pddot = d1[:, :3], d2[:, :3]
-        qdot, qddot = d1[:, 3:], d2[:, 3:]
-        qi = pq[:, 3:]
-        Q, Qd, Qdd = _q_tuple(qi), _q_tuple(qdot), _q_tuple(qddot)
-        omega = angular_velocity(qi, qdot)
-        alpha = angular_acceleration(qi, qdot, qddot)  # Eq. 23 in full, as the toolbox
-        # Eq. 21 through the model's own paper-form kernel (inertia irrelevant here)
-        c = (float(com[i, 0]), float(com[i, 1]), float(com[i, 2]))
-        terms = dynamics.inertial_terms_paper(_v_tuple(pddot), Q, Qd, Qdd, c, no_inertia)
-        acom = _stack(terms.acom)
-        out["omega"][:, i] = diff.filter(omega, f"{what} angular velocity")
-        out["alpha"][:, i] = diff.filter(alpha, f"{what} angular acceleration")
-        out["acom"][:, i] = diff.filter(acom, f"{what} centre-of-mass acceleration")
-        out["pdot"][:, i] = diff.filter(pdot, f"{what} velocity")
-        for k in range(3):
-            e_k = (float(k == 0), float(k == 1), float(k == 2))
-            rel = dynamics.inertial_terms_paper(zero3, Q, Qd, Qdd, e_k, no_inertia).acom
-            out["acom_com"][:, i, :, k] = diff.filter(_stack(rel), what, note=False)
+        diff.notes.extend(diff.short_run_notes([pq[:, i]], [whats[i]], diff.derivative_min_len))
+        if diff.cutoff_hz is not None:
+            diff.notes.extend(diff.short_run_notes([omega[:, i], alpha[:, i], acom[:, i], pdot[:, i]],
+                                                   [f"{whats[i]} {k}" for k in kinds]))
+    # one filter call per run of frames for all of them (each block keeps its own runs)
+    blocks = [x[:, i] for x in (omega, alpha, acom, pdot) for i in range(n)]
+    blocks += [rel[:, i, :, k] for i in range(n) for k in range(3)]
+    f = diff.filter_blocks(blocks)
+    out = {key: np.stack(f[j * n:(j + 1) * n], axis=1) for j, key in enumerate(("omega", "alpha", "acom", "pdot"))}
+    out["acom_com"] = np.swapaxes(np.stack(f[4 * n:], axis=1).reshape(T, n, 3, 3), -1, -2)  # [t, i, j, k]
     return out
+
+
+def _joined_poses(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """``(p, q)`` (T, n, 7) side by side, NaN in all seven at the frames where either is missing."""
+    ok = np.all(np.isfinite(p), axis=2) & np.all(np.isfinite(q), axis=2)
+    return np.where(ok[..., None], np.concatenate([p, q], axis=2), np.nan)
 
 
 def filter_then_differentiate(diff: Differentiator, p: np.ndarray, q: np.ndarray,
                               names: Tuple[str, ...]) -> Dict[str, np.ndarray]:
     """Filter ``p`` and ``q`` (renormalised), then differentiate: ``p``, ``pdot``, ``pddot``
     (T, n, 3), ``q``, ``qdot``, ``qddot`` (T, n, 4), ``omega`` (T, n, 3) ICS."""
-    T, n = p.shape[:2]
-    out = {k: np.full((T, n, 3), np.nan) for k in ("p", "pdot", "pddot", "omega")}
-    out.update({k: np.full((T, n, 4), np.nan) for k in ("q", "qdot", "qddot")})
-    for i in range(n):
-        what = f"segment {names[i]!r}"
-        ok = np.all(np.isfinite(p[:, i]), axis=1) & np.all(np.isfinite(q[:, i]), axis=1)
-        pq = np.where(ok[:, None], np.concatenate([p[:, i], q[:, i]], axis=1), np.nan)
-        f = diff.filter(pq, what)
-        f[:, 3:] /= np.linalg.norm(f[:, 3:], axis=1, keepdims=True)
-        d1, d2 = diff.derivatives(f, what)
-        out["p"][:, i], out["pdot"][:, i], out["pddot"][:, i] = f[:, :3], d1[:, :3], d2[:, :3]
-        out["q"][:, i], out["qdot"][:, i], out["qddot"][:, i] = f[:, 3:], d1[:, 3:], d2[:, 3:]
-        out["omega"][:, i] = angular_velocity(f[:, 3:], d1[:, 3:])
-    return out
+    n = p.shape[1]
+    whats = [f"segment {s!r}" for s in names[:n]]
+    pq = _joined_poses(p, q)
+    f = np.stack(diff.filter_blocks([pq[:, i] for i in range(n)]), axis=1)
+    f[..., 3:] /= np.linalg.norm(f[..., 3:], axis=-1, keepdims=True)
+    for i in range(n):  # the notes in the order of the segment-by-segment processing
+        if diff.cutoff_hz is not None:
+            diff.notes.extend(diff.short_run_notes([pq[:, i]], [whats[i]]))
+        diff.notes.extend(diff.short_run_notes([f[:, i]], [whats[i]], diff.derivative_min_len))
+    d1s, d2s = diff.derivatives_blocks([f[:, i] for i in range(n)])
+    d1, d2 = np.stack(d1s, axis=1), np.stack(d2s, axis=1)
+    return {"p": f[..., :3], "pdot": d1[..., :3], "pddot": d2[..., :3],
+            "q": f[..., 3:], "qdot": d1[..., 3:], "qddot": d2[..., 3:],
+            "omega": angular_velocity(f[..., 3:], d1[..., 3:])}

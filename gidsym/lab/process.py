@@ -322,12 +322,10 @@ def process(
 def filtered_directions(diff: Differentiator, w: np.ndarray, names: Sequence[str]) -> np.ndarray:
     """Unit axes ``w`` (T, m, 3) ICS filtered as the poses are (run by run, the components
     low-passed, then renormalised); ``names`` (m,) name them in the notes."""
-    out = np.full(w.shape, np.nan)
-    for i, s in enumerate(names):
-        f = diff.filter(w[:, i], f"segment {s!r} w axis")
-        with np.errstate(invalid="ignore"):
-            out[:, i] = f / np.linalg.norm(f, axis=1, keepdims=True)
-    return out
+    f = np.stack(diff.filter_blocks([w[:, i] for i in range(len(names))], [f"segment {s!r} w axis" for s in names]),
+                 axis=1)
+    with np.errstate(invalid="ignore"):
+        return f / np.linalg.norm(f, axis=2, keepdims=True)
 
 
 def _missing_frame_notes(trial: Trial) -> List[Note]:
