@@ -49,13 +49,20 @@ def frame_from_natural(u: np.ndarray, rP: np.ndarray, rD: np.ndarray) -> np.ndar
     return frame_from_xy(u, np.asarray(rP, float) - np.asarray(rD, float))
 
 
+def orthonormality_error(R: np.ndarray) -> np.ndarray:
+    """(T, k) ``max |RᵀR − E|`` of ``R`` (T, k, 3, 3); NaN where ``R`` is."""
+    with np.errstate(invalid="ignore"):
+        return np.max(np.abs(np.einsum("tkji,tkjl->tkil", R, R) - np.eye(3)), axis=(2, 3))
+
+
 def check_rotations(R: np.ndarray, where: str, name: str = "R", segments: Tuple[str, ...] = ("",),
-                    tol: float = ROTATION_TOL) -> None:
+                    tol: float = ROTATION_TOL, err: np.ndarray | None = None) -> None:
     """Finite frames of ``R`` (T, k, 3, 3) must be rotations: ``|RᵀR − E| ≤ tol`` and
     ``|det R − 1| ≤ tol``; NaN frames (missing poses) pass. Raises one :class:`DataError`
-    naming ``where``, the field ``name``, the segment (``segments[k]``) and the first bad frame."""
+    naming ``where``, the field ``name``, the segment (``segments[k]``) and the first bad frame.
+    ``err``: :func:`orthonormality_error` of ``R`` when the caller has it."""
+    err = orthonormality_error(R) if err is None else err
     with np.errstate(invalid="ignore"):
-        err = np.max(np.abs(np.einsum("tkji,tkjl->tkil", R, R) - np.eye(3)), axis=(2, 3))
         det = np.linalg.det(np.where(np.isfinite(R), R, 0.0))
     bad = np.isfinite(err) & ((err > tol) | (np.abs(det - 1) > tol))
     if np.any(bad):
@@ -75,12 +82,12 @@ ORTHONORMAL_TOL = 1e-12
 
 
 def orthonormalise(R: np.ndarray, what: str, segments: Tuple[str, ...] = ("",),
-                   tol: float = ORTHONORMAL_TOL) -> Tuple[np.ndarray, List[Note]]:
+                   tol: float = ORTHONORMAL_TOL, err: np.ndarray | None = None) -> Tuple[np.ndarray, List[Note]]:
     """``R`` (T, k, 3, 3) with every finite frame whose ``|RᵀR − E| > tol`` replaced by the
     nearest rotation (polar factor ``U Vᵀ`` of its SVD; the frames passed
-    :func:`check_rotations`, so ``det > 0``), and the notes saying so (one per segment)."""
-    with np.errstate(invalid="ignore"):
-        err = np.max(np.abs(np.einsum("tkji,tkjl->tkil", R, R) - np.eye(3)), axis=(2, 3))
+    :func:`check_rotations`, so ``det > 0``), and the notes saying so (one per segment).
+    ``err``: :func:`orthonormality_error` of ``R`` when the caller has it."""
+    err = orthonormality_error(R) if err is None else err
     fix = np.isfinite(err) & (err > tol)
     if not fix.any():
         return R, []

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import Callable, Dict, List, Sequence, Tuple
+from typing import Any, Callable, Dict, List, Sequence, Tuple
 
 import numpy as np
 
@@ -92,8 +92,14 @@ def quaternion_continuity(q: np.ndarray) -> np.ndarray:
     ``d_k = 0``: a cumulative product of signs between those restarts."""
     q = np.array(q, dtype=float, copy=True)
     flat = q.reshape(q.shape[0], -1, 4)
+    if flat.shape[0] > 1 and np.isfinite(flat).all():  # every frame finite: all columns at once
+        d = np.einsum("tji,tji->tj", flat[1:], flat[:-1])
+        if not (d == 0).any():
+            flips = np.cumprod(np.where(d < 0, -1.0, 1.0), axis=0)
+            flat[1:] *= flips[..., None]
+            return q
     for j in range(flat.shape[1]):
-        idx = np.flatnonzero(np.all(np.isfinite(flat[:, j]), axis=1))
+        idx: np.ndarray = np.flatnonzero(np.all(np.isfinite(flat[:, j]), axis=1))
         if idx.size < 2:
             continue
         v = flat[idx, j]
@@ -124,15 +130,25 @@ def quaternions(R: np.ndarray, what: str = "R", names: Tuple[str, ...] | None = 
     """``R`` (T, n, 3, 3) → continuous unit quaternions (T, n, 4), residual checked: raises
     :class:`DataError` if ``max |R(q) − R| > RESIDUAL_TOL`` at any finite frame."""
     q = quaternion_continuity(quaternion_from_matrix(R))
+    check_quaternion_residual(quaternion_residual(q, R), what, names)
+    return q
+
+
+def quaternion_residual(q: np.ndarray, R: np.ndarray) -> np.ndarray:
+    """``max |R(q) − R|`` (...) of quaternions ``q`` (..., 4) against ``R`` (..., 3, 3); NaN where either is."""
     with np.errstate(invalid="ignore"):
-        res = np.max(np.abs(matrix_from_quaternion(q) - R), axis=(-2, -1))
+        return np.max(np.abs(matrix_from_quaternion(q) - R), axis=(-2, -1))
+
+
+def check_quaternion_residual(res: np.ndarray, what: str = "R", names: Tuple[str, ...] | None = None) -> None:
+    """Raise :class:`DataError` naming ``what``, the segment (``names``) and the first frame
+    where the residual ``res`` (T, n) (:func:`quaternion_residual`) exceeds :data:`RESIDUAL_TOL`."""
     bad = np.isfinite(res) & (res > RESIDUAL_TOL)
     if np.any(bad):
         idx = np.argwhere(bad)[0]
         seg = f", segment {names[idx[1]]!r}" if names is not None and len(idx) > 1 else ""
         raise DataError(f"{what}{seg}, frame {idx[0]}: quaternion residual max |R(q) − R| = "
                         f"{res[tuple(idx)]:.3g} > {RESIDUAL_TOL:g}: the matrix is not a rotation")
-    return q
 
 
 # -- runs of finite frames --------------------------------------------------------------------------
@@ -144,6 +160,8 @@ def finite_frames(x: np.ndarray) -> np.ndarray:
 
 def short_run_notes(finite: np.ndarray, min_len: int, what: str = "signal") -> List[Note]:
     """The warnings :func:`by_runs` gives for the runs of ``finite`` (T,) shorter than ``min_len``."""
+    if finite.size >= min_len and finite.all():  # one run, long enough: nothing to say
+        return []
     return [warning(f"{what}: frames {a}–{b - 1} ({b - a} frame(s) between gaps) "
                     f"too short to process (needs ≥ {min_len}): set to NaN")
             for a, b in finite_runs(finite) if b - a < min_len]
@@ -153,7 +171,8 @@ def _apply_runs(fn: Callable[[np.ndarray], np.ndarray], x: np.ndarray, finite: n
                 min_len: int) -> np.ndarray:
     """``fn`` on each run of ``finite`` (T,) frames of ``x`` at least ``min_len`` long; NaN elsewhere."""
     out: np.ndarray | None = None
-    for a, b in finite_runs(finite):
+    runs = [(0, len(finite))] if finite.all() else finite_runs(finite)
+    for a, b in runs:
         if b - a < min_len:
             continue
         y = fn(x[a:b])
@@ -176,31 +195,55 @@ def by_runs(fn: Callable[[np.ndarray], np.ndarray], x: np.ndarray, min_len: int 
     return _apply_runs(fn, x, finite, min_len)
 
 
+def block_masks(X: np.ndarray, widths: Sequence[int]) -> np.ndarray:
+    """(T, len(widths)) True where block ``k`` of ``X`` (T, Σ widths) — its ``widths[k] ≥ 1``
+    columns after those of the blocks before it — is finite at frame ``t``."""
+    starts = np.concatenate([[0], np.cumsum(widths)[:-1]]).astype(np.intp)
+    return np.logical_and.reduceat(np.isfinite(X), starts, axis=1)
+
+
+def by_runs_columns(fn: Callable[[np.ndarray], np.ndarray], X: np.ndarray, widths: Sequence[int],
+                    min_len: int = 1, masks: np.ndarray | None = None) -> np.ndarray:
+    """:func:`by_runs` of each block of columns of ``X`` (T, Σ widths) (:func:`block_masks`;
+    ``masks``: those, when known), without notes (:func:`short_run_notes`): each block keeps
+    its own runs of finite frames, and the blocks that share them go through ``fn`` together,
+    one call per run (all of ``X`` in one call when nothing is missing). ``fn`` must work
+    column by column along axis 0 and keep the widths (``filtfilt``, ``gradient``): the
+    numbers are then those of block-by-block calls, bit for bit. Returns (T, Σ widths)."""
+    X = np.asarray(X, dtype=float)
+    m = block_masks(X, widths) if masks is None else masks
+    cols: List[Any]
+    if m.all():
+        groups, cols = [m[:, 0]], [slice(None)]
+    else:
+        uniq, inverse = np.unique(m, axis=1, return_inverse=True)
+        of_column = np.repeat(np.ravel(inverse), widths)
+        groups = [uniq[:, g] for g in range(uniq.shape[1])]
+        cols = [np.flatnonzero(of_column == g) for g in range(uniq.shape[1])]
+    Y = np.empty(X.shape)
+    for finite, c in zip(groups, cols):
+        x = X[:, c]
+        y = _apply_runs(fn, x, finite, min_len)
+        if y.shape != x.shape:
+            raise ValueError(f"by_runs_columns: fn changed the width {x.shape} -> {y.shape}")
+        Y[:, c] = y
+    return Y
+
+
 def by_runs_blocks(fn: Callable[[np.ndarray], np.ndarray], blocks: Sequence[np.ndarray],
                    min_len: int = 1) -> List[np.ndarray]:
-    """``[by_runs(fn, b, min_len) for b in blocks]`` (no notes: :func:`short_run_notes`), each
-    block (T, ...) with its own finite frames, but the blocks that share their finite frames
-    go through ``fn`` in one call, their columns side by side ((T, Σ widths)). ``fn`` must
-    work column by column along axis 0 and keep the widths (``filtfilt``, ``gradient``): the
-    numbers are then those of the block-by-block calls, bit for bit, with one call of ``fn``
-    per run of frames instead of one per block."""
+    """``[by_runs(fn, b, min_len) for b in blocks]`` (no notes) with the blocks (T, ...) side by
+    side as columns (:func:`by_runs_columns`: one call of ``fn`` per run of frames, the same
+    numbers)."""
     flat = [np.asarray(b, dtype=float).reshape(len(b), -1) for b in blocks]
-    masks = [finite_frames(f) for f in flat]
-    groups: Dict[bytes, List[int]] = {}
-    for k, m in enumerate(masks):
-        groups.setdefault(m.tobytes(), []).append(k)
-    out: List[np.ndarray] = [np.empty(0)] * len(flat)
-    for ks in groups.values():
-        X = flat[ks[0]] if len(ks) == 1 else np.concatenate([flat[k] for k in ks], axis=1)
-        Y = _apply_runs(fn, X, masks[ks[0]], min_len)
-        if Y.shape != X.shape:
-            raise ValueError(f"by_runs_blocks: fn changed the width {X.shape} -> {Y.shape}")
-        at = 0
-        for k in ks:
-            w = flat[k].shape[1]
-            out[k] = Y[:, at:at + w].reshape(np.shape(blocks[k]))
-            at += w
-    return out
+    widths = [f.shape[1] for f in flat]
+    if not flat:
+        return []
+    if min(widths) == 0:  # nothing to compute in an empty block; block_masks needs widths ≥ 1
+        return [by_runs(fn, b, min_len) for b in blocks]
+    Y = by_runs_columns(fn, np.concatenate(flat, axis=1), widths, min_len)
+    at = np.concatenate([[0], np.cumsum(widths)])
+    return [Y[:, at[k]:at[k + 1]].reshape(np.shape(b)) for k, b in enumerate(blocks)]
 
 
 # -- derivatives and filters ----------------------------------------------------------------------
@@ -318,11 +361,20 @@ class Differentiator:
             self.notes.extend(self.short_run_notes(blocks, whats, self._min_len))
         return by_runs_blocks(self._low_pass, blocks, self._min_len)
 
+    def filter_columns(self, X: np.ndarray, widths: Sequence[int], masks: np.ndarray | None = None) -> np.ndarray:
+        """:meth:`filter` of each block of columns of ``X`` (T, Σ widths), no notes
+        (:func:`by_runs_columns`; ``masks``: the blocks' finite frames when known)."""
+        if self.cutoff_hz is None:
+            return np.array(X, dtype=float)
+        return by_runs_columns(self._low_pass, X, widths, self._min_len, masks)
+
     def short_run_notes(self, blocks: Sequence[np.ndarray], whats: Sequence[str], min_len: int | None = None) -> List[Note]:
         """The notes :meth:`filter` (``min_len`` None) or :meth:`derivatives`
-        (:attr:`derivative_min_len`) give on the blocks' runs too short, in block order."""
+        (:attr:`derivative_min_len`) give on the blocks' runs too short, in block order;
+        ``blocks``: the arrays (T, ...) or their finite frames (T,) (bool)."""
         n = self._min_len if min_len is None else min_len
-        return [note for x, w in zip(blocks, whats) for note in short_run_notes(finite_frames(x), n, w)]
+        return [note for x, w in zip(blocks, whats)
+                for note in short_run_notes(x if x.dtype == bool and x.ndim == 1 else finite_frames(x), n, w)]
 
     def derivatives(self, x: np.ndarray, what: str = "signal") -> Tuple[np.ndarray, np.ndarray]:
         """First and second time derivatives, run by run."""
@@ -349,6 +401,17 @@ class Differentiator:
             firsts.append(both[..., :k])
             seconds.append(both[..., k:])
         return firsts, seconds
+
+    def derivatives_columns(self, X: np.ndarray, widths: Sequence[int], masks: np.ndarray | None = None
+                            ) -> Tuple[np.ndarray, np.ndarray]:
+        """:meth:`derivatives` of each block of columns of ``X`` (T, Σ widths), no notes:
+        (first, second), each (T, Σ widths)."""
+        if self.method == "central":
+            d1 = by_runs_columns(self._gradient, X, widths, self._min_len, masks)
+            return d1, by_runs_columns(self._gradient, d1, widths, self._min_len)
+        at = np.concatenate([[0], np.cumsum(widths)])
+        d1s, d2s = self.derivatives_blocks([X[:, at[k]:at[k + 1]] for k in range(len(widths))])
+        return np.concatenate(d1s, axis=1), np.concatenate(d2s, axis=1)
 
 
 # -- the two orders ------------------------------------------------------------------------------------
@@ -392,64 +455,65 @@ def differentiate_then_filter(diff: Differentiator, p: np.ndarray, q: np.ndarray
     propagation needs it, as ``entry="motion"`` takes ``acom`` as an input."""
     T, n = p.shape[:2]
     whats = [f"segment {s!r}" for s in names[:n]]
-    pq = _joined_poses(p, q)  # (T, n, 7)
-    # the derivatives of all segments at once (each segment its own runs), notes after
-    d1s, d2s = diff.derivatives_blocks([pq[:, i] for i in range(n)])
-    d1, d2 = np.stack(d1s, axis=1), np.stack(d2s, axis=1)
+    pq, ok = _joined_poses(p, q)  # (T, n, 7), (T, n): ok the finite frames of each segment's block
+    # the derivatives of all segments at once (each segment its own runs), the notes below
+    d1, d2 = (d.reshape(T, n, 7) for d in diff.derivatives_columns(pq.reshape(T, 7 * n), [7] * n, ok))
     pdot, pddot = d1[..., :3], d2[..., :3]
     qdot, qddot = d1[..., 3:], d2[..., 3:]
     qi = pq[..., 3:]
-    Q, Qd, Qdd = _q_tuple(qi), _q_tuple(qdot), _q_tuple(qddot)
     omega = angular_velocity(qi, qdot)
     alpha = angular_acceleration(qi, qdot, qddot)  # Eq. 23 in full, as the toolbox
-    # Eq. 21 through the model's own paper-form kernel (inertia irrelevant here), every segment
-    # at once: its centre of mass broadcast over the frames
+    # Eq. 21 through the model's own paper-form kernel (inertia irrelevant here), one call for
+    # every segment and for its centre of mass and the SCS unit points e_k (∂acom/∂c^s, the
+    # relative acceleration of e_k: p̈ taken as 0): a last axis of 4 points, (c^s, e_0, e_1, e_2)
+    points = np.concatenate([np.asarray(com[:n], dtype=float)[:, None, :], np.broadcast_to(np.eye(3), (n, 3, 3))],
+                            axis=1)  # (n, 4, 3)
+    a_P = np.concatenate([pddot[:, :, None, :], np.zeros((T, n, 3, 3))], axis=2)  # (T, n, 4, 3)
+    Q, Qd, Qdd = (_q_tuple(x[..., None, :]) for x in (qi, qdot, qddot))  # (T, n, 1) components
     no_inertia = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-    c = tuple(np.asarray(com[:n, k], dtype=float) for k in range(3))
-    acom = _stack(dynamics.inertial_terms_paper(_v_tuple(pddot), Q, Qd, Qdd, c, no_inertia).acom)
-    # ∂acom/∂c^s: the relative acceleration of the SCS unit points e_k (an extra axis k)
-    Qk, Qdk, Qddk = (tuple(x[..., None] for x in y) for y in (Q, Qd, Qdd))
-    zero3 = (np.zeros((T, 1, 1)),) * 3
-    eye = tuple(np.eye(3)[j] for j in range(3))  # e_k's component j over k
-    rel = _stack(dynamics.inertial_terms_paper(zero3, Qk, Qdk, Qddk, eye, no_inertia).acom)  # (T, n, 3k, 3j)
-    rel = np.swapaxes(rel, -1, -2)  # (T, n, 3 (j), 3 (k)): column k is e_k's
+    acc = _stack(dynamics.inertial_terms_paper(_v_tuple(a_P), Q, Qd, Qdd, _v_tuple(points), no_inertia).acom)
+    acom, rel = acc[:, :, 0], acc[:, :, 1:]  # (T, n, 3), (T, n, 3 (k), 3 (j))
+    # one filter call per run of frames for all of them, each 3-column block its own runs
+    X = np.concatenate([omega.reshape(T, -1), alpha.reshape(T, -1), acom.reshape(T, -1), pdot.reshape(T, -1),
+                        rel.reshape(T, -1)], axis=1)
+    widths = [3] * (7 * n)  # 4n vectors, then n × 3 relative accelerations
+    masks = block_masks(X, widths)
     # the notes in the order of the segment-by-segment processing: derivatives, then the filters
     kinds = ("angular velocity", "angular acceleration", "centre-of-mass acceleration", "velocity")
     for i in range(n):
-        diff.notes.extend(diff.short_run_notes([pq[:, i]], [whats[i]], diff.derivative_min_len))
+        diff.notes.extend(diff.short_run_notes([ok[:, i]], [whats[i]], diff.derivative_min_len))
         if diff.cutoff_hz is not None:
-            diff.notes.extend(diff.short_run_notes([omega[:, i], alpha[:, i], acom[:, i], pdot[:, i]],
+            diff.notes.extend(diff.short_run_notes([masks[:, j * n + i] for j in range(4)],
                                                    [f"{whats[i]} {k}" for k in kinds]))
-    # one filter call per run of frames for all of them (each block keeps its own runs)
-    blocks = [x[:, i] for x in (omega, alpha, acom, pdot) for i in range(n)]
-    blocks += [rel[:, i, :, k] for i in range(n) for k in range(3)]
-    f = diff.filter_blocks(blocks)
-    out = {key: np.stack(f[j * n:(j + 1) * n], axis=1) for j, key in enumerate(("omega", "alpha", "acom", "pdot"))}
-    out["acom_com"] = np.swapaxes(np.stack(f[4 * n:], axis=1).reshape(T, n, 3, 3), -1, -2)  # [t, i, j, k]
+    Y = diff.filter_columns(X, widths, masks)
+    out = {key: Y[:, 3 * n * j:3 * n * (j + 1)].reshape(T, n, 3) for j, key in
+           enumerate(("omega", "alpha", "acom", "pdot"))}
+    out["acom_com"] = np.ascontiguousarray(np.swapaxes(Y[:, 12 * n:].reshape(T, n, 3, 3), -1, -2))  # [t, i, j, k]
     return out
 
 
-def _joined_poses(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """``(p, q)`` (T, n, 7) side by side, NaN in all seven at the frames where either is missing."""
+def _joined_poses(p: np.ndarray, q: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """``(p, q)`` (T, n, 7) side by side, NaN in all seven at the frames where either is
+    missing, and (T, n) True where the segment's seven are finite."""
     ok = np.all(np.isfinite(p), axis=2) & np.all(np.isfinite(q), axis=2)
-    return np.where(ok[..., None], np.concatenate([p, q], axis=2), np.nan)
+    return np.where(ok[..., None], np.concatenate([p, q], axis=2), np.nan), ok
 
 
 def filter_then_differentiate(diff: Differentiator, p: np.ndarray, q: np.ndarray,
                               names: Tuple[str, ...]) -> Dict[str, np.ndarray]:
     """Filter ``p`` and ``q`` (renormalised), then differentiate: ``p``, ``pdot``, ``pddot``
     (T, n, 3), ``q``, ``qdot``, ``qddot`` (T, n, 4), ``omega`` (T, n, 3) ICS."""
-    n = p.shape[1]
+    T, n = p.shape[:2]
     whats = [f"segment {s!r}" for s in names[:n]]
-    pq = _joined_poses(p, q)
-    f = np.stack(diff.filter_blocks([pq[:, i] for i in range(n)]), axis=1)
+    pq, ok = _joined_poses(p, q)
+    f = diff.filter_columns(pq.reshape(T, 7 * n), [7] * n, ok).reshape(T, n, 7)
     f[..., 3:] /= np.linalg.norm(f[..., 3:], axis=-1, keepdims=True)
+    ok_f = np.all(np.isfinite(f), axis=2)
     for i in range(n):  # the notes in the order of the segment-by-segment processing
         if diff.cutoff_hz is not None:
-            diff.notes.extend(diff.short_run_notes([pq[:, i]], [whats[i]]))
-        diff.notes.extend(diff.short_run_notes([f[:, i]], [whats[i]], diff.derivative_min_len))
-    d1s, d2s = diff.derivatives_blocks([f[:, i] for i in range(n)])
-    d1, d2 = np.stack(d1s, axis=1), np.stack(d2s, axis=1)
+            diff.notes.extend(diff.short_run_notes([ok[:, i]], [whats[i]]))
+        diff.notes.extend(diff.short_run_notes([ok_f[:, i]], [whats[i]], diff.derivative_min_len))
+    d1, d2 = (d.reshape(T, n, 7) for d in diff.derivatives_columns(f.reshape(T, 7 * n), [7] * n, ok_f))
     return {"p": f[..., :3], "pdot": d1[..., :3], "pddot": d2[..., :3],
             "q": f[..., 3:], "qdot": d1[..., 3:], "qddot": d2[..., 3:],
             "omega": angular_velocity(f[..., 3:], d1[..., 3:])}

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from typing import Any, Callable, Dict, List, Mapping, Sequence, Tuple
 
 import numpy as np
@@ -30,8 +31,9 @@ from ..errors import DataError
 from ..model.bsp import lower_limb, upper_limb
 from ..model.chain import Chain
 from .arrays import frame_ranges
-from .kinematics import (DERIVATIVES, Differentiator, differentiate_then_filter, filter_then_differentiate,
-                         matrix_from_quaternion, quaternions)
+from .kinematics import (DERIVATIVES, Differentiator, check_quaternion_residual, differentiate_then_filter,
+                         filter_then_differentiate, matrix_from_quaternion, quaternion_continuity,
+                         quaternion_from_matrix, quaternion_residual)
 from .notes import WRENCH_NAN, Note, warning
 from .outputs import CycleSpec, cycle_curves, joint_power, joint_wrench
 from .trial import Trial
@@ -221,7 +223,13 @@ def scaled_preset(trial: Trial, name: str | None = None) -> Chain:
                         f"{maker.__name__} preset: give it (read_c3d(..., body_mass=KG), gidsym run --body-mass KG, "
                         "or a static trial that has it: --static FILE), set trial.body_mass, or give a chain")
     lengths = {k: v for k, v in segment_lengths(trial).items() if k in trial.segments}
-    return maker(body_mass=trial.body_mass, lengths=lengths, side=trial.side or "right")
+    return _preset(maker, trial.body_mass, tuple(lengths.items()), trial.side or "right")
+
+
+@lru_cache(maxsize=64)
+def _preset(maker: Callable[..., Chain], body_mass: float, lengths: Tuple[Tuple[str, float], ...], side: str) -> Chain:
+    """``maker(body_mass, lengths, side)``, built once per trial (a chain is immutable)."""
+    return maker(body_mass=body_mass, lengths=dict(lengths), side=side)
 
 
 def chain_for(trial: Trial, chain: Chain | None = None) -> Chain:
@@ -234,9 +242,14 @@ def chain_for(trial: Trial, chain: Chain | None = None) -> Chain:
                         f"{trial.segments}: they must match in order (terminal segment first)")
     if not base.is_serial or any(p != (i + 1 if i + 1 < base.n else -1) for i, p in enumerate(base.parent_index)):
         raise DataError(f"chain {base.name!r}: process() needs a serial chain listed terminal segment first")
-    loads = {s: tuple(k for k, ld in trial.loads.items() if ld.segment == s) for s in trial.segments}
-    segs = [replace(s, loads=loads[s.name]) for s in base.segments]
-    return Chain(segs, name=base.name)
+    loads = tuple(tuple(k for k, ld in trial.loads.items() if ld.segment == s) for s in trial.segments)
+    return _with_loads(base, loads)
+
+
+@lru_cache(maxsize=64)
+def _with_loads(base: Chain, loads: Tuple[Tuple[str, ...], ...]) -> Chain:
+    """``base`` with ``loads[i]`` on its segment ``i``, built (and validated) once per chain and loads."""
+    return Chain([replace(s, loads=ld) for s, ld in zip(base.segments, loads)], name=base.name)
 
 
 def process(
@@ -267,7 +280,14 @@ def process(
         notes.append(warning(f"segment {s!r}: pose missing at {len(frames)} frame(s) ({frame_ranges(frames)}): NaN there"))
     notes += _missing_frame_notes(trial)
     diff = Differentiator(trial.rate, cutoff_hz, order, differentiator, spline_lam, notes)
-    q = quaternions(trial.R, f"trial {trial.name!r} R", trial.segments)
+    # the chain's and the segment above's attitudes in one extraction, checked in that order
+    R_top, p_top = trial.R_above, trial.p_above
+    above = R_top is not None and p_top is not None
+    R_all = np.concatenate([trial.R, R_top[:, None]], axis=1) if R_top is not None and above else trial.R
+    q_all = quaternion_continuity(quaternion_from_matrix(R_all))
+    res = quaternion_residual(q_all, R_all)
+    check_quaternion_residual(res[:, :trial.n], f"trial {trial.name!r} R", trial.segments)
+    q = np.ascontiguousarray(q_all[:, :trial.n])
     loads = load_inputs(trial)
     for name, ld in trial.loads.items():
         bad = ~np.all(np.isfinite(np.concatenate([ld.cop, ld.grf, ld.grm], axis=1)), axis=1)
@@ -276,31 +296,37 @@ def process(
                                  f"({frame_ranges(np.flatnonzero(bad))}): NaN there"))
     acom_com = None
     com = chain.bsp_arrays()["com"]
+    if derivatives == "differentiate-then-filter" and np.isnan(com).any():
+        raise DataError(f"chain {chain.name!r}: 'com' is free; differentiate-then-filter needs the "
+                        "centre of mass to form its acceleration: give the chain its values")
+    # the segment above the chain (kinematics only) goes through the same calls as the chain's
+    # segments, as one more segment (its centre of mass unused): one filter call for all
+    n = trial.n
+    p_all, com_all, names = trial.p, com, tuple(trial.segments)
+    if above:
+        check_quaternion_residual(res[:, n:], f"trial {trial.name!r} R_above", ("above",))
+        p_all = np.concatenate([trial.p, p_top[:, None]], axis=1)  # type: ignore[index]
+        com_all = np.concatenate([com, np.zeros((1, 3))])
+        names += ("above",)
     if derivatives == "differentiate-then-filter":
-        if np.isnan(com).any():
-            raise DataError(f"chain {chain.name!r}: 'com' is free; differentiate-then-filter needs the "
-                            "centre of mass to form its acceleration: give the chain its values")
-        kin = differentiate_then_filter(diff, trial.p, q, com, trial.segments)
-        inputs: Dict[str, Any] = dict(p=trial.p, q=q, omega=kin["omega"], alpha=kin["alpha"], acom=kin["acom"])
+        kin = differentiate_then_filter(diff, p_all, q_all, com_all, names)
+        inputs: Dict[str, Any] = dict(p=trial.p, q=q, **{k: np.ascontiguousarray(kin[k][:, :n])
+                                                         for k in ("omega", "alpha", "acom")})
         entry = "motion"
-        p_used, q_used, omega, pdot, acom_com = trial.p, q, kin["omega"], kin["pdot"], kin["acom_com"]
+        p_used, q_used, omega, pdot = trial.p, q, inputs["omega"], kin["pdot"][:, :n]
+        acom_com = np.ascontiguousarray(kin["acom_com"][:, :n])
     else:
-        kin = filter_then_differentiate(diff, trial.p, q, trial.segments)
-        inputs = dict(p=kin["p"], pddot=kin["pddot"], q=kin["q"], qdot=kin["qdot"], qddot=kin["qddot"])
+        kin = filter_then_differentiate(diff, p_all, q_all, names)
+        inputs = {k: np.ascontiguousarray(kin[k][:, :n]) for k in ("p", "pddot", "q", "qdot", "qddot")}
         entry = "quaternion"
-        p_used, q_used, omega, pdot = kin["p"], kin["q"], kin["omega"], kin["pdot"]
+        p_used, q_used, omega, pdot = inputs["p"], inputs["q"], kin["omega"][:, :n], kin["pdot"][:, :n]
     inputs.update(gravity=trial.gravity, **loads)
     out = evaluate(chain, backend, entry=entry, **inputs)
     omega_above = pdot_above = R_above = p_above = w_used = None
-    if trial.R_above is not None and trial.p_above is not None:
-        q_above = quaternions(trial.R_above[:, None], f"trial {trial.name!r} R_above", ("above",))
-        p_above_points = trial.p_above[:, None]
-        if derivatives == "differentiate-then-filter":
-            kin_above = differentiate_then_filter(diff, p_above_points, q_above, np.zeros((1, 3)), ("above",))
-        else:
-            kin_above = filter_then_differentiate(diff, p_above_points, q_above, ("above",))
-            R_above, p_above = matrix_from_quaternion(kin_above["q"][:, 0]), kin_above["p"][:, 0]
-        omega_above, pdot_above = kin_above["omega"][:, 0], kin_above["pdot"][:, 0]
+    if above:
+        if derivatives == "filter-then-differentiate":
+            R_above, p_above = matrix_from_quaternion(kin["q"][:, n]), kin["p"][:, n]
+        omega_above, pdot_above = kin["omega"][:, n], kin["pdot"][:, n]
     if derivatives == "filter-then-differentiate" and trial.w is not None:
         w_used = filtered_directions(diff, trial.w, tuple(trial.segments) + ("above",))
     R_used = trial.R if derivatives == "differentiate-then-filter" else matrix_from_quaternion(q_used)

@@ -21,7 +21,7 @@ import numpy as np
 
 from ..errors import DataError
 from ..model.chain import Chain
-from .frames import check_rotations, orthonormalise
+from .frames import check_rotations, orthonormalise, orthonormality_error
 from .notes import Note, info
 
 #: JCS sequences of docs/method.md §7: ``"zyx"`` at the ankle and the wrist, ``"zxy"`` elsewhere.
@@ -153,15 +153,17 @@ class Trial:
         R = _array(where, "R", self.R)
         if R.shape != (T, n, 3, 3):
             raise DataError(f"{where}: field 'R': expected shape ({T}, {n}, 3, 3), got {R.shape}")
-        check_rotations(R, where, "R", self.segments)
-        R, fixed = orthonormalise(R, "field 'R'", tuple(self.segments))
+        err = orthonormality_error(R)
+        check_rotations(R, where, "R", self.segments, err=err)
+        R, fixed = orthonormalise(R, "field 'R'", tuple(self.segments), err=err)
         self.p, self.R = p, R
         if self.R_above is not None:
             Ra = _array(where, "R_above", self.R_above)
             if Ra.shape != (T, 3, 3):
                 raise DataError(f"{where}: field 'R_above': expected shape ({T}, 3, 3), got {Ra.shape}")
-            check_rotations(Ra[:, None], where, "R_above", ("above",))
-            Ra4, more = orthonormalise(Ra[:, None], "field 'R_above'")
+            err = orthonormality_error(Ra[:, None])
+            check_rotations(Ra[:, None], where, "R_above", ("above",), err=err)
+            Ra4, more = orthonormalise(Ra[:, None], "field 'R_above'", err=err)
             self.R_above, fixed = Ra4[:, 0], fixed + more
         if self.p_above is not None:
             pa = _array(where, "p_above", self.p_above)
