@@ -42,6 +42,8 @@ Segment frames, ``frames=``:
 
 from __future__ import annotations
 
+import copy
+from collections import OrderedDict
 from pathlib import Path
 from typing import Any, Dict, List, Tuple, Union
 
@@ -62,24 +64,56 @@ SIDES = {"right": "R", "left": "L"}
 FRAMES = ("axis-points", "markers")
 
 
+#: How many parsed C3D files :class:`C3DFile` keeps for the next read of the same file
+#: (a trial read again, its static trial, both legs): ezc3d's parse is most of a read.
+CACHE_SIZE = 4
+_CACHE: "OrderedDict[str, Tuple[bytes, Dict[str, Any]]]" = OrderedDict()
+
+
+def clear_cache() -> None:
+    """Forget the parsed C3D files :class:`C3DFile` keeps (:data:`CACHE_SIZE`)."""
+    _CACHE.clear()
+
+
 class C3DFile:
-    """The parts of a C3D file the trial needs, validated, in SI."""
+    """The parts of a C3D file the trial needs, validated, in SI.
+
+    The parse is kept for the next :class:`C3DFile` of the same path while the file holds
+    the same bytes (compared in full, so an edited file is parsed again), the last
+    :data:`CACHE_SIZE` files (:func:`clear_cache`). The arrays (``points``, ``analogs``) are
+    then shared between the readings and read-only: copy one before changing it."""
 
     def __init__(self, path: Union[str, Path]) -> None:
-        import ezc3d
-
         self.path = Path(path)
         self.plate_notes: List[Note] = []  # filled by plates()
         if not self.path.is_file():
             raise DataError(f"{self.path}: no such file")
+        raw = self.path.read_bytes()
+        key = str(self.path.resolve())
+        hit = _CACHE.get(key)
+        if hit is not None and hit[0] == raw:
+            _CACHE.move_to_end(key)
+            self.__dict__.update(hit[1])
+            return
         check_size(self.path)
+        self._parse()
+        self._plate_cache: Dict[Tuple[float, str | None, float | None], Tuple[List[PlateData], List[Note]]] = {}
+        for a in [*self.points.values(), self.analogs]:
+            a.setflags(write=False)
+        _CACHE[key] = (raw, {k: v for k, v in self.__dict__.items() if k not in ("path", "plate_notes")})
+        while len(_CACHE) > CACHE_SIZE:
+            _CACHE.popitem(last=False)
+
+    def _parse(self) -> None:
+        """Read the file with ezc3d (:meth:`__init__` checked its size)."""
+        import ezc3d
+
         try:
             c = ezc3d.c3d(str(self.path))
         except Exception as e:  # ezc3d raises OSError/RuntimeError on damaged headers
             raise DataError(f"{self.path}: cannot read as C3D ({type(e).__name__}: {e})") from None
-        self.c = c
         P = c["parameters"]
-        self.params = P
+        self.params: Dict[str, Any] = {g: P[g] for g in P}  # plain dicts: nothing tied to ezc3d's objects
         h = c["header"]["points"]
         expected = int(h["last_frame"]) - int(h["first_frame"]) + 1
         # C3D stores 16-bit integers × a float32 scale or float32 values: rounded to float32 (what
@@ -231,7 +265,20 @@ class C3DFile:
         ``ANALOG:SCALE`` gives in a C3D file) when the plate's peak vertical force is that
         of a person standing or walking (0.2–4 × the body weight ``body_mass`` g; 50–5000 N
         without a mass), noted; otherwise a :class:`DataError`. ``plate_units`` (``"N"``,
-        ``"N,Nmm"``…, :func:`gidsym.lab.forceplate.parse_plate_units`) overrides the labels."""
+        ``"N,Nmm"``…, :func:`gidsym.lab.forceplate.parse_plate_units`) overrides the labels.
+
+        Computed once per file content and arguments (the file's parse is kept,
+        :class:`C3DFile`); each call returns its own copies."""
+        key = (float(threshold_n), plate_units, None if body_mass is None else float(body_mass))
+        got = self._plate_cache.get(key)
+        if got is None:
+            data = self._plate_data(threshold_n, plate_units, body_mass)
+            got = self._plate_cache[key] = (data, list(self.plate_notes))
+        data, self.plate_notes = copy.deepcopy(got)
+        return data
+
+    def _plate_data(self, threshold_n: float, plate_units: str | None, body_mass: float | None) -> List[PlateData]:
+        """:meth:`plate_data`, computed."""
         plates = self.plates()
         if not plates:
             return []
@@ -363,8 +410,9 @@ def c3d_format(path: Path) -> int:
     """The processor-type byte of a C3D file's parameter section (84 Intel, 85 DEC, 86
     SGI/MIPS); a file ezc3d cannot read (SGI/MIPS, or an unknown byte) raises one
     :class:`DataError` naming the format."""
-    raw = path.read_bytes()[:512] if path.stat().st_size >= 512 else b""
     size = path.stat().st_size
+    with path.open("rb") as fh:
+        raw = fh.read(512) if size >= 512 else b""
     if len(raw) < 512 or raw[1] != 0x50:
         raise DataError(f"{path}: not a C3D file (no C3D header: {size} bytes, key byte "
                         f"{raw[1] if len(raw) > 1 else None!r}, expected 80)")
@@ -391,7 +439,8 @@ def check_size(path: Path) -> None:
     import struct
 
     proc = c3d_format(path)
-    raw = path.read_bytes()[:512]
+    with path.open("rb") as fh:
+        raw = fh.read(512)
     size = path.stat().st_size
     n_points, n_analog, first, last = struct.unpack("<4H", raw[2:10])
     scale = dec_float(raw[12:16]) if proc == 85 else struct.unpack("<f", raw[12:16])[0]
@@ -703,7 +752,7 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     R = np.stack([leg["R_foot"], leg["R_shank"], leg["R_thigh"]], axis=1)
     return Trial(
         name=f"{f.path.stem} ({side})", rate=f.rate, segments=("foot", "shank", "thigh"), p=p, R=R,
-        R_above=leg["R_pelvis"], p_above=leg["p_pelvis"], w=None, loads=loads, gravity=g,
+        R_above=np.array(leg["R_pelvis"]), p_above=np.array(leg["p_pelvis"]), w=None, loads=loads, gravity=g,
         body_mass=mass, height=tall, chain=None, events=events,
         joint_names=("ankle", "knee", "hip"), joint_sequences=("zyx", "zxy", "zxy"), t0=f.t0,
         side=side, lengths=lengths or None, notes=notes,
