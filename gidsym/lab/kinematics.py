@@ -457,25 +457,30 @@ def differentiate_then_filter(diff: Differentiator, p: np.ndarray, q: np.ndarray
     whats = [f"segment {s!r}" for s in names[:n]]
     pq, ok = _joined_poses(p, q)  # (T, n, 7), (T, n): ok the finite frames of each segment's block
     # the derivatives of all segments at once (each segment its own runs), the notes below
-    d1, d2 = (d.reshape(T, n, 7) for d in diff.derivatives_columns(pq.reshape(T, 7 * n), [7] * n, ok))
-    pdot, pddot = d1[..., :3], d2[..., :3]
-    qdot, qddot = d1[..., 3:], d2[..., 3:]
-    qi = pq[..., 3:]
-    omega = angular_velocity(qi, qdot)
-    alpha = angular_acceleration(qi, qdot, qddot)  # Eq. 23 in full, as the toolbox
+    d1, d2 = diff.derivatives_columns(pq.reshape(T, 7 * n), [7] * n, ok)
+    # the algebra on component-major copies, (7, n, T): each component a contiguous (n, T) array
+    P, D1, D2 = (np.ascontiguousarray(np.transpose(x.reshape(T, n, 7), (2, 1, 0))) for x in (pq, d1, d2))
+    Q, Qd, Qdd = tuple(P[3:]), tuple(D1[3:]), tuple(D2[3:])
+    omega = dynamics.angular_velocity(Qd, sp.quat_conj(Q))  # Eq. 22 (as angular_velocity())
+    alpha = dynamics.angular_acceleration(Qd, Qdd, sp.quat_conj(Q), sp.quat_conj(Qd))  # Eq. 23 in full, as the toolbox
     # Eq. 21 through the model's own paper-form kernel (inertia irrelevant here), one call for
     # every segment and for its centre of mass and the SCS unit points e_k (∂acom/∂c^s, the
-    # relative acceleration of e_k: p̈ taken as 0): a last axis of 4 points, (c^s, e_0, e_1, e_2)
+    # relative acceleration of e_k: p̈ taken as 0): an axis of 4 points (c^s, e_0, e_1, e_2)
     points = np.concatenate([np.asarray(com[:n], dtype=float)[:, None, :], np.broadcast_to(np.eye(3), (n, 3, 3))],
                             axis=1)  # (n, 4, 3)
-    a_P = np.concatenate([pddot[:, :, None, :], np.zeros((T, n, 3, 3))], axis=2)  # (T, n, 4, 3)
-    Q, Qd, Qdd = (_q_tuple(x[..., None, :]) for x in (qi, qdot, qddot))  # (T, n, 1) components
+    cm = np.ascontiguousarray(np.moveaxis(points, -1, 0))[..., None]  # (3, n, 4, 1)
+    c = (cm[0], cm[1], cm[2])
+    a_P = np.zeros((3, n, 4, T))
+    a_P[:, :, 0] = D2[:3]
     no_inertia = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-    acc = _stack(dynamics.inertial_terms_paper(_v_tuple(a_P), Q, Qd, Qdd, _v_tuple(points), no_inertia).acom)
-    acom, rel = acc[:, :, 0], acc[:, :, 1:]  # (T, n, 3), (T, n, 3 (k), 3 (j))
-    # one filter call per run of frames for all of them, each 3-column block its own runs
-    X = np.concatenate([omega.reshape(T, -1), alpha.reshape(T, -1), acom.reshape(T, -1), pdot.reshape(T, -1),
-                        rel.reshape(T, -1)], axis=1)
+    Q4, Qd4, Qdd4 = (tuple(x[:, None, :] for x in y) for y in (Q, Qd, Qdd))  # (n, 1, T) components
+    acc = dynamics.inertial_terms_paper((a_P[0], a_P[1], a_P[2]), Q4, Qd4, Qdd4, c, no_inertia).acom  # 3 (j) × (n, 4, T)
+    acc_rows = np.stack(np.broadcast_arrays(*acc), axis=2)  # (n, 4, 3 (j), T)
+    # one filter call per run of frames for all of them, each 3-column block its own runs:
+    # rows (block, component) of a (21 n, T) matrix, its transpose the (T, 21 n) columns
+    vec = lambda v: np.stack(v, axis=1).reshape(3 * n, T)  # noqa: E731  3 × (n, T) → rows (segment, xyz)
+    X = np.concatenate([vec(omega), vec(alpha), acc_rows[:, 0].reshape(3 * n, T), vec(tuple(D1[:3])),
+                        acc_rows[:, 1:].reshape(9 * n, T)]).T
     widths = [3] * (7 * n)  # 4n vectors, then n × 3 relative accelerations
     masks = block_masks(X, widths)
     # the notes in the order of the segment-by-segment processing: derivatives, then the filters
