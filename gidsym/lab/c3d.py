@@ -67,7 +67,10 @@ FRAMES = ("axis-points", "markers")
 #: How many parsed C3D files :class:`C3DFile` keeps for the next read of the same file
 #: (a trial read again, its static trial, both legs): ezc3d's parse is most of a read.
 CACHE_SIZE = 4
-_CACHE: "OrderedDict[str, Tuple[bytes, Dict[str, Any]]]" = OrderedDict()
+#: ... and at most this many bytes in all (the files' bytes, kept to compare, and their arrays):
+#: a file larger than that is not kept.
+CACHE_BYTES = 256 * 2 ** 20
+_CACHE: "OrderedDict[str, Tuple[bytes, Dict[str, Any], int]]" = OrderedDict()
 
 
 def clear_cache() -> None:
@@ -80,7 +83,7 @@ class C3DFile:
 
     The parse is kept for the next :class:`C3DFile` of the same path while the file holds
     the same bytes (compared in full, so an edited file is parsed again), the last
-    :data:`CACHE_SIZE` files (:func:`clear_cache`). The arrays (``points``, ``analogs``) are
+    :data:`CACHE_SIZE` files within :data:`CACHE_BYTES` (:func:`clear_cache`). The arrays (``points``, ``analogs``) are
     then shared between the readings and read-only: copy one before changing it."""
 
     def __init__(self, path: Union[str, Path]) -> None:
@@ -100,8 +103,11 @@ class C3DFile:
         self._plate_cache: Dict[Tuple[float, str | None, float | None], Tuple[List[PlateData], List[Note]]] = {}
         for a in [*self.points.values(), self.analogs]:
             a.setflags(write=False)
-        _CACHE[key] = (raw, {k: v for k, v in self.__dict__.items() if k not in ("path", "plate_notes")})
-        while len(_CACHE) > CACHE_SIZE:
+        size = len(raw) + self.analogs.nbytes + sum(a.nbytes for a in self.points.values())
+        _CACHE.pop(key, None)
+        if size <= CACHE_BYTES:
+            _CACHE[key] = (raw, {k: v for k, v in self.__dict__.items() if k not in ("path", "plate_notes")}, size)
+        while len(_CACHE) > CACHE_SIZE or sum(e[2] for e in _CACHE.values()) > CACHE_BYTES:
             _CACHE.popitem(last=False)
 
     def _parse(self) -> None:

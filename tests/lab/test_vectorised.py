@@ -172,3 +172,13 @@ def test_the_c3d_parse_is_kept_for_the_same_bytes_only(tmp_path):
     assert edited.points[label] is not first.points[label]
     assert edited.points[label][0, 0] == pytest.approx(first.points[label][0, 0] + 100.0 * first.scale, abs=1e-6)
     c3dmod.clear_cache()
+
+
+@pytest.mark.skipif(not WALK.is_file(), reason=f"{WALK} is absent (the Kinetics Toolkit sample)")
+def test_a_file_beyond_the_cache_budget_is_not_kept(monkeypatch):
+    c3dmod.clear_cache()
+    monkeypatch.setattr(c3dmod, "CACHE_BYTES", WALK.stat().st_size)  # less than the bytes and the arrays
+    first, again = c3dmod.C3DFile(WALK), c3dmod.C3DFile(WALK)
+    assert again.points["RTIO"] is not first.points["RTIO"]
+    assert np.array_equal(again.points["RTIO"], first.points["RTIO"], equal_nan=True)
+    assert not c3dmod._CACHE
