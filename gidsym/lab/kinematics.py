@@ -31,7 +31,8 @@ frames) or for a derivative (1 frame) becomes NaN and is reported.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Callable, Dict, List, Tuple
+from functools import lru_cache
+from typing import Any, Callable, Dict, List, Sequence, Tuple
 
 import numpy as np
 
@@ -83,17 +84,32 @@ def quaternion_from_matrix(R: np.ndarray) -> np.ndarray:
 
 def quaternion_continuity(q: np.ndarray) -> np.ndarray:
     """Flip signs along the frame axis (axis 0) so that consecutive finite frames have
-    ``q_k · q_prev ≥ 0`` (``prev``: the last finite frame, across gaps). ``q`` (T, ..., 4)."""
+    ``q_k · q_prev ≥ 0`` (``prev``: the last finite frame, across gaps). ``q`` (T, ..., 4).
+
+    Vectorised: with ``d_k = q_k · q_prev`` of the frames as given, the sign ``s_k`` given
+    to frame ``k`` is ``−1`` exactly when ``s_prev d_k < 0`` (the flipped previous frame is
+    ``s_prev q_prev``), i.e. ``s_k = s_prev sign(d_k)``, restarting from ``+1`` where
+    ``d_k = 0``: a cumulative product of signs between those restarts."""
     q = np.array(q, dtype=float, copy=True)
     flat = q.reshape(q.shape[0], -1, 4)
+    if flat.shape[0] > 1 and np.isfinite(flat).all():  # every frame finite: all columns at once
+        d = np.einsum("tji,tji->tj", flat[1:], flat[:-1])
+        if not (d == 0).any():
+            flips = np.cumprod(np.where(d < 0, -1.0, 1.0), axis=0)
+            flat[1:] *= flips[..., None]
+            return q
     for j in range(flat.shape[1]):
-        prev = None
-        for t in range(flat.shape[0]):
-            if not np.all(np.isfinite(flat[t, j])):
-                continue
-            if prev is not None and np.dot(flat[t, j], prev) < 0:
-                flat[t, j] = -flat[t, j]
-            prev = flat[t, j]
+        idx: np.ndarray = np.flatnonzero(np.all(np.isfinite(flat[:, j]), axis=1))
+        if idx.size < 2:
+            continue
+        v = flat[idx, j]
+        d = np.einsum("ti,ti->t", v[1:], v[:-1])
+        step = np.where(d < 0, -1.0, 1.0)  # step[m]: the sign factor of finite frame m + 1
+        sign = np.ones(idx.size)
+        restarts = np.flatnonzero(d == 0) + 1  # s = +1 there, the product starts again
+        for a, b in zip(np.concatenate([[0], restarts]), np.concatenate([restarts, [idx.size]])):
+            sign[a + 1:b] = np.cumprod(step[a:b - 1])
+        flat[idx, j] *= sign[:, None]
     return flat.reshape(q.shape)
 
 
@@ -114,30 +130,50 @@ def quaternions(R: np.ndarray, what: str = "R", names: Tuple[str, ...] | None = 
     """``R`` (T, n, 3, 3) → continuous unit quaternions (T, n, 4), residual checked: raises
     :class:`DataError` if ``max |R(q) − R| > RESIDUAL_TOL`` at any finite frame."""
     q = quaternion_continuity(quaternion_from_matrix(R))
+    check_quaternion_residual(quaternion_residual(q, R), what, names)
+    return q
+
+
+def quaternion_residual(q: np.ndarray, R: np.ndarray) -> np.ndarray:
+    """``max |R(q) − R|`` (...) of quaternions ``q`` (..., 4) against ``R`` (..., 3, 3); NaN where either is."""
     with np.errstate(invalid="ignore"):
-        res = np.max(np.abs(matrix_from_quaternion(q) - R), axis=(-2, -1))
+        return np.max(np.abs(matrix_from_quaternion(q) - R), axis=(-2, -1))
+
+
+def check_quaternion_residual(res: np.ndarray, what: str = "R", names: Tuple[str, ...] | None = None) -> None:
+    """Raise :class:`DataError` naming ``what``, the segment (``names``) and the first frame
+    where the residual ``res`` (T, n) (:func:`quaternion_residual`) exceeds :data:`RESIDUAL_TOL`."""
     bad = np.isfinite(res) & (res > RESIDUAL_TOL)
     if np.any(bad):
         idx = np.argwhere(bad)[0]
         seg = f", segment {names[idx[1]]!r}" if names is not None and len(idx) > 1 else ""
         raise DataError(f"{what}{seg}, frame {idx[0]}: quaternion residual max |R(q) − R| = "
                         f"{res[tuple(idx)]:.3g} > {RESIDUAL_TOL:g}: the matrix is not a rotation")
-    return q
 
 
 # -- runs of finite frames --------------------------------------------------------------------------
-def by_runs(fn: Callable[[np.ndarray], np.ndarray], x: np.ndarray, min_len: int = 1,
-            notes: List[Note] | None = None, what: str = "signal") -> np.ndarray:
-    """Apply ``fn`` to each run of frames where all of ``x[t]`` is finite (axis 0); frames of
-    runs shorter than ``min_len`` (and missing frames) are NaN in the output, and noted."""
+def finite_frames(x: np.ndarray) -> np.ndarray:
+    """(T,) True where all of ``x[t]`` is finite (``x`` (T, ...))."""
     x = np.asarray(x, dtype=float)
+    return np.all(np.isfinite(x.reshape(x.shape[0], -1)), axis=1)
+
+
+def short_run_notes(finite: np.ndarray, min_len: int, what: str = "signal") -> List[Note]:
+    """The warnings :func:`by_runs` gives for the runs of ``finite`` (T,) shorter than ``min_len``."""
+    if finite.size >= min_len and finite.all():  # one run, long enough: nothing to say
+        return []
+    return [warning(f"{what}: frames {a}–{b - 1} ({b - a} frame(s) between gaps) "
+                    f"too short to process (needs ≥ {min_len}): set to NaN")
+            for a, b in finite_runs(finite) if b - a < min_len]
+
+
+def _apply_runs(fn: Callable[[np.ndarray], np.ndarray], x: np.ndarray, finite: np.ndarray,
+                min_len: int) -> np.ndarray:
+    """``fn`` on each run of ``finite`` (T,) frames of ``x`` at least ``min_len`` long; NaN elsewhere."""
     out: np.ndarray | None = None
-    finite = np.all(np.isfinite(x.reshape(x.shape[0], -1)), axis=1)
-    for a, b in finite_runs(finite):
+    runs = [(0, len(finite))] if finite.all() else finite_runs(finite)
+    for a, b in runs:
         if b - a < min_len:
-            if notes is not None:
-                notes.append(warning(f"{what}: frames {a}–{b - 1} ({b - a} frame(s) between gaps) "
-                                     f"too short to process (needs ≥ {min_len}): set to NaN"))
             continue
         y = fn(x[a:b])
         if out is None:
@@ -146,6 +182,68 @@ def by_runs(fn: Callable[[np.ndarray], np.ndarray], x: np.ndarray, min_len: int 
     if out is None:  # no run long enough: the output has the input's shape (fn keeps widths here)
         out = np.full(x.shape, np.nan)
     return out
+
+
+def by_runs(fn: Callable[[np.ndarray], np.ndarray], x: np.ndarray, min_len: int = 1,
+            notes: List[Note] | None = None, what: str = "signal") -> np.ndarray:
+    """Apply ``fn`` to each run of frames where all of ``x[t]`` is finite (axis 0); frames of
+    runs shorter than ``min_len`` (and missing frames) are NaN in the output, and noted."""
+    x = np.asarray(x, dtype=float)
+    finite = finite_frames(x)
+    if notes is not None:
+        notes.extend(short_run_notes(finite, min_len, what))
+    return _apply_runs(fn, x, finite, min_len)
+
+
+def block_masks(X: np.ndarray, widths: Sequence[int]) -> np.ndarray:
+    """(T, len(widths)) True where block ``k`` of ``X`` (T, Σ widths) — its ``widths[k] ≥ 1``
+    columns after those of the blocks before it — is finite at frame ``t``."""
+    starts = np.concatenate([[0], np.cumsum(widths)[:-1]]).astype(np.intp)
+    return np.logical_and.reduceat(np.isfinite(X), starts, axis=1)
+
+
+def by_runs_columns(fn: Callable[[np.ndarray], np.ndarray], X: np.ndarray, widths: Sequence[int],
+                    min_len: int = 1, masks: np.ndarray | None = None) -> np.ndarray:
+    """:func:`by_runs` of each block of columns of ``X`` (T, Σ widths) (:func:`block_masks`;
+    ``masks``: those, when known), without notes (:func:`short_run_notes`): each block keeps
+    its own runs of finite frames, and the blocks that share them go through ``fn`` together,
+    one call per run (all of ``X`` in one call when nothing is missing). ``fn`` must work
+    column by column along axis 0 and keep the widths (``filtfilt``, ``gradient``): the
+    numbers are then those of block-by-block calls, bit for bit. Returns (T, Σ widths)."""
+    X = np.asarray(X, dtype=float)
+    m = block_masks(X, widths) if masks is None else masks
+    cols: List[Any]
+    if m.all():
+        groups, cols = [m[:, 0]], [slice(None)]
+    else:
+        uniq, inverse = np.unique(m, axis=1, return_inverse=True)
+        of_column = np.repeat(np.ravel(inverse), widths)
+        groups = [uniq[:, g] for g in range(uniq.shape[1])]
+        cols = [np.flatnonzero(of_column == g) for g in range(uniq.shape[1])]
+    Y = np.empty(X.shape)
+    for finite, c in zip(groups, cols):
+        x = X[:, c]
+        y = _apply_runs(fn, x, finite, min_len)
+        if y.shape != x.shape:
+            raise ValueError(f"by_runs_columns: fn changed the width {x.shape} -> {y.shape}")
+        Y[:, c] = y
+    return Y
+
+
+def by_runs_blocks(fn: Callable[[np.ndarray], np.ndarray], blocks: Sequence[np.ndarray],
+                   min_len: int = 1) -> List[np.ndarray]:
+    """``[by_runs(fn, b, min_len) for b in blocks]`` (no notes) with the blocks (T, ...) side by
+    side as columns (:func:`by_runs_columns`: one call of ``fn`` per run of frames, the same
+    numbers)."""
+    flat = [np.asarray(b, dtype=float).reshape(len(b), -1) for b in blocks]
+    widths = [f.shape[1] for f in flat]
+    if not flat:
+        return []
+    if min(widths) == 0:  # nothing to compute in an empty block; block_masks needs widths ≥ 1
+        return [by_runs(fn, b, min_len) for b in blocks]
+    Y = by_runs_columns(fn, np.concatenate(flat, axis=1), widths, min_len)
+    at = np.concatenate([[0], np.cumsum(widths)])
+    return [Y[:, at[k]:at[k + 1]].reshape(np.shape(b)) for k, b in enumerate(blocks)]
 
 
 # -- derivatives and filters ----------------------------------------------------------------------
@@ -180,9 +278,17 @@ def butter_coefficients(rate: float, cutoff_hz: float, order: int = 4) -> Tuple[
         raise DataError(f"cut-off {cutoff_hz!r} Hz: expected 0 < fc < half the sampling rate ({rate / 2:g} Hz)")
     if int(order) != order or order < 1:
         raise DataError(f"filter order {order!r}: expected a positive integer")
+    b, a = _butter(int(order), cutoff_hz / (rate / 2))
+    return b.copy(), a.copy()
+
+
+@lru_cache(maxsize=64)
+def _butter(order: int, wn: float) -> Tuple[np.ndarray, np.ndarray]:
+    """``scipy.signal.butter(order, wn)``, computed once per design (it costs ~0.1 ms, more than
+    filtering a trial's channels); callers get copies (:func:`butter_coefficients`)."""
     from scipy import signal  # lazy: scipy.signal is slow to import (benchmarks/RESULTS.md)
 
-    b, a = signal.butter(int(order), cutoff_hz / (rate / 2))
+    b, a = signal.butter(order, wn)
     return b, a
 
 
@@ -228,26 +334,84 @@ class Differentiator:
     def dt(self) -> float:
         return 1.0 / self.rate
 
+    @property
+    def derivative_min_len(self) -> int:
+        """The shortest run of frames :meth:`derivatives` differentiates (shorter: NaN)."""
+        return self._min_len if self.method == "central" else max(self._min_len, 4)
+
+    def _low_pass(self, v: np.ndarray) -> np.ndarray:
+        return butterworth(v, self.rate, self.cutoff_hz, self.order)  # type: ignore[arg-type]
+
+    def _gradient(self, v: np.ndarray) -> np.ndarray:
+        return gradient(v, self.dt)
+
     def filter(self, x: np.ndarray, what: str = "signal", note: bool = True) -> np.ndarray:
         """The zero-lag low-pass of ``x`` along axis 0, run by run (runs too short: NaN,
         noted in :attr:`notes` when ``note``)."""
+        return self.filter_blocks([x], [what] if note else None)[0]
+
+    def filter_blocks(self, blocks: Sequence[np.ndarray], whats: Sequence[str] | None = None) -> List[np.ndarray]:
+        """:meth:`filter` of each block (T, ...), each with its own runs of finite frames, the
+        blocks sharing their runs filtered in one ``filtfilt`` call per run
+        (:func:`by_runs_blocks`: the same numbers). ``whats``: the blocks' names for the
+        notes on runs too short (in block order), ``None``: no notes."""
         if self.cutoff_hz is None:
-            return np.array(x, dtype=float)
-        return by_runs(lambda v: butterworth(v, self.rate, self.cutoff_hz, self.order), x,  # type: ignore[arg-type]
-                       self._min_len, self.notes if note else None, what)
+            return [np.array(x, dtype=float) for x in blocks]
+        if whats is not None:
+            self.notes.extend(self.short_run_notes(blocks, whats, self._min_len))
+        return by_runs_blocks(self._low_pass, blocks, self._min_len)
+
+    def filter_columns(self, X: np.ndarray, widths: Sequence[int], masks: np.ndarray | None = None) -> np.ndarray:
+        """:meth:`filter` of each block of columns of ``X`` (T, Σ widths), no notes
+        (:func:`by_runs_columns`; ``masks``: the blocks' finite frames when known)."""
+        if self.cutoff_hz is None:
+            return np.array(X, dtype=float)
+        return by_runs_columns(self._low_pass, X, widths, self._min_len, masks)
+
+    def short_run_notes(self, blocks: Sequence[np.ndarray], whats: Sequence[str], min_len: int | None = None) -> List[Note]:
+        """The notes :meth:`filter` (``min_len`` None) or :meth:`derivatives`
+        (:attr:`derivative_min_len`) give on the blocks' runs too short, in block order;
+        ``blocks``: the arrays (T, ...) or their finite frames (T,) (bool)."""
+        n = self._min_len if min_len is None else min_len
+        return [note for x, w in zip(blocks, whats)
+                for note in short_run_notes(x if x.dtype == bool and x.ndim == 1 else finite_frames(x), n, w)]
 
     def derivatives(self, x: np.ndarray, what: str = "signal") -> Tuple[np.ndarray, np.ndarray]:
         """First and second time derivatives, run by run."""
+        d1, d2 = self.derivatives_blocks([x], [what])
+        return d1[0], d2[0]
+
+    def derivatives_blocks(self, blocks: Sequence[np.ndarray], whats: Sequence[str] | None = None
+                           ) -> Tuple[List[np.ndarray], List[np.ndarray]]:
+        """:meth:`derivatives` of each block (T, ..., k); central differences of the blocks
+        that share their runs of finite frames in one call per run (:func:`by_runs_blocks`).
+        ``whats``: names for the notes on runs too short (``None``: no notes)."""
+        if whats is not None:
+            self.notes.extend(self.short_run_notes(blocks, whats, self.derivative_min_len))
         if self.method == "central":
-            d1 = by_runs(lambda v: gradient(v, self.dt), x, self._min_len, self.notes, what)
-            d2 = by_runs(lambda v: gradient(v, self.dt), d1, self._min_len)
-            return d1, d2
-        k = x.shape[-1]
-        both = by_runs(lambda v: np.concatenate(spline_derivatives(v, self.dt, self.lam)[1:], axis=-1),
-                       x, max(self._min_len, 4), self.notes, what)
-        if both.shape[-1] != 2 * k:  # nothing long enough to fit
-            both = np.full(x.shape[:-1] + (2 * k,), np.nan)
-        return both[..., :k], both[..., k:]
+            d1 = by_runs_blocks(self._gradient, blocks, self._min_len)
+            return d1, by_runs_blocks(self._gradient, d1, self._min_len)
+        firsts, seconds = [], []
+        for x in blocks:
+            k = x.shape[-1]
+            both = by_runs(lambda v: np.concatenate(spline_derivatives(v, self.dt, self.lam)[1:], axis=-1),
+                           x, self.derivative_min_len)
+            if both.shape[-1] != 2 * k:  # nothing long enough to fit
+                both = np.full(x.shape[:-1] + (2 * k,), np.nan)
+            firsts.append(both[..., :k])
+            seconds.append(both[..., k:])
+        return firsts, seconds
+
+    def derivatives_columns(self, X: np.ndarray, widths: Sequence[int], masks: np.ndarray | None = None
+                            ) -> Tuple[np.ndarray, np.ndarray]:
+        """:meth:`derivatives` of each block of columns of ``X`` (T, Σ widths), no notes:
+        (first, second), each (T, Σ widths)."""
+        if self.method == "central":
+            d1 = by_runs_columns(self._gradient, X, widths, self._min_len, masks)
+            return d1, by_runs_columns(self._gradient, d1, widths, self._min_len)
+        at = np.concatenate([[0], np.cumsum(widths)])
+        d1s, d2s = self.derivatives_blocks([X[:, at[k]:at[k + 1]] for k in range(len(widths))])
+        return np.concatenate(d1s, axis=1), np.concatenate(d2s, axis=1)
 
 
 # -- the two orders ------------------------------------------------------------------------------------
@@ -290,35 +454,54 @@ def differentiate_then_filter(diff: Differentiator, p: np.ndarray, q: np.ndarray
     filter is linear), so this is exact: ``acom(c) = acom(0) + acom_com c``; the uncertainty
     propagation needs it, as ``entry="motion"`` takes ``acom`` as an input."""
     T, n = p.shape[:2]
-    out = {k: np.full((T, n, 3), np.nan) for k in ("omega", "alpha", "acom", "pdot")}
-    out["acom_com"] = np.full((T, n, 3, 3), np.nan)
-    zero = np.zeros(T)
-    zero3 = (zero, zero, zero)
+    whats = [f"segment {s!r}" for s in names[:n]]
+    pq, ok = _joined_poses(p, q)  # (T, n, 7), (T, n): ok the finite frames of each segment's block
+    # the derivatives of all segments at once (each segment its own runs), the notes below
+    d1, d2 = diff.derivatives_columns(pq.reshape(T, 7 * n), [7] * n, ok)
+    # the algebra on component-major copies, (7, n, T): each component a contiguous (n, T) array
+    P, D1, D2 = (np.ascontiguousarray(np.transpose(x.reshape(T, n, 7), (2, 1, 0))) for x in (pq, d1, d2))
+    Q, Qd, Qdd = tuple(P[3:]), tuple(D1[3:]), tuple(D2[3:])
+    omega = dynamics.angular_velocity(Qd, sp.quat_conj(Q))  # Eq. 22 (as angular_velocity())
+    alpha = dynamics.angular_acceleration(Qd, Qdd, sp.quat_conj(Q), sp.quat_conj(Qd))  # Eq. 23 in full, as the toolbox
+    # Eq. 21 through the model's own paper-form kernel (inertia irrelevant here), one call for
+    # every segment and for its centre of mass and the SCS unit points e_k (∂acom/∂c^s, the
+    # relative acceleration of e_k: p̈ taken as 0): an axis of 4 points (c^s, e_0, e_1, e_2)
+    points = np.concatenate([np.asarray(com[:n], dtype=float)[:, None, :], np.broadcast_to(np.eye(3), (n, 3, 3))],
+                            axis=1)  # (n, 4, 3)
+    cm = np.ascontiguousarray(np.moveaxis(points, -1, 0))[..., None]  # (3, n, 4, 1)
+    c = (cm[0], cm[1], cm[2])
+    a_P = np.zeros((3, n, 4, T))
+    a_P[:, :, 0] = D2[:3]
     no_inertia = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    Q4, Qd4, Qdd4 = (tuple(x[:, None, :] for x in y) for y in (Q, Qd, Qdd))  # (n, 1, T) components
+    acc = dynamics.inertial_terms_paper((a_P[0], a_P[1], a_P[2]), Q4, Qd4, Qdd4, c, no_inertia).acom  # 3 (j) × (n, 4, T)
+    acc_rows = np.stack(np.broadcast_arrays(*acc), axis=2)  # (n, 4, 3 (j), T)
+    # one filter call per run of frames for all of them, each 3-column block its own runs:
+    # rows (block, component) of a (21 n, T) matrix, its transpose the (T, 21 n) columns
+    vec = lambda v: np.stack(v, axis=1).reshape(3 * n, T)  # noqa: E731  3 × (n, T) → rows (segment, xyz)
+    X = np.concatenate([vec(omega), vec(alpha), acc_rows[:, 0].reshape(3 * n, T), vec(tuple(D1[:3])),
+                        acc_rows[:, 1:].reshape(9 * n, T)]).T
+    widths = [3] * (7 * n)  # 4n vectors, then n × 3 relative accelerations
+    masks = block_masks(X, widths)
+    # the notes in the order of the segment-by-segment processing: derivatives, then the filters
+    kinds = ("angular velocity", "angular acceleration", "centre-of-mass acceleration", "velocity")
     for i in range(n):
-        what = f"segment {names[i]!r}"
-        ok = np.all(np.isfinite(p[:, i]), axis=1) & np.all(np.isfinite(q[:, i]), axis=1)
-        pq = np.where(ok[:, None], np.concatenate([p[:, i], q[:, i]], axis=1), np.nan)
-        d1, d2 = diff.derivatives(pq, what)
-        pdot, pddot = d1[:, :3], d2[:, :3]
-        qdot, qddot = d1[:, 3:], d2[:, 3:]
-        qi = pq[:, 3:]
-        Q, Qd, Qdd = _q_tuple(qi), _q_tuple(qdot), _q_tuple(qddot)
-        omega = angular_velocity(qi, qdot)
-        alpha = angular_acceleration(qi, qdot, qddot)  # Eq. 23 in full, as the toolbox
-        # Eq. 21 through the model's own paper-form kernel (inertia irrelevant here)
-        c = (float(com[i, 0]), float(com[i, 1]), float(com[i, 2]))
-        terms = dynamics.inertial_terms_paper(_v_tuple(pddot), Q, Qd, Qdd, c, no_inertia)
-        acom = _stack(terms.acom)
-        out["omega"][:, i] = diff.filter(omega, f"{what} angular velocity")
-        out["alpha"][:, i] = diff.filter(alpha, f"{what} angular acceleration")
-        out["acom"][:, i] = diff.filter(acom, f"{what} centre-of-mass acceleration")
-        out["pdot"][:, i] = diff.filter(pdot, f"{what} velocity")
-        for k in range(3):
-            e_k = (float(k == 0), float(k == 1), float(k == 2))
-            rel = dynamics.inertial_terms_paper(zero3, Q, Qd, Qdd, e_k, no_inertia).acom
-            out["acom_com"][:, i, :, k] = diff.filter(_stack(rel), what, note=False)
+        diff.notes.extend(diff.short_run_notes([ok[:, i]], [whats[i]], diff.derivative_min_len))
+        if diff.cutoff_hz is not None:
+            diff.notes.extend(diff.short_run_notes([masks[:, j * n + i] for j in range(4)],
+                                                   [f"{whats[i]} {k}" for k in kinds]))
+    Y = diff.filter_columns(X, widths, masks)
+    out = {key: Y[:, 3 * n * j:3 * n * (j + 1)].reshape(T, n, 3) for j, key in
+           enumerate(("omega", "alpha", "acom", "pdot"))}
+    out["acom_com"] = np.ascontiguousarray(np.swapaxes(Y[:, 12 * n:].reshape(T, n, 3, 3), -1, -2))  # [t, i, j, k]
     return out
+
+
+def _joined_poses(p: np.ndarray, q: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """``(p, q)`` (T, n, 7) side by side, NaN in all seven at the frames where either is
+    missing, and (T, n) True where the segment's seven are finite."""
+    ok = np.all(np.isfinite(p), axis=2) & np.all(np.isfinite(q), axis=2)
+    return np.where(ok[..., None], np.concatenate([p, q], axis=2), np.nan), ok
 
 
 def filter_then_differentiate(diff: Differentiator, p: np.ndarray, q: np.ndarray,
@@ -326,16 +509,16 @@ def filter_then_differentiate(diff: Differentiator, p: np.ndarray, q: np.ndarray
     """Filter ``p`` and ``q`` (renormalised), then differentiate: ``p``, ``pdot``, ``pddot``
     (T, n, 3), ``q``, ``qdot``, ``qddot`` (T, n, 4), ``omega`` (T, n, 3) ICS."""
     T, n = p.shape[:2]
-    out = {k: np.full((T, n, 3), np.nan) for k in ("p", "pdot", "pddot", "omega")}
-    out.update({k: np.full((T, n, 4), np.nan) for k in ("q", "qdot", "qddot")})
-    for i in range(n):
-        what = f"segment {names[i]!r}"
-        ok = np.all(np.isfinite(p[:, i]), axis=1) & np.all(np.isfinite(q[:, i]), axis=1)
-        pq = np.where(ok[:, None], np.concatenate([p[:, i], q[:, i]], axis=1), np.nan)
-        f = diff.filter(pq, what)
-        f[:, 3:] /= np.linalg.norm(f[:, 3:], axis=1, keepdims=True)
-        d1, d2 = diff.derivatives(f, what)
-        out["p"][:, i], out["pdot"][:, i], out["pddot"][:, i] = f[:, :3], d1[:, :3], d2[:, :3]
-        out["q"][:, i], out["qdot"][:, i], out["qddot"][:, i] = f[:, 3:], d1[:, 3:], d2[:, 3:]
-        out["omega"][:, i] = angular_velocity(f[:, 3:], d1[:, 3:])
-    return out
+    whats = [f"segment {s!r}" for s in names[:n]]
+    pq, ok = _joined_poses(p, q)
+    f = diff.filter_columns(pq.reshape(T, 7 * n), [7] * n, ok).reshape(T, n, 7)
+    f[..., 3:] /= np.linalg.norm(f[..., 3:], axis=-1, keepdims=True)
+    ok_f = np.all(np.isfinite(f), axis=2)
+    for i in range(n):  # the notes in the order of the segment-by-segment processing
+        if diff.cutoff_hz is not None:
+            diff.notes.extend(diff.short_run_notes([ok[:, i]], [whats[i]]))
+        diff.notes.extend(diff.short_run_notes([ok_f[:, i]], [whats[i]], diff.derivative_min_len))
+    d1, d2 = (d.reshape(T, n, 7) for d in diff.derivatives_columns(f.reshape(T, 7 * n), [7] * n, ok_f))
+    return {"p": f[..., :3], "pdot": d1[..., :3], "pddot": d2[..., :3],
+            "q": f[..., 3:], "qdot": d1[..., 3:], "qddot": d2[..., 3:],
+            "omega": angular_velocity(f[..., 3:], d1[..., 3:])}
