@@ -2,8 +2,9 @@
 build_mex.m builds them, NAME_mex equals gidsym.evaluate to 1e-12 (NaN frames local, BSP
 overrides), the Jacobian and regressor gateways equal gidsym.jacobian / gidsym.regressor, bad
 input raises errors with identifiers. Skipped only when Octave is not installed (CI installs
-it: .ci/run)."""
+it: .ci/run, which sets GIDSYM_REQUIRE_OCTAVE=1 so that a missing Octave fails instead)."""
 
+import os
 import shutil
 import subprocess
 
@@ -15,6 +16,8 @@ from gidsym.codegen import folder as c_folder
 from gidsym.reference.cases import rel_err
 
 OCTAVE = shutil.which("octave-cli") or shutil.which("octave")
+if OCTAVE is None and os.environ.get("GIDSYM_REQUIRE_OCTAVE") == "1":
+    raise RuntimeError("GIDSYM_REQUIRE_OCTAVE=1 but GNU Octave is not installed: the MEX tests cannot run")
 pytestmark = pytest.mark.skipif(OCTAVE is None, reason="GNU Octave is not installed (apt-get install octave "
                                                         "liboctave-dev; .ci/run installs it)")
 T = 7
