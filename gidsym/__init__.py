@@ -17,6 +17,7 @@ from .model.chain import FREE, Chain, Segment
 from .lab import Load, Result, Trial, read_c3d, read_dumas_mat
 from .lab import process
 from .lab.plots import plot_band, plot_bands
+from .lab.cohort import read_cohort, run_cohort
 
 __version__ = "0.1.0"
 
@@ -27,4 +28,5 @@ __all__ = [
     "bsp_to_pi", "jacobian", "jacobian_function", "pi_to_bsp", "regressor", "regressor_function",
     "plot_band", "plot_bands", "propagate",
     "DataError", "Load", "Result", "Trial", "process", "read_c3d", "read_dumas_mat",
+    "read_cohort", "run_cohort",
 ]

@@ -32,7 +32,7 @@ import tempfile
 from contextlib import contextmanager
 from glob import escape as glob_escape
 from pathlib import Path
-from typing import Any, Dict, Iterator, List, Optional, Union
+from typing import Any, Callable, Dict, Iterator, List, Optional, Union
 
 from .errors import GidsymError
 
@@ -85,7 +85,8 @@ JOURNAL_PREFIX, JOURNAL_SUFFIX = ".gidsym-journal-", ".json"
 _JOURNAL_KEY = "gidsym_file_set"
 
 
-def write_files(out_dir: Union[str, Path], files: Dict[str, bytes]) -> List[Path]:
+def write_files(out_dir: Union[str, Path], files: Dict[str, bytes],
+                unless: Optional[Callable[[Path], bool]] = None) -> List[Path]:
     """Write ``files`` (plain file name → bytes) into ``out_dir`` (created if needed) as one
     set: the folder holds either the whole new set or the old files as they were, also when
     the process is killed at any step (the journal: module docstring). First settles what an
@@ -94,7 +95,9 @@ def write_files(out_dir: Union[str, Path], files: Dict[str, bytes]) -> List[Path
     file system without ``flock`` they are left to :func:`recover`, which ``gidsym run`` calls
     before its writes begin). On a failure (a full disk, a rename refused) the
     old files are restored and a :class:`GidsymError` names the file, the folder and the
-    reason. Returns the paths written."""
+    reason. ``unless``: called with the folder under its lock, after the recovery; when it
+    returns True nothing is written (the set is there already: another attempt of the same
+    task wrote it, :mod:`gidsym.lab.cohort`). Returns the paths of the set."""
     out = Path(out_dir)
     for name in files:
         _check_name(name, out)
@@ -112,7 +115,8 @@ def write_files(out_dir: Union[str, Path], files: Dict[str, bytes]) -> List[Path
                 raise GidsymError(f"cannot write {name!r} in the output folder {str(out)!r}: it is a folder")
             if lock.locked:
                 _clean_stale(out, name)
-        _write_set(out, files, lock.fd)
+        if unless is None or not unless(out):
+            _write_set(out, files, lock.fd)
     return [out / n for n in files]
 
 

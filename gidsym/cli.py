@@ -177,14 +177,46 @@ def cmd_run(args: argparse.Namespace) -> int:
                              backend=args.backend, side=args.side, plots=not args.no_plots,
                              uncertainty=runner.parse_uncertainty(args.uncertainty or []), **_c3d_args(args))
     runner.user_chain(opts)  # a bad chain file fails once, here, not once per trial
+    if args.scheduler or args.jobs is not None or args.resume:  # a Dask cluster and the cohort table
+        return _run_cohort(args, paths, opts)
     progress = runner.Progress(len(paths)) if len(paths) > 1 else None
-    reports = runner.run_many(paths, opts, jobs=max(1, args.jobs), progress=progress)
+    reports = runner.run_many(paths, opts, jobs=1, progress=progress)
     out, err = runner.summarise(reports)
     for line in out:
         print(line)
     for line in err:
         print(line, file=sys.stderr)
     return 0 if not err else (2 if len(reports) == 1 else 1)
+
+
+def _run_cohort(args: argparse.Namespace, paths: List[Path], opts: Any) -> int:
+    """``gidsym run`` with ``--jobs``, ``--scheduler`` or ``--resume``: each trial a task on a
+    Dask cluster, then ``OUT/cohort.parquet`` (:mod:`gidsym.lab.cohort`)."""
+    from .lab import cohort, runner
+
+    if args.scheduler and args.jobs is not None:
+        raise GidsymError("give either --jobs N (a local cluster) or --scheduler ADDRESS (an existing one), not both")
+    done = cohort.run(paths, opts, scheduler=args.scheduler, jobs=args.jobs or 1, resume=args.resume,
+                      progress=runner.Progress(len(paths)))
+    out, err = runner.summarise(done.reports)
+    for line in out:
+        stem = line.split(": ", 1)[0]
+        print(f"{stem}: unchanged since the run that wrote its outputs (same input content and settings), not "
+              "processed again" if stem in done.resumed else line)
+    print(f"cohort table: {done.table} ({done.rows} rows, {sum(r.error is None for r in done.reports)} trials"
+          + (f", {len(done.resumed)} of them unchanged (--resume)" if done.resumed else "") + ")")
+    for line in err:
+        print(line, file=sys.stderr)
+    return 0 if not err else (2 if len(done.reports) == 1 else 1)
+
+
+def cmd_report(args: argparse.Namespace) -> int:
+    """The group curves of a cohort table: PNG per quantity and a self-contained HTML page."""
+    from .lab.report import write_report
+
+    for p in write_report(args.out):
+        print(p)
+    return 0
 
 
 def cmd_generate(args: argparse.Namespace) -> int:
@@ -260,11 +292,23 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--side", choices=("right", "left"),
                    help="the leg read from a C3D file, whose foot strikes delimit the plotted gait cycle "
                         "(default: both legs of a C3D file, STEM_right.* and STEM_left.*; a Dumas folder has one side)")
-    p.add_argument("--jobs", type=int, default=1, metavar="N", help="trials processed in parallel (processes)")
+    p.add_argument("--jobs", type=int, metavar="N",
+                   help="N worker processes of a local Dask cluster, one trial per task, and the cohort table "
+                        "OUT/cohort.parquet (needs gidsym[cohort]; default: one worker process, no table)")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="run the trials on an existing Dask cluster (tcp://host:port; its workers write into OUT, "
+                        "a shared folder), and write the cohort table OUT/cohort.parquet")
+    p.add_argument("--resume", action="store_true",
+                   help="skip the trials whose outputs in OUT were made from the same input content and settings "
+                        "(the cohort table is rebuilt from all)")
     p.add_argument("--no-plots", action="store_true", help="write the tables only")
     p.add_argument("--uncertainty", action="append", metavar="NAME=STD[,...]", help=UNCERTAINTY_HELP)
     _add_c3d_args(p)
     p.set_defaults(func=cmd_run)
+    p = sub.add_parser("report", help="group curves of a cohort (gidsym run --jobs/--scheduler): each trial's "
+                                      "normalised curves and the mean ± SD, PNG and a self-contained HTML page")
+    p.add_argument("out", help="the output folder holding cohort.parquet (or the file itself)")
+    p.set_defaults(func=cmd_report)
     p = sub.add_parser("generate", help="write the standalone C folder of a chain (sources, header, example, Makefile)")
     add_chain_args(p)
     p.add_argument("-o", "--output", required=True, help="output folder")

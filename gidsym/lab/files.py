@@ -22,7 +22,7 @@ folder (:func:`gidsym._fs.write_files` and its journal).
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -156,8 +156,16 @@ def render(result: Result, stem: str, frame: str = "jcs", projection: str = "non
 
 def write_outputs(result: Result, out_dir: Union[str, Path], stem: Optional[str] = None, frame: str = "jcs",
                   projection: str = "non-orthogonal", uncertainty: Optional[Mapping[str, Any]] = None,
-                  plots: bool = True, side: Optional[str] = None) -> List[Path]:
+                  plots: bool = True, side: Optional[str] = None,
+                  extra: Optional[Callable[[Dict[str, bytes]], Mapping[str, bytes]]] = None,
+                  unless: Optional[Callable[[Path], bool]] = None) -> List[Path]:
     """Render (:func:`render`) then write (:func:`write_files`) every output of ``result``;
-    ``stem`` defaults to the trial's name. Returns the paths written."""
+    ``stem`` defaults to the trial's name. ``extra``: a function of the rendered files (name →
+    bytes) giving more files written in the same set; ``unless``: :func:`write_files`'s (both
+    :mod:`gidsym.lab.cohort`'s: a trial's rows of the cohort table, written once per run).
+    Returns the paths written."""
     stem = stem or result.trial.name or "trial"
-    return write_files(out_dir, render(result, stem, frame, projection, uncertainty, plots, side))
+    files = render(result, stem, frame, projection, uncertainty, plots, side)
+    if extra is not None:
+        files.update(extra(files))
+    return write_files(out_dir, files, unless=unless)

@@ -240,22 +240,36 @@ def stage_text(path: str, stage: str) -> str:
     return {STAGE_PROCESS: "while processing", STAGE_WRITE: "while writing the outputs"}.get(stage, "while starting")
 
 
+#: What a trial's writer may add to each leg's set of outputs (:func:`run_trial`'s
+#: ``write_args``): called with the leg's result, stem and side, it returns more keywords of
+#: :func:`gidsym.lab.files.write_outputs` (``extra``, ``unless``; :mod:`gidsym.lab.cohort`).
+WriteArgs = Callable[[Result, str, Optional[str]], Dict[str, Any]]
+
+
+def leg_stems(path: Path, stem: str, side: Optional[str] = None) -> List[Tuple[Optional[str], str]]:
+    """``(side, output stem)`` of each leg :func:`run_trial` processes (:func:`trial_sides`):
+    ``stem`` itself for one leg, ``NAME_right`` and ``NAME_left`` for both legs of a C3D file."""
+    sides = trial_sides(path, side)
+    return [(sd, stem if len(sides) == 1 else _leg_stem(stem, sd)) for sd in sides]
+
+
 def run_trial(path: str, opts: RunOptions, stem: Optional[str] = None,
-              stage: Optional[Callable[[str], None]] = None) -> TrialReport:
+              stage: Optional[Callable[[str], None]] = None, write_args: Optional[WriteArgs] = None) -> TrialReport:
     """Read, process and write one trial (outputs ``stem``, default :func:`trial_stem`; each leg
     of :func:`trial_sides`, a C3D file without ``--side`` giving ``STEM_right`` and
     ``STEM_left``); errors are caught and reported, never raised. A leg that cannot be built
     (a marker missing) is reported in the summary and the other leg kept; the trial is an
     error when no leg could be processed. ``stage`` is called with each step begun
-    (:data:`STAGE_READ`...)."""
+    (:data:`STAGE_READ`...). The one per-trial function of both the process pool
+    (:func:`run_many`) and the Dask tasks (:mod:`gidsym.lab.cohort`, whose ``write_args``
+    adds each leg's rows of the cohort table to its outputs)."""
     p = Path(path)
     sides = trial_sides(p, opts.side)
     rep = TrialReport(path=path, stem=stem or trial_stem(p, opts.side))
     t0 = time.perf_counter()
     errors: Dict[Optional[str], str] = {}
-    for sd in sides:
-        leg_stem = rep.stem if len(sides) == 1 else _leg_stem(rep.stem, sd)
-        err = _run_leg(p, sd, opts, leg_stem, rep, stage or (lambda s: None))
+    for sd, leg_stem in leg_stems(p, rep.stem, opts.side):
+        err = _run_leg(p, sd, opts, leg_stem, rep, stage or (lambda s: None), write_args)
         if err is not None:
             errors[sd] = err
     if len(errors) == len(sides):  # the trial failed: one error (the file's) or one per leg
@@ -274,7 +288,7 @@ def _leg_stem(stem: str, side: Optional[str]) -> str:
 
 
 def _run_leg(p: Path, side: Optional[str], opts: RunOptions, stem: str, rep: TrialReport,
-             step: Callable[[str], None]) -> Optional[str]:
+             step: Callable[[str], None], write_args: Optional[WriteArgs] = None) -> Optional[str]:
     """One leg of :func:`run_trial` into ``rep`` (files, summary, warnings); its error, else None."""
     try:
         step(STAGE_READ)
@@ -286,7 +300,8 @@ def _run_leg(p: Path, side: Optional[str], opts: RunOptions, stem: str, rep: Tri
             unc = result.propagate(std={k: _std_value(v) for k, v in opts.uncertainty})
         step(STAGE_WRITE)
         files = write_outputs(result, opts.out, stem=stem, frame=opts.frame, projection=opts.projection,
-                              uncertainty=unc, plots=opts.plots, side=side)
+                              uncertainty=unc, plots=opts.plots, side=side,
+                              **(write_args(result, stem, side) if write_args else {}))
         rep.files += [str(f) for f in files]
         cyc = result_cycle(result, side)
         lead = f"{side}: " if side and opts.side is None and p.suffix.lower() == ".c3d" else ""

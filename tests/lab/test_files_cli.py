@@ -321,6 +321,13 @@ def test_run_with_uncertainty_bands(tmp_path, monkeypatch, capsys):
     assert not (tmp_path / "y").exists() or not any((tmp_path / "y").iterdir())
 
 
+def _pool_of_two(monkeypatch):
+    """``gidsym run``'s process pool with two worker processes (``--jobs`` is the Dask cluster's,
+    tests/lab/test_cohort.py; the stand-in readers reach the pool's workers by fork)."""
+    real = runner.run_many
+    monkeypatch.setattr(runner, "run_many", lambda paths, opts, jobs=1, progress=None: real(paths, opts, 2, progress))
+
+
 @pytest.mark.skipif(multiprocessing.get_start_method() != "fork",
                     reason="the stand-in readers reach worker processes by fork only")
 def test_run_folder_in_parallel_with_a_bad_trial(tmp_path, monkeypatch, capsys):
@@ -333,7 +340,8 @@ def test_run_folder_in_parallel_with_a_bad_trial(tmp_path, monkeypatch, capsys):
     (trials / "dumas").mkdir()
     (trials / "dumas" / "Segment.mat").write_bytes(b"")
     out = tmp_path / "out"
-    rc = cli.main(["run", "--preset", "lower_limb", str(trials), "-o", str(out), "--jobs", "2", "--no-plots"])
+    _pool_of_two(monkeypatch)
+    rc = cli.main(["run", "--preset", "lower_limb", str(trials), "-o", str(out), "--no-plots"])
     cap = capsys.readouterr()
     assert rc == 1
     assert sorted(p.name for p in out.iterdir()) == [f"{s}{x}" for s in ("a_left", "a_right", "b_left", "b_right",
@@ -356,7 +364,8 @@ def test_run_parallel_survives_a_dead_worker(tmp_path, monkeypatch, capsys):
     for nm in ("a.c3d", "b.c3d", "crash.c3d"):
         (trials / nm).write_bytes(b"")
     out = tmp_path / "out"
-    rc = cli.main(["run", "--preset", "lower_limb", str(trials), "-o", str(out), "--jobs", "2", "--no-plots"])
+    _pool_of_two(monkeypatch)
+    rc = cli.main(["run", "--preset", "lower_limb", str(trials), "-o", str(out), "--no-plots"])
     cap = capsys.readouterr()
     assert rc == 1
     assert "crash.c3d: crashed: exit code 3 in the C3D reader; no output of this trial written" in cap.err

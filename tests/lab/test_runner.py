@@ -114,14 +114,16 @@ def _stand_in(monkeypatch, crash=None, stage="read"):
 @fork_only
 @pytest.mark.parametrize("jobs", [1, 2])
 def test_a_crash_in_a_reader_is_reported_and_the_others_go_on(tmp_path, monkeypatch, capsys, jobs):
-    """The simulated crash (os.kill SIGSEGV in the stand-in reader): with --jobs 1 and 2 alike."""
+    """The simulated crash (os.kill SIGSEGV in the stand-in reader): with a pool of 1 and 2 workers alike."""
     _stand_in(monkeypatch, crash="b")
     trials = tmp_path / "trials"
     trials.mkdir()
     for nm in ("a.c3d", "b.c3d", "c.c3d", "d.c3d"):
         (trials / nm).write_bytes(b"")
     out = tmp_path / "out"
-    rc = cli.main(["run", "--preset", "lower_limb", str(trials), "-o", str(out), "--no-plots", "--jobs", str(jobs)])
+    real = runner.run_many  # the process pool with ``jobs`` workers (--jobs is the Dask cluster's: test_cohort.py)
+    monkeypatch.setattr(runner, "run_many", lambda paths, opts, **kw: real(paths, opts, jobs, kw.get("progress")))
+    rc = cli.main(["run", "--preset", "lower_limb", str(trials), "-o", str(out), "--no-plots"])
     cap = capsys.readouterr()
     assert rc == 1
     assert f"gidsym: error: {trials / 'b.c3d'}: crashed: signal 11 in the C3D reader" in cap.err
