@@ -24,7 +24,7 @@ run id in the part's metadata) and writes nothing: each leg's files are written 
 
 **The table** (:data:`COLUMNS`): one row per trial, side, joint, quantity (``force``,
 ``moment``, ``power``), component (``e1 e2 e3`` in the JCS, ``x y z`` in the ICS or a segment's
-SCS; ``""`` for power), recorded frame and gait cycle, with ``axes`` (the frame of the
+SCS; ``""`` for power), recorded frame and gait cycle, with ``coordinates`` (the frame of the
 components: ``jcs``, ``ics``, ``proximal``, ``distal``), ``time`` (s), ``percent`` (of the
 cycle), ``plated`` (the cycle's stance has a plate under it, :func:`gidsym.lab.outputs.cycle_on_plate`),
 ``value`` in ``unit`` (SI: N, N·m, W, not normalised; the wrench BY the proximal segment ON the
@@ -78,7 +78,7 @@ if TYPE_CHECKING:
 TABLE = "cohort.parquet"
 PART_SUFFIX = "_table.parquet"
 #: The table's columns, in order.
-COLUMNS = ("trial", "side", "joint", "quantity", "component", "axes", "frame", "time", "cycle", "plated", "percent",
+COLUMNS = ("trial", "side", "joint", "quantity", "component", "coordinates", "frame", "time", "cycle", "plated", "percent",
            "value", "unit", "body_mass", "height")
 #: Quantity → (unit, number of components).
 QUANTITIES = {"force": ("N", 3), "moment": ("N·m", 3), "power": ("W", 1)}
@@ -103,7 +103,7 @@ def schema() -> "pyarrow.Schema":
     """The pyarrow schema of the table (:data:`COLUMNS`)."""
     pa = _pa()
     s, f8 = pa.string(), pa.float64()
-    types = {"trial": s, "side": s, "joint": s, "quantity": s, "component": s, "axes": s, "frame": pa.int32(),
+    types = {"trial": s, "side": s, "joint": s, "quantity": s, "component": s, "coordinates": s, "frame": pa.int32(),
              "time": f8, "cycle": pa.int32(), "plated": pa.bool_(), "percent": f8, "value": f8, "unit": s,
              "body_mass": f8, "height": f8}
     return pa.schema([(c, types[c]) for c in COLUMNS])
@@ -170,7 +170,7 @@ def leg_table(result: Result, trial: str, side: Optional[str] = None, frame: str
         "joint": strings([j for _, j, _, _ in series]),
         "quantity": strings([q for _, _, q, _ in series]),
         "component": strings([comps[k] if q != "power" else "" for _, _, q, k in series]),
-        "axes": pa.array(np.full(S * R, frame, dtype=object), pa.string()),
+        "coordinates": pa.array(np.full(S * R, frame, dtype=object), pa.string()),
         "frame": np.tile(fr, S).astype(np.int32),
         "time": np.tile(t[fr], S),
         "cycle": np.tile(cyc, S).astype(np.int32),
@@ -481,8 +481,8 @@ def run_cohort(trials: Union[str, Path, Sequence[Union[str, Path]]], chain: Unio
     error; the others go on."""
     if not str(out):
         raise GidsymError("run_cohort: give the output folder, out=")
+    opts = _options(out, chain, process_options)
     items = [trials] if isinstance(trials, (str, Path)) else list(trials)
     paths = [p for x in items for p in runner.find_trials(Path(x))]
-    opts = _options(out, chain, process_options)
     bar = runner.Progress(len(paths)) if progress else None
     return run(paths, opts, client=client, scheduler=scheduler, jobs=jobs, resume=resume, progress=bar)

@@ -86,7 +86,7 @@ def cohort_curves(df: "pandas.DataFrame", quantity: str = "moment", points: int 
         raise GidsymError(f"the cohort table has no {quantity} rows")
     joints = tuple(str(j) for j in d["joint"].unique())
     comps = tuple(str(c) for c in d["component"].unique())
-    axes = ", ".join(str(a) for a in d["axes"].unique())
+    axes = ", ".join(str(a) for a in d["coordinates"].unique())
     x = np.linspace(0.0, 100.0, int(points))
     curves, labels, ncycles, plated_used, masses, left_out = [], [], [], [], [], []
     for (trial, side), g in d.groupby(["trial", "side"], sort=False):

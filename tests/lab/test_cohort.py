@@ -1,0 +1,275 @@
+"""Cohorts (issue 14): the tidy table of a leg against the Result's arrays and an independent
+time normalisation, the group curves, each trial written once per run (a worker of a local Dask
+cluster of two killed in the middle of a write, a late "zombie" attempt), ``--resume``, and
+``gidsym run --scheduler`` / ``gidsym report`` end to end.
+
+The cluster: ``LocalCluster(n_workers=2, threads_per_worker=1, processes=True)`` on 127.0.0.1,
+one for the module (closed at its end; its nannies restart a killed worker). The trials: copies
+of the toolbox's Lower_Limb_Gait folder (131 frames, real reader), numpy backend, no plots.
+"""
+
+from __future__ import annotations
+
+import base64
+import dataclasses
+import io
+import os
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from tests.helpers import DATA
+
+pytest.importorskip("dask.distributed", reason="the cohort extra (gidsym[cohort]) is not installed")
+pytest.importorskip("pyarrow", reason="the cohort extra (gidsym[cohort]) is not installed")
+
+from distributed.diagnostics.plugin import WorkerPlugin  # noqa: E402
+
+import gidsym  # noqa: E402
+from gidsym import cli  # noqa: E402
+from gidsym.lab import cohort, outputs, report, runner  # noqa: E402
+from gidsym.lab.synthetic import gait_result  # noqa: E402
+
+LOWER = DATA / "dumas_sample" / "Lower_Limb_Gait"
+needs_lower = pytest.mark.skipif(not LOWER.is_dir(), reason=f"no {LOWER}")
+
+
+# -- the table and the curves, no cluster --------------------------------------------------------
+def test_a_legs_rows_are_the_results_arrays_at_each_cycle_frame():
+    r = gait_result(body_mass=60.0, height=1.6, cycles=2, margin_s=0.3)
+    df = cohort.leg_table(r, "syn", "right").to_pandas()
+    t = np.asarray(r.time)
+    strikes = sorted(r.trial.events["Right Foot Strike"])
+    assert len(strikes) == 3  # two complete cycles
+    W, P = r.joint_wrench("jcs"), r.power()
+    joints = outputs.joint_names(r)
+    # the frames of each cycle, computed here from the events: the last frame at or before the
+    # strike to the first at or after the next one
+    expect = []
+    for k, (a, b) in enumerate(zip(strikes[:-1], strikes[1:])):
+        idx = [i for i in range(len(t)) if t[t <= a].max() <= t[i] <= t[t >= b].min()]
+        expect += [(i, k, 100 * (t[i] - a) / (b - a)) for i in idx]
+    inside = {i for i, _, _ in expect}
+    expect += [(i, -1, np.nan) for i in range(len(t)) if i not in inside]
+    expect.sort()
+    for ji, j in enumerate(joints):
+        for q, arr, comps in (("force", W["F"], ("e1", "e2", "e3")), ("moment", W["M"], ("e1", "e2", "e3")),
+                              ("power", P[:, :, None], ("",))):
+            for ci, c in enumerate(comps):
+                s = df[(df.joint == j) & (df.quantity == q) & (df.component == c)]
+                assert list(zip(s.frame, s.cycle)) == [(i, k) for i, k, _ in expect], (j, q, c)
+                np.testing.assert_allclose(s.percent, [p for _, _, p in expect], rtol=0, atol=1e-9)
+                np.testing.assert_array_equal(s.value, arr[s.frame.to_numpy(), ji, ci])
+                np.testing.assert_array_equal(s.time, t[s.frame.to_numpy()])
+                assert set(s.unit) == {cohort.QUANTITIES[q][0]}
+    assert len(df) == len(expect) * len(joints) * 7
+    assert set(df.trial) == {"syn"} and set(df.side) == {"right"} and set(df.coordinates) == {"jcs"}
+    assert set(df.body_mass) == {60.0} and set(df.height) == {1.6}
+    assert df[df.cycle >= 0].plated.all() and not df[df.cycle < 0].plated.any()
+
+
+def test_group_curves_are_the_time_normalised_curves_and_their_mean_and_sd():
+    """From the table alone: each trial side's curve equals gidsym.lab.outputs.cycle_curves of
+    its Result (time_normalise: interpolation in time, not in the table's percent), the mean
+    of its cycles; the band is numpy's mean ± SD (ddof 1) of those."""
+    import pandas as pd
+
+    ra = gait_result(body_mass=60.0, cycles=2, margin_s=0.3)
+    rb = gait_result(body_mass=80.0, margin_s=0.3)
+    df = pd.concat([cohort.leg_table(ra, "a", "right").to_pandas(), cohort.leg_table(rb, "b", "right").to_pandas()])
+    cycles_a = outputs.plate_cycles(ra)
+    assert len(cycles_a) == 2
+    ref_a = np.mean([outputs.cycle_curves(ra, "M", cycle=c) for c in cycles_a], axis=0)
+    ref_b = outputs.cycle_curves(rb, "M", cycle=0)
+    g = report.cohort_curves(df, "moment", per_kg=False)
+    assert g.labels == ["a right", "b right"] and g.cycles == [2, 1] and g.joints == ("ankle", "knee", "hip")
+    np.testing.assert_allclose(g.curves[0], ref_a, rtol=1e-10, atol=1e-10 * np.abs(ref_a).max())
+    np.testing.assert_allclose(g.curves[1], ref_b, rtol=1e-10, atol=1e-10 * np.abs(ref_b).max())
+    mean, sd = g.mean_sd()
+    np.testing.assert_allclose(mean, (ref_a + ref_b) / 2, rtol=1e-10, atol=1e-9)
+    np.testing.assert_allclose(sd, np.abs(ref_a - ref_b) / np.sqrt(2), rtol=1e-9, atol=1e-9)
+    per_kg = report.cohort_curves(df, "moment")  # every trial has a body mass: per kg by default
+    assert per_kg.unit == "N·m/kg"
+    np.testing.assert_allclose(per_kg.curves[1], ref_b / 80.0, rtol=1e-10, atol=1e-10)
+    power = report.cohort_curves(df, "power", per_kg=False)
+    np.testing.assert_allclose(power.curves[1][:, :, 0], outputs.cycle_curves(rb, "power", cycle=0),
+                               rtol=1e-10, atol=1e-9)
+
+
+# -- the cluster ---------------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def client():
+    from dask.distributed import Client, LocalCluster
+
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                           dashboard_address=None, silence_logs=40)
+    c = Client(cluster)
+    yield c
+    c.close()
+    cluster.close()
+
+
+def _trials(folder: Path, names) -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    for nm in names:
+        shutil.copytree(LOWER, folder / nm)
+    return folder
+
+
+def _opts(out: Path, **kw) -> runner.RunOptions:
+    return runner.RunOptions(out=str(out), backend="numpy", plots=False, **kw)
+
+
+def _hidden(out: Path):
+    return sorted(p.name for p in out.iterdir() if p.name.startswith("."))
+
+
+class Chaos(WorkerPlugin):
+    """On every worker (and on the one a nanny starts in place of a dead one): log each file set
+    committed (its names, one line) to ``log``; the first write of the whole cluster (the one that
+    creates ``marker``) kills its worker process after placing its second file."""
+
+    name = "gidsym-test-chaos"
+
+    def __init__(self, log: str, marker: str) -> None:
+        self.log, self.marker = log, marker
+
+    def setup(self, worker) -> None:
+        from gidsym import _fs
+
+        self.real = real = _fs._write_set
+        log, marker = self.log, self.marker
+
+        def write_set(out, files, dir_fd):
+            try:
+                os.close(os.open(marker, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+                first = True
+            except FileExistsError:
+                first = False
+            if first:
+                placed, replace = [], os.replace
+
+                def dying_replace(src, dst):
+                    replace(src, dst)
+                    if not Path(dst).name.startswith(_fs.JOURNAL_PREFIX):
+                        placed.append(dst)
+                        if len(placed) == 2:
+                            os._exit(1)  # killed mid-write: a journal, two files placed, temporaries
+
+                _fs.os.replace = dying_replace
+            real(out, files, dir_fd)
+            with open(log, "a") as f:
+                f.write(" ".join(sorted(files)) + "\n")
+
+        _fs._write_set = write_set
+
+    def teardown(self, worker) -> None:
+        from gidsym import _fs
+
+        _fs._write_set = self.real
+
+
+@needs_lower
+def test_a_worker_killed_mid_write_is_retried_and_each_trial_is_written_once(client, tmp_path):
+    trials = _trials(tmp_path / "trials", ["s1", "s2", "s3", "s4"])
+    (trials / "broken").mkdir()
+    (trials / "broken" / "Segment.mat").write_bytes(b"not a mat file")
+    out = tmp_path / "out"
+    log, marker = tmp_path / "commits.log", tmp_path / "killed"
+    client.register_plugin(Chaos(str(log), str(marker)))
+    try:
+        stream = io.StringIO()
+        done = cohort.run(runner.find_trials(trials), _opts(out), client=client,
+                          progress=runner.Progress(5, stream=stream))
+    finally:
+        client.unregister_worker_plugin(Chaos.name)
+    assert marker.exists()  # a worker did die in the middle of a write
+    by = {r.stem: r for r in done.reports}
+    assert by["broken"].error and "Segment.mat" in by["broken"].error  # reported by name, the others finish
+    assert all(by[s].error is None for s in ("s1", "s2", "s3", "s4")), [r.error for r in done.reports]
+    sets = sorted(log.read_text().splitlines())
+    assert sets == sorted(f"{s}.csv {s}.sto {s}_notes.txt {s}_table.parquet" for s in ("s1", "s2", "s3", "s4"))
+    assert _hidden(out) == []  # no temporary, backup or journal left
+    assert sorted(p.name for p in out.iterdir()) == sorted(
+        [f"{s}{x}" for s in ("s1", "s2", "s3", "s4") for x in (".csv", ".sto", "_notes.txt", "_table.parquet")]
+        + ["cohort.parquet"])
+    df = gidsym.read_cohort(out)
+    assert sorted(df.trial.unique()) == ["s1", "s2", "s3", "s4"] and done.rows == len(df)
+    one = df[df.trial == "s1"].drop(columns="trial").reset_index(drop=True)
+    for s in ("s2", "s3", "s4"):  # the same input: the same rows
+        assert one.equals(df[df.trial == s].drop(columns="trial").reset_index(drop=True))
+    lines = stream.getvalue().splitlines()
+    assert len(lines) == 5 and lines[-1].startswith("[##############################] 5/5")
+    assert sum("broken failed" in x for x in lines) == 1
+
+
+@needs_lower
+def test_an_attempt_that_finishes_late_writes_nothing(tmp_path):
+    """A "zombie" attempt (cut off from the scheduler, its task done again elsewhere) finds its
+    leg written by this run under the folder's lock and leaves the files as they are."""
+    trials = _trials(tmp_path / "trials", ["z"])
+    out = tmp_path / "out"
+    opts = _opts(out)
+    run = cohort.RunRecord(id="0123456789abcdef", settings=cohort.settings_digest(opts))
+    first = cohort._trial_task(str(trials / "z"), "z", opts, run)
+    assert first.report.error is None and first.parts == ["z_table.parquet"]
+    before = {p.name: (p.stat().st_ino, p.stat().st_mtime_ns) for p in out.iterdir()}
+    late = cohort._trial_task(str(trials / "z"), "z", opts, run)
+    assert late.report.error is None and late.parts == ["z_table.parquet"]
+    assert {p.name: (p.stat().st_ino, p.stat().st_mtime_ns) for p in out.iterdir()} == before
+    again = cohort._trial_task(str(trials / "z"), "z", opts, dataclasses.replace(run, id="fedcba9876543210"))
+    assert again.parts == ["z_table.parquet"]  # another run writes them again
+    assert (out / "z.csv").stat().st_ino != before["z.csv"][0]
+
+
+@needs_lower
+def test_resume_skips_trials_with_the_same_input_and_settings(client, tmp_path):
+    trials = _trials(tmp_path / "trials", ["r1", "r2"])
+    out = tmp_path / "out"
+    opts = _opts(out)
+    paths = runner.find_trials(trials)
+    cohort.run(paths, opts, client=client)
+    inode = {p.name: p.stat().st_ino for p in out.iterdir()}
+    rows = len(gidsym.read_cohort(out))
+    same = cohort.run(paths, opts, client=client, resume=True)
+    assert same.resumed == ["r1", "r2"] and same.rows == rows
+    assert {p.name: p.stat().st_ino for p in out.iterdir() if p.name != "cohort.parquet"} == {
+        k: v for k, v in inode.items() if k != "cohort.parquet"}
+    (trials / "r2" / "Readme.txt").write_text("edited")  # r2's input content changed
+    changed = cohort.run(paths, opts, client=client, resume=True)
+    assert changed.resumed == ["r1"] and (out / "r2.csv").stat().st_ino != inode["r2.csv"]
+    other = cohort.run(paths, dataclasses.replace(opts, cutoff_hz=4.0), client=client, resume=True)
+    assert other.resumed == [] and other.rows == rows  # a setting changed: every trial again, the table rebuilt
+    assert _hidden(out) == []
+
+
+@needs_lower
+def test_gidsym_run_scheduler_then_report(client, tmp_path, capsys):
+    trials = _trials(tmp_path / "trials", ["c1", "c2"])
+    out = tmp_path / "out"
+    rc = cli.main(["run", str(trials), "-o", str(out), "--scheduler", client.scheduler.address, "--backend", "numpy",
+                   "--no-plots"])
+    cap = capsys.readouterr()
+    assert rc == 0, cap.err
+    assert f"cohort table: {out / 'cohort.parquet'} (" in cap.out and "2 trials)" in cap.out
+    assert "[##############################] 2/2" in cap.err  # progress on stderr
+    assert cli.main(["report", str(out)]) == 0
+    written = capsys.readouterr().out.split()
+    assert sorted(Path(p).name for p in written) == ["cohort_force.png", "cohort_moment.png", "cohort_power.png",
+                                                     "cohort_report.html"]
+    page = (out / "cohort_report.html").read_text()
+    images = re.findall(r'src="data:image/png;base64,([A-Za-z0-9+/=]+)"', page)
+    assert len(images) == 3 and all(base64.b64decode(b).startswith(b"\x89PNG\r\n\x1a\n") for b in images)
+    assert not re.search(r'(src|href)="(?!data:)', page)  # nothing to fetch: self-contained
+    assert "c1 right" in page and "c2 right" in page
+    rc = cli.main(["run", str(trials), "-o", str(out), "--scheduler", "tcp://127.0.0.1:9", "--jobs", "2"])
+    assert rc == 2 and "either --jobs N" in capsys.readouterr().err
+
+
+def test_run_cohort_checks_its_options(tmp_path):
+    with pytest.raises(gidsym.GidsymError, match="unknown option.*cut_off"):
+        gidsym.run_cohort(tmp_path, out=tmp_path / "o", cut_off=6.0)
+    with pytest.raises(gidsym.GidsymError, match="no cohort table here"):
+        gidsym.read_cohort(tmp_path)
