@@ -20,7 +20,10 @@ others go on). A first attempt killed while writing left a journal: the next wri
 folder (the retry's) rolls it back under the folder's lock before writing, and no temporary
 of those names is left (:mod:`gidsym._fs`). A first attempt that was only cut off and finishes
 late (a "zombie") finds, under the same lock, the leg's part already written by this run (its
-run id in the part's metadata) and writes nothing: each leg's files are written once per run.
+run id in the part's metadata) and writes nothing: each leg's files are written once per run
+(on a file system without ``flock`` the check and the write are not one step: a late attempt
+may then write the same files again, atomically). Temporaries of a write killed before its
+journal existed, of a trial that no retry wrote, are removed by the next write of those names.
 
 **The table** (:data:`COLUMNS`): one row per trial, side, joint, quantity (``force``,
 ``moment``, ``power``), component (``e1 e2 e3`` in the JCS, ``x y z`` in the ICS or a segment's
@@ -359,7 +362,7 @@ class CohortRun:
 @contextmanager
 def dask_client(client: Any = None, scheduler: Optional[str] = None, jobs: int = 1) -> Iterator[Any]:
     """``client`` as given; else a client of the scheduler at ``scheduler``; else of a new local
-    cluster of ``jobs`` worker processes (one thread each, 127.0.0.1, no dashboard), closed at
+    cluster of ``jobs`` worker processes (one thread each, 127.0.0.1, its HTTP port any free one), closed at
     the end."""
     if client is not None:
         yield client
@@ -381,17 +384,15 @@ def dask_client(client: Any = None, scheduler: Optional[str] = None, jobs: int =
     if jobs < 1:
         raise GidsymError(f"--jobs {jobs}: expected a number of worker processes >= 1")
     with LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True, host="127.0.0.1",
-                      dashboard_address=None, silence_logs=logging.ERROR) as cluster, Client(cluster) as c:
+                      dashboard_address="127.0.0.1:0", silence_logs=logging.ERROR) as cluster, Client(cluster) as c:
         yield c
 
 
 def _crash_text(e: BaseException) -> str:
     if type(e).__name__ == "KilledWorker":
-        import dask
-
-        n = int(dask.config.get("distributed.scheduler.allowed-failures", 3)) + 1
-        return (f"crashed: the Dask worker running it died, {n} times (a reader or a compiled library crashing, out "
-                "of memory, killed); its interrupted writes are rolled back by the next write into the folder")
+        return ("crashed: every Dask worker that ran it died (a reader or a compiled library crashing, out of memory, "
+                "killed), as many times as the scheduler's allowed-failures let it retry; any interrupted write of "
+                "its outputs was rolled back")
     return f"failed on the cluster: {type(e).__name__}: {e}"
 
 

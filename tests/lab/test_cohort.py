@@ -104,7 +104,7 @@ def client():
     from dask.distributed import Client, LocalCluster
 
     cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                           dashboard_address=None, silence_logs=40)
+                           dashboard_address="127.0.0.1:0", silence_logs=40)
     c = Client(cluster)
     yield c
     c.close()
@@ -203,6 +203,45 @@ def test_a_worker_killed_mid_write_is_retried_and_each_trial_is_written_once(cli
     lines = stream.getvalue().splitlines()
     assert len(lines) == 5 and lines[-1].startswith("[##############################] 5/5")
     assert sum("broken failed" in x for x in lines) == 1
+
+
+class CrashingReader(WorkerPlugin):
+    """The toolbox reader of every worker kills its process on a trial named ``crash``."""
+
+    name = "gidsym-test-crashing-reader"
+
+    def setup(self, worker) -> None:
+        self.real = real = runner.read_dumas_mat
+
+        def read(path):
+            if Path(path).name == "crash":
+                os._exit(11)
+            return real(path)
+
+        runner.read_dumas_mat = read
+
+    def teardown(self, worker) -> None:
+        runner.read_dumas_mat = self.real
+
+
+@needs_lower
+def test_a_trial_that_kills_every_worker_is_reported_and_the_others_finish(client, tmp_path):
+    trials = _trials(tmp_path / "trials", ["ok", "crash"])
+    out = tmp_path / "out"
+    scheduler = client.cluster.scheduler  # in this process: give up after the first death, not the fourth
+    allowed, scheduler.allowed_failures = scheduler.allowed_failures, 0
+    client.register_plugin(CrashingReader())
+    try:
+        done = cohort.run(runner.find_trials(trials), _opts(out), client=client)
+    finally:
+        client.unregister_worker_plugin(CrashingReader.name)
+        scheduler.allowed_failures = allowed
+    by = {r.stem: r for r in done.reports}
+    assert by["crash"].error.startswith("crashed: every Dask worker that ran it died"), by["crash"].error
+    assert by["ok"].error is None
+    assert sorted(gidsym.read_cohort(out).trial.unique()) == ["ok"]
+    assert _hidden(out) == [] and not any(p.name.startswith("crash") for p in out.iterdir())
+    assert runner.summarise(done.reports)[1] == [f"gidsym: error: {trials / 'crash'}: {by['crash'].error}"]
 
 
 @needs_lower
