@@ -66,6 +66,7 @@ def ceiling(n: int = 4_000_000, repeat: int = 3) -> float:
 def measure(paths, backend: str, repeat: int, work: Path) -> Tuple[Dict[int, float], Dict[int, float]]:
     """(start-up s, best run s) per number of workers, 1 and 2: both clusters started first, then
     their runs interleaved (1, 2, 1, 2...) so that a change of the machine's load falls on both."""
+    import dask
     from dask.distributed import Client, LocalCluster
 
     startup: Dict[int, float] = {}
@@ -74,6 +75,7 @@ def measure(paths, backend: str, repeat: int, work: Path) -> Tuple[Dict[int, flo
         clients = {}
         for jobs in (1, 2):
             t0 = time.perf_counter()
+            stack.enter_context(dask.config.set(cohort.LOCAL_SCHEDULER))  # as gidsym run --jobs
             cluster = stack.enter_context(LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True,
                                                        host="127.0.0.1", dashboard_address="127.0.0.1:0", silence_logs=40))
             clients[jobs] = stack.enter_context(Client(cluster))

@@ -16,7 +16,10 @@ a cluster of several machines).
 
 **A worker that dies.** Dask gives its task to another worker (up to the scheduler's
 ``allowed-failures``, 3 by default; then the trial is reported ``crashed`` by name and the
-others go on). A first attempt killed while writing left a journal: the next write into the
+others go on). The client keeps as many trials in flight as the cluster has threads, so a
+worker holds only the trial it runs: Dask counts a death against every task on the worker, and
+a trial that crashes its workers must not use up the retries of trials queued behind it. A
+first attempt killed while writing left a journal: the next write into the
 folder (the retry's) rolls it back under the folder's lock before writing, and no temporary
 of those names is left (:mod:`gidsym._fs`). A first attempt that was only cut off and finishes
 late (a "zombie") finds, under the same lock, the leg's part already written by this run (its
@@ -70,7 +73,7 @@ from ..errors import GidsymError
 from ..model.chain import Chain
 from . import runner
 from .events import gait_cycles
-from .outputs import axis_labels, cycle_on_plate, joint_names, joint_power, joint_wrench
+from .outputs import axis_labels, body_mass, cycle_on_plate, joint_names, joint_power, joint_wrench
 from .process import Result
 
 if TYPE_CHECKING:
@@ -154,7 +157,7 @@ def leg_table(result: Result, trial: str, side: Optional[str] = None, frame: str
     fr, cyc, pct, plated = cycle_rows(result, side)
     t = np.asarray(result.time, dtype=float)
     R = fr.size
-    mass = result.trial.body_mass
+    mass = body_mass(result)  # None (NaN) unless finite and > 0
     height = result.trial.height
     series = [(i, j, q, k) for i, j in enumerate(joint_names(result)) for q, (_, nk) in QUANTITIES.items()
               for k in range(nk)]
@@ -359,11 +362,16 @@ class CohortRun:
     resumed: List[str] = field(default_factory=list)
 
 
+#: The local cluster's scheduler: no task queued on a worker behind the one it runs (with
+#: :func:`run`'s trials in flight limited to the cluster's threads).
+LOCAL_SCHEDULER = {"distributed.scheduler.worker-saturation": 1.0}
+
+
 @contextmanager
 def dask_client(client: Any = None, scheduler: Optional[str] = None, jobs: int = 1) -> Iterator[Any]:
     """``client`` as given; else a client of the scheduler at ``scheduler``; else of a new local
-    cluster of ``jobs`` worker processes (one thread each, 127.0.0.1, its HTTP port any free one), closed at
-    the end."""
+    cluster of ``jobs`` worker processes (one thread each, 127.0.0.1, its HTTP port any free one,
+    :data:`LOCAL_SCHEDULER`), closed at the end."""
     if client is not None:
         yield client
         return
@@ -383,9 +391,20 @@ def dask_client(client: Any = None, scheduler: Optional[str] = None, jobs: int =
         return
     if jobs < 1:
         raise GidsymError(f"--jobs {jobs}: expected a number of worker processes >= 1")
-    with LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True, host="127.0.0.1",
-                      dashboard_address="127.0.0.1:0", silence_logs=logging.ERROR) as cluster, Client(cluster) as c:
+    import dask
+
+    with dask.config.set(LOCAL_SCHEDULER), LocalCluster(
+            n_workers=jobs, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address="127.0.0.1:0",
+            silence_logs=logging.ERROR) as cluster, Client(cluster) as c:
         yield c
+
+
+def _slots(client: Any) -> int:
+    """The number of threads of the cluster's workers now (at least 1)."""
+    try:
+        return max(1, sum(client.nthreads().values()))
+    except (OSError, ValueError):
+        return 1
 
 
 def _crash_text(e: BaseException) -> str:
@@ -411,10 +430,21 @@ def run(paths: Sequence[Path], opts: runner.RunOptions, client: Any = None, sche
     with dask_client(client, scheduler, jobs) as c:
         from dask.distributed import as_completed
 
-        futures = {c.submit(_trial_task, str(p), s, opts, record, key=f"gidsym-trial-{s}-{record.id}", pure=False):
-                   (str(p), s) for p, s in zip(paths, stems)}
-        for fut in as_completed(list(futures)):
-            path, stem = futures[fut]
+        todo = [(str(p), s) for p, s in zip(paths, stems)]
+        futures: Dict[Any, Tuple[str, str]] = {}
+
+        def submit() -> Any:
+            path, stem = todo.pop(0)
+            fut = c.submit(_trial_task, path, stem, opts, record, key=f"gidsym-trial-{stem}-{record.id}", pure=False)
+            futures[fut] = (path, stem)
+            return fut
+
+        # as many trials in flight as the cluster has threads: a worker holds only the trial it runs, so a
+        # trial that kills its worker counts against no other trial's retries (Dask counts a death
+        # against every task on the worker)
+        running = as_completed([submit() for _ in range(min(len(todo), _slots(c)))])
+        for fut in running:
+            path, stem = futures.pop(fut)
             try:
                 o = fut.result()
             except Exception as e:  # the worker died too often, the cluster went away: this trial only
@@ -422,6 +452,8 @@ def run(paths: Sequence[Path], opts: runner.RunOptions, client: Any = None, sche
             outcomes[path] = o
             if progress:
                 progress.step(f"{stem} {'failed' if o.report.error else 'unchanged' if o.resumed else 'done'}")
+            while todo and len(futures) < _slots(c):
+                running.add(submit())
     recover(out)  # journals of attempts that died and were not retried
     ordered = [outcomes[str(p)] for p in paths]
     rows = write_table(out, [part for o in ordered for part in o.parts], record)

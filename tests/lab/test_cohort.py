@@ -101,10 +101,12 @@ def test_group_curves_are_the_time_normalised_curves_and_their_mean_and_sd():
 # -- the cluster ---------------------------------------------------------------------------------
 @pytest.fixture(scope="module")
 def client():
+    import dask
     from dask.distributed import Client, LocalCluster
 
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                           dashboard_address="127.0.0.1:0", silence_logs=40)
+    with dask.config.set(cohort.LOCAL_SCHEDULER):  # as gidsym run --jobs: no trial queued behind another
+        cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                               dashboard_address="127.0.0.1:0", silence_logs=40)
     c = Client(cluster)
     yield c
     c.close()
