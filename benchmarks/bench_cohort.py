@@ -24,7 +24,7 @@ import tempfile
 import time
 from contextlib import ExitStack
 from pathlib import Path
-from typing import Dict, Tuple
+from typing import Dict, List, Tuple
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -37,6 +37,7 @@ DEFAULT_TRIAL = ROOT.parent / "shared" / "data" / "dumas_sample" / "Lower_Limb_G
 def _warm() -> None:
     import matplotlib.backends.backend_agg  # noqa: F401
     import scipy.interpolate  # noqa: F401
+    import scipy.io  # noqa: F401
     import scipy.signal  # noqa: F401
 
     import gidsym.lab.cohort  # noqa: F401
@@ -63,14 +64,14 @@ def ceiling(n: int = 4_000_000, repeat: int = 3) -> float:
     return 2 * one / two
 
 
-def measure(paths, backend: str, repeat: int, work: Path) -> Tuple[Dict[int, float], Dict[int, float]]:
-    """(start-up s, best run s) per number of workers, 1 and 2: both clusters started first, then
-    their runs interleaved (1, 2, 1, 2...) so that a change of the machine's load falls on both."""
+def measure(paths, backend: str, repeat: int, work: Path) -> Tuple[Dict[int, float], Dict[int, List[float]]]:
+    """(start-up s, every run's s) per number of workers, 1 and 2: both clusters started first,
+    then their runs interleaved (1, 2, 1, 2...) so that a change of the machine's load falls on both."""
     import dask
     from dask.distributed import Client, LocalCluster
 
     startup: Dict[int, float] = {}
-    best = {1: float("inf"), 2: float("inf")}
+    runs: Dict[int, List[float]] = {1: [], 2: []}
     with ExitStack() as stack:
         clients = {}
         for jobs in (1, 2):
@@ -86,12 +87,12 @@ def measure(paths, backend: str, repeat: int, work: Path) -> Tuple[Dict[int, flo
                 out = work / f"out-{jobs}-{k}"
                 t1 = time.perf_counter()
                 done = cohort.run(paths, runner.RunOptions(out=str(out), backend=backend), client=clients[jobs])
-                best[jobs] = min(best[jobs], time.perf_counter() - t1)
+                runs[jobs].append(time.perf_counter() - t1)
                 bad = [r for r in done.reports if r.error]
                 if bad:
                     raise SystemExit(f"{bad[0].path}: {bad[0].error}")
-                print(f"    run {k + 1}, {jobs} worker(s): {time.perf_counter() - t1:.2f} s", flush=True)
-    return startup, best
+                print(f"    run {k + 1}, {jobs} worker(s): {runs[jobs][-1]:.2f} s", flush=True)
+    return startup, runs
 
 
 def main(argv=None) -> int:
@@ -112,12 +113,14 @@ def main(argv=None) -> int:
             (shutil.copy if a.trial.is_file() else shutil.copytree)(a.trial, dst)
         paths = runner.find_trials(folder)
         print(f"{len(paths)} trials ({a.trial.name}), backend {a.backend}, plots on, best of {a.repeat}")
-        startup, best = measure(paths, a.backend, a.repeat, work)
+        startup, runs = measure(paths, a.backend, a.repeat, work)
+        best = {j: min(t) for j, t in runs.items()}
         rates = {j: 60.0 * len(paths) / best[j] for j in best}
         for j in (1, 2):
             print(f"  --jobs {j}: {best[j]:7.2f} s, {rates[j]:7.1f} trials/min  (cluster start-up and warm-up "
                   f"{startup[j]:.1f} s, not counted)")
-        print(f"  speed-up with 2 workers: {rates[2] / rates[1]:.2f}x; the machine's ceiling now (a CPU loop in 2 "
+        print("  speed-up of each interleaved pair: " + ", ".join(f"{x / y:.2f}x" for x, y in zip(runs[1], runs[2])))
+        print(f"  speed-up with 2 workers (best of each): {rates[2] / rates[1]:.2f}x; the machine's ceiling now (a CPU loop in 2 "
               f"processes vs 1): {ceiling():.2f}x")
     return 0
 
