@@ -314,3 +314,22 @@ def test_run_cohort_checks_its_options(tmp_path):
         gidsym.run_cohort(tmp_path, out=tmp_path / "o", cut_off=6.0)
     with pytest.raises(gidsym.GidsymError, match="no cohort table here"):
         gidsym.read_cohort(tmp_path)
+
+
+@needs_lower
+def test_run_cohort_on_its_own_local_cluster_leaves_no_process(tmp_path, capsys):
+    """client=None: a local cluster of ``jobs`` workers, started and closed by run_cohort; a
+    gidsym.Chain given is saved for the workers beside the outputs."""
+    import multiprocessing
+
+    trials = _trials(tmp_path / "trials", ["own"])
+    out = tmp_path / "out"
+    chain = gidsym.lower_limb(body_mass=90.0)
+    before = set(multiprocessing.active_children())  # the module's cluster, when it runs
+    done = gidsym.run_cohort(trials, chain=chain, out=out, jobs=1, backend="numpy", plots=False, progress=True)
+    assert [r.error for r in done.reports] == [None]
+    assert gidsym.Chain.load(out / "cohort_chain.toml").to_toml() == chain.to_toml()
+    assert "[##############################] 1/1 own done" in capsys.readouterr().err
+    assert set(multiprocessing.active_children()) <= before
+    df = gidsym.read_cohort(out / "cohort.parquet")
+    assert len(df) == done.rows and set(df.trial) == {"own"}
