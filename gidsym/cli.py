@@ -196,7 +196,7 @@ def _run_cohort(args: argparse.Namespace, paths: List[Path], opts: Any) -> int:
 
     if args.scheduler and args.jobs is not None:
         raise GidsymError("give either --jobs N (a local cluster) or --scheduler ADDRESS (an existing one), not both")
-    done = cohort.run(paths, opts, scheduler=args.scheduler, jobs=args.jobs or 1, resume=args.resume,
+    done = cohort.run(paths, opts, scheduler=args.scheduler, jobs=1 if args.jobs is None else args.jobs, resume=args.resume,
                       progress=runner.Progress(len(paths)))
     out, err = runner.summarise(done.reports)
     for line in out:
