@@ -19,6 +19,7 @@ from .lab import Load, Result, Trial, read_c3d, read_dumas_mat
 from .lab import process
 from .lab.plots import plot_band, plot_bands
 from . import datasets as datasets  # the shipped trials: gidsym.datasets.walk() (re-exported)
+from .lab.cohort import read_cohort, run_cohort
 
 __version__ = "0.1.0"
 
@@ -30,4 +31,5 @@ __all__ = [
     "plot_band", "plot_bands", "propagate",
     "jvp", "value_and_gradient", "vjp",
     "DataError", "Load", "Result", "Trial", "process", "read_c3d", "read_dumas_mat",
+    "read_cohort", "run_cohort",
 ]
