@@ -205,6 +205,19 @@ def _check_point(key: str, p: Any, err: Any) -> None:
     extra = sorted(set(p) - allowed - {"fallback"})
     if extra:
         raise err(f"unknown field(s) {extra} for a {kind} point (expected {sorted(allowed)})")
+    for f in ("marker", "offset", "toward", "chord", "joint", "wand", "landmark", "cluster", "frame", "origin"):
+        if f in p and not isinstance(p[f], str):
+            raise err(f"{f!r}: expected a point or marker name, got {p[f]!r}")
+    for f in ("width", "rotation"):
+        if f in p and not isinstance(p[f], str):
+            raise err(f"{f!r}: expected a measurement name, got {p[f]!r}")
+    if "score" in p and not (isinstance(p["score"], list) and all(isinstance(x, str) for x in p["score"])):
+        raise err("score: expected [PROXIMAL_CLUSTER, DISTAL_CLUSTER] (cluster names)")
+    if "{S}" not in key:
+        for v in _names(p):
+            if "{S}" in v:
+                raise err(f"{v!r} has {{S}} (one per side), but the point's name has none: name it \"{{S}}{key}\" "
+                          "or use R/L names")
     if "fallback" in p and not isinstance(p["fallback"], str):
         raise err("fallback: expected a point or marker name (used when a marker of this point is not in the trial)")
     if kind == "midpoint" and not (isinstance(p["midpoint"], list) and len(p["midpoint"]) >= 2
@@ -231,6 +244,14 @@ def _check_point(key: str, p: Any, err: Any) -> None:
                 raise err(f"offset: field {f!r} missing")
 
 
+def _names(p: Dict[str, Any]) -> List[str]:
+    """The strings of a point's fields (names of points, markers, clusters, measurements)."""
+    out: List[str] = []
+    for v in p.values():
+        out += [x for x in (v if isinstance(v, list) else [v]) if isinstance(x, str)]
+    return out
+
+
 def _check_segment(name: str, sg: Any, err: Any) -> None:
     if not isinstance(sg, dict):
         raise err("expected a table")
@@ -242,6 +263,8 @@ def _check_segment(name: str, sg: Any, err: Any) -> None:
             raise err(f"field {f!r} missing")
     if not isinstance(sg["origin"], str):
         raise err("origin: expected a point or marker name")
+    if name == "pelvis" and "{S}" in sg["origin"]:
+        raise err(f"origin: {sg['origin']!r} has {{S}} (one per side), but the pelvis is one for both", "origin")
     axes = []
     for f in ("primary", "secondary"):
         d = sg[f]
@@ -252,6 +275,12 @@ def _check_segment(name: str, sg: Any, err: Any) -> None:
             raise err(f"{f}: axis {d['axis']!r} needs a side; the pelvis is one for both", f)
         if not (("from" in d and "to" in d) or (("segment" in d or "cluster" in d) and d.get("along") in AXES)):
             raise err(f"{f}: expected from/to points, segment/along or cluster/along", f)
+        for k in ("from", "to", "cluster"):
+            if k in d and not isinstance(d[k], str):
+                raise err(f"{f}: {k!r}: expected a {'cluster' if k == 'cluster' else 'point or marker'} name, "
+                          f"got {d[k]!r}", f)
+            if name == "pelvis" and k in d and "{S}" in d[k]:
+                raise err(f"{f}: {d[k]!r} has {{S}} (one per side), but the pelvis is one for both: use R/L names", f)
         if "segment" in d and d["segment"] not in SEGMENTS:
             raise err(f"{f}: segment {d['segment']!r}: expected one of {list(SEGMENTS)}", f)
         axes.append(d["axis"].lstrip("-").replace("lateral", "Z").replace("medial", "Z"))

@@ -226,6 +226,19 @@ secondary = { axis = "Z", segment = "shank", along = "Z" }
     ('name = "t"', 'name = "t"\nunits = "mm"', r"f\.toml:2: unknown top-level key\(s\) \['units'\]"),
     ("origin = \"{S}KJC\"\n", "origin = \"{S}KJC\"\nrotate = [{ axis = \"Y\", angle = \"Twist\" }]\n",
      r"f\.toml:1[0-9]: segment 'shank': rotation angle 'Twist' is no measurement"),
+    # wrong types where a point or marker name is expected (was a bare TypeError, no file or line)
+    ('primary = { axis = "X", from = "{S}HEE", to = "{S}TOE" }', 'primary = { axis = "X", from = "{S}HEE", to = 5 }',
+     r"f\.toml:22: segment 'foot': primary: 'to': expected a point or marker name, got 5"),
+    ('"{S}KJC" = { midpoint = ["{S}KNE", "{S}KNM"] }', '"{S}KJC" = { offset = 7, toward = "{S}KNM", distance = 1.0 }',
+     r"f\.toml:6: point '\{S\}KJC': 'offset': expected a point or marker name, got 7"),
+    ('"{S}KJC" = { midpoint = ["{S}KNE", "{S}KNM"] }',
+     '"{S}KJC" = { chord = "{S}KNE", joint = "{S}HJC", wand = "{S}THI", width = 60 }',
+     r"f\.toml:6: point '\{S\}KJC': 'width': expected a measurement name, got 60"),
+    # {S} (one per side) in what is common to both sides (was: the file, without line nor segment)
+    ('secondary = { axis = "X", from = "MPSI", to = "MASI" }', 'secondary = { axis = "X", from = "{S}PSI", to = "MASI" }',
+     r"f\.toml:11: segment 'pelvis': secondary: '\{S\}PSI' has \{S\} \(one per side\), but the pelvis is one for both"),
+    ('MASI = { midpoint = ["LASI", "RASI"] }', 'MASI = { midpoint = ["LASI", "{S}ASI"] }',
+     r"f\.toml:3: point 'MASI': '\{S\}ASI' has \{S\} \(one per side\), but the point's name has none"),
 ])
 def test_bad_markerset_file_one_clear_error(tmp_path, old, new, match):
     assert old in GOOD
