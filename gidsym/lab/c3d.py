@@ -82,6 +82,13 @@ def clear_cache() -> None:
     _CACHE.clear()
 
 
+def _own_dicts(state: Dict[str, Any]) -> Dict[str, Any]:
+    """A parse's attributes with dicts of their own (``points`` copied, ``params`` deep-copied):
+    a reading that adds a point or changes a parameter leaves the kept parse alone; the arrays
+    stay shared (read-only)."""
+    return {**state, "points": dict(state["points"]), "params": copy.deepcopy(state["params"])}
+
+
 class C3DFile:
     """The parts of a C3D file the trial needs, validated, in SI.
 
@@ -100,7 +107,7 @@ class C3DFile:
         hit = _CACHE.get(key)
         if hit is not None and hit[0] == raw:
             _CACHE.move_to_end(key)
-            self.__dict__.update(hit[1])
+            self.__dict__.update(_own_dicts(hit[1]))
             return
         check_size(self.path)
         self._parse()
@@ -110,7 +117,8 @@ class C3DFile:
         size = len(raw) + self.analogs.nbytes + sum(a.nbytes for a in self.points.values())
         _CACHE.pop(key, None)
         if size <= CACHE_BYTES:
-            _CACHE[key] = (raw, {k: v for k, v in self.__dict__.items() if k not in ("path", "plate_notes")}, size)
+            _CACHE[key] = (raw, _own_dicts({k: v for k, v in self.__dict__.items() if k not in ("path", "plate_notes")}),
+                           size)
         while len(_CACHE) > CACHE_SIZE or sum(e[2] for e in _CACHE.values()) > CACHE_BYTES:
             _CACHE.popitem(last=False)
 

@@ -175,6 +175,24 @@ def test_the_c3d_parse_is_kept_for_the_same_bytes_only(tmp_path):
 
 
 @pytest.mark.skipif(not WALK.is_file(), reason=f"{WALK} is absent (the Kinetics Toolkit sample)")
+def test_a_reading_that_changes_its_dicts_leaves_the_kept_parse_alone(tmp_path):
+    # the points and params dicts were the kept parse's own: a virtual marker added to one
+    # reading, or a PROCESSING value changed, appeared in every later reading of the file
+    c3dmod.clear_cache()
+    first = c3dmod.C3DFile(WALK)
+    first.points["VIRT"] = np.zeros((first.T, 3))
+    first.params["PROCESSING"] = {"RKneeWidth": {"value": [1.0]}}
+    again = c3dmod.C3DFile(WALK)
+    again.points.pop("RTIO")
+    again.params.clear()
+    third = c3dmod.C3DFile(WALK)
+    assert "VIRT" not in third.points and "RTIO" in third.points
+    assert third.params["PROCESSING"]["RKneeWidth"]["value"] != [1.0]
+    assert third.points["RTIO"] is first.points["RTIO"]  # still kept: the arrays are shared (read-only)
+    c3dmod.clear_cache()
+
+
+@pytest.mark.skipif(not WALK.is_file(), reason=f"{WALK} is absent (the Kinetics Toolkit sample)")
 def test_a_file_beyond_the_cache_budget_is_not_kept(monkeypatch):
     c3dmod.clear_cache()
     monkeypatch.setattr(c3dmod, "CACHE_BYTES", WALK.stat().st_size)  # less than the bytes and the arrays
