@@ -20,7 +20,7 @@ A marker-set file says, per segment (``pelvis``, ``thigh``, ``shank``, ``foot``)
     rotate = [{ axis = "Y", angle = "-TibialTorsion" }]              # about the frame's own axes
 
 A name that is not a point is a marker of the trial; a point with ``fallback = NAME`` is that
-point or marker instead when one of its markers is not in the trial (``SACR`` for the PSIS).
+point or marker instead when one of its markers is not in the trial (or never measured) (``SACR`` for the PSIS).
 Axes: ``X``, ``Y``, ``Z`` (or ``-X``…),
 ``lateral`` / ``medial`` (``+Z`` / ``−Z`` on the right side, ``−Z`` / ``+Z`` on the left: the
 mirroring); a direction is ``from``/``to`` points or another segment's axis (``segment``,
@@ -327,6 +327,7 @@ class _Evaluation:
         self._points: Dict[str, np.ndarray] = {}
         self._axes: Dict[Tuple[str, str], np.ndarray] = {}
         self._stack: List[str] = []
+        self._measured: set = set()  # markers of the trial seen finite at some frame
 
     # -- names -------------------------------------------------------------------------------------------
     def measure(self, name: str, side: str, user: str) -> float:
@@ -367,6 +368,10 @@ class _Evaluation:
             key, side = "{S}" + name[1:], "right" if name[0] == "R" else "left"
         if key not in self.ms.points:
             if name in self.markers:
+                if name in self._measured or np.isfinite(self.markers[name]).any():
+                    self._measured.add(name)
+                    return self.markers[name]
+                self.missing_markers.setdefault(f"{name} (in the file, missing at all {self.T} frames)", []).append(user)
                 return self.markers[name]
             self.missing_markers.setdefault(name, []).append(user)
             return np.full((self.T, 3), np.nan)
@@ -571,7 +576,7 @@ def build_leg(ms: MarkerSet, markers: Dict[str, np.ndarray], processing: Dict[st
     if ev.missing_markers:
         parts = [f"{m} (for {', '.join(dict.fromkeys(u))})" for m, u in ev.missing_markers.items()]
         raise MarkerSetError(f"{where}: the marker set {ms.name!r} ({ms.path}) needs the marker(s) "
-                             f"{', '.join(ev.missing_markers)}, not in the trial ({len(markers)} points: "
+                             f"{', '.join(ev.missing_markers)}, not in the trial or never measured ({len(markers)} points: "
                              f"{', '.join(list(markers)[:15])}…): {'; '.join(parts)}")
     if ev.missing_measures:
         raise DataError(f"{where}: the subject measurement(s) {', '.join(sorted(ev.missing_measures))} are not in "

@@ -171,6 +171,23 @@ def test_missing_marker_one_error_naming_it_and_its_users(tmp_path):
 
 
 @needs_walk
+def test_marker_never_measured_is_one_error_naming_it(tmp_path):
+    # RKNE labelled in the file but missing at every frame: was a silent all-NaN thigh (and a
+    # run that "succeeded" with no moment at all), the note not naming the marker
+    def blank(c):
+        i = c["parameters"]["POINT"]["LABELS"]["value"].index("RKNE")
+        c["data"]["points"][:3, i, :] = 0.0  # (0, 0, 0) and residual -1: missing
+        c["data"]["points"][3, i, :] = -1.0
+
+    p = _rewrite(tmp_path, "no_rkne.c3d", blank)
+    with pytest.raises(MarkerSetError) as e:
+        gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=WALK_MARKERS)
+    msg = str(e.value)
+    assert "RKNE (in the file, missing at all" in msg and "point '{S}KJC'" in msg and "plug-in-gait.toml:" in msg
+    assert str(p) in msg
+
+
+@needs_walk
 def test_marker_gap_is_nan_frames_and_a_note(tmp_path):
     def gap(c):
         labels = c["parameters"]["POINT"]["LABELS"]["value"]
