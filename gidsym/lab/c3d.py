@@ -93,7 +93,8 @@ class C3DFile:
     """The parts of a C3D file the trial needs, validated, in SI.
 
     The parse is kept for the next :class:`C3DFile` of the same path while the file holds
-    the same bytes (compared in full, so an edited file is parsed again), the last
+    the same bytes (compared in full, so an edited file is parsed again; a file replaced while
+    ezc3d parses it is not kept), the last
     :data:`CACHE_SIZE` files within :data:`CACHE_BYTES` (:func:`clear_cache`). The arrays (``points``, ``analogs``) are
     then shared between the readings and read-only: copy one before changing it."""
 
@@ -116,7 +117,7 @@ class C3DFile:
             a.setflags(write=False)
         size = len(raw) + self.analogs.nbytes + sum(a.nbytes for a in self.points.values())
         _CACHE.pop(key, None)
-        if size <= CACHE_BYTES:
+        if size <= CACHE_BYTES and self.path.read_bytes() == raw:  # not replaced while ezc3d parsed it
             _CACHE[key] = (raw, _own_dicts({k: v for k, v in self.__dict__.items() if k not in ("path", "plate_notes")}),
                            size)
         while len(_CACHE) > CACHE_SIZE or sum(e[2] for e in _CACHE.values()) > CACHE_BYTES:

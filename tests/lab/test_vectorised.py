@@ -193,6 +193,33 @@ def test_a_reading_that_changes_its_dicts_leaves_the_kept_parse_alone(tmp_path):
 
 
 @pytest.mark.skipif(not WALK.is_file(), reason=f"{WALK} is absent (the Kinetics Toolkit sample)")
+def test_a_file_replaced_while_it_is_parsed_is_not_kept(tmp_path, monkeypatch):
+    # the bytes compared are read before ezc3d parses the path: a file replaced in between was
+    # kept as (old bytes, new parse), and the next reading of the old bytes got the new numbers
+    c3dmod.clear_cache()
+    p = tmp_path / "walk.c3d"
+    shutil.copyfile(WALK, p)
+    old = p.read_bytes()
+    raw = bytearray(old)
+    data_start = (int.from_bytes(raw[16:18], "little") - 1) * 512
+    x0 = np.frombuffer(bytes(raw[data_start:data_start + 4]), "<f4")[0]
+    raw[data_start:data_start + 4] = np.array([x0 + 100.0], "<f4").tobytes()
+    parse = c3dmod.C3DFile._parse
+
+    def replaced_then_parsed(self):
+        p.write_bytes(bytes(raw))
+        parse(self)
+
+    monkeypatch.setattr(c3dmod.C3DFile, "_parse", replaced_then_parsed)
+    c3dmod.C3DFile(p)
+    monkeypatch.setattr(c3dmod.C3DFile, "_parse", parse)
+    p.write_bytes(old)  # the old bytes again: their own numbers, not the replacement's
+    label = next(iter(c3dmod.C3DFile(WALK).points))
+    assert np.array_equal(c3dmod.C3DFile(p).points[label], c3dmod.C3DFile(WALK).points[label], equal_nan=True)
+    c3dmod.clear_cache()
+
+
+@pytest.mark.skipif(not WALK.is_file(), reason=f"{WALK} is absent (the Kinetics Toolkit sample)")
 def test_a_file_beyond_the_cache_budget_is_not_kept(monkeypatch):
     c3dmod.clear_cache()
     monkeypatch.setattr(c3dmod, "CACHE_BYTES", WALK.stat().st_size)  # less than the bytes and the arrays
