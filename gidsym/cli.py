@@ -236,6 +236,10 @@ def _measurements(items: list) -> dict | None:
             raise GidsymError(f"--measurement {item!r}: expected NAME=VALUE, e.g. MarkerDiameter=9.5 (mm, rad)") from None
         if not (eq and name.strip()):
             raise GidsymError(f"--measurement {item!r}: expected NAME=VALUE, e.g. MarkerDiameter=9.5")
+        if not np.isfinite(out[name.strip()]):
+            raise GidsymError(f"--measurement {item!r}: expected a finite number (mm, rad)")
+        if sum(str(i).partition("=")[0].strip() == name.strip() for i in items) > 1:
+            raise GidsymError(f"--measurement: {name.strip()} given twice: give each measurement once")
     return out or None
 
 

@@ -52,7 +52,7 @@ from typing import Any, Dict, List, Tuple, Union
 
 import numpy as np
 
-from ..errors import DataError
+from ..errors import DataError, InputError
 from .arrays import finite_runs
 from .events import align_events, stance_mask
 from .forceplate import (DEFAULT_THRESHOLD_N, Assignment, Foot, Plate, PlateData, PlateGeometryError, assign_feet, channel_units,
@@ -672,6 +672,9 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     if side not in SIDES:
         raise DataError(f"side {side!r}: expected one of {sorted(SIDES)}")
     ms = None if frames in FRAMES else _markerset(frames)
+    if ms is None and measurements:
+        raise InputError(f"{path}: measurements {sorted(measurements)} given, but frames={frames!r} uses none "
+                         "(subject measurements are for a marker set: frames='plug-in-gait', 'isb' or a FILE.toml)")
     f = C3DFile(path)
     notes: List[Note] = []
     legs = {}

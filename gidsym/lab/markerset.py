@@ -328,6 +328,7 @@ class _Evaluation:
         self._axes: Dict[Tuple[str, str], np.ndarray] = {}
         self._stack: List[str] = []
         self._measured: set = set()  # markers of the trial seen finite at some frame
+        self.zero_stored: set = set()  # lengths PROCESSING stores as 0 (not entered): absent
 
     # -- names -------------------------------------------------------------------------------------------
     def measure(self, name: str, side: str, user: str) -> float:
@@ -346,6 +347,12 @@ class _Evaluation:
                         raise DataError(f"{key} = {v:g}: the marker set {self.ms.name!r} ({self.ms.path}) reads it as an "
                                         "angle in radians, and it exceeds π: degrees? give it in radians "
                                         "(--measurement NAME=VALUE)")
+                    if name not in self.angles and v <= 0:
+                        if src is self.processing and v == 0:  # what Vicon stores for a measurement not entered
+                            self.zero_stored.add(key)
+                            continue
+                        raise DataError(f"{key} = {v:g}: the marker set {self.ms.name!r} ({self.ms.path}) reads it as a "
+                                        "length (mm): expected a positive value")
                     return v
         if name in self.ms.optional:
             v = self.ms.optional[name]
@@ -582,7 +589,8 @@ def build_leg(ms: MarkerSet, markers: Dict[str, np.ndarray], processing: Dict[st
         raise DataError(f"{where}: the subject measurement(s) {', '.join(sorted(ev.missing_measures))} are not in "
                         f"the file's PROCESSING group, and the marker set {ms.name!r} ({ms.path}) needs them "
                         "(mm, angles in rad): give them (read_c3d(..., measurements={'NAME': value}), gidsym run "
-                        "--measurement NAME=VALUE)")
+                        "--measurement NAME=VALUE)" + (f"; {', '.join(sorted(ev.zero_stored))} = 0 there: 0 is stored for "
+                                                       "one not entered" if ev.zero_stored else ""))
     return out, ev.notes
 
 

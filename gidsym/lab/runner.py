@@ -190,6 +190,18 @@ def c3d_options(opts: RunOptions) -> Dict[str, Any]:
     return {k: v for k, v in kw.items() if v is not None}
 
 
+def _refuse_c3d_only(path: Path, opts: RunOptions) -> None:
+    """A :class:`DataError` when options that only a C3D trial uses are given for a toolbox folder
+    (it holds its own frames and loads): ``--frames``, ``--measurement``, ``--static``, ``--plates``,
+    ``--plate-units``."""
+    given = [flag for flag, v in (("--frames", opts.frames != "axis-points"), ("--measurement", opts.measurements),
+                                  ("--static", opts.static), ("--plates", opts.plates),
+                                  ("--plate-units", opts.plate_units)) if v]
+    if given:
+        raise DataError(f"{path}: {', '.join(given)} apply to .c3d trials only (a toolbox folder holds its own "
+                        "segment frames and loads): leave them out for this trial")
+
+
 def read_trial(path: Path, side: Optional[str] = None, **c3d: Any) -> Trial:
     """Read one trial: ``gidsym.read_c3d`` for a ``.c3d`` file (the ``side`` leg, default the
     right; ``c3d``: more of its keywords, :func:`c3d_options`), ``gidsym.read_dumas_mat`` for a
@@ -290,6 +302,8 @@ def _run_leg(p: Path, side: Optional[str], opts: RunOptions, stem: str, rep: Tri
     """One leg of :func:`run_trial` into ``rep`` (files, summary, warnings); its error, else None."""
     try:
         step(STAGE_READ)
+        if p.suffix.lower() != ".c3d":
+            _refuse_c3d_only(p, opts)
         trial = read_trial(p, side, **(c3d_options(opts) if p.suffix.lower() == ".c3d" else {}))
         step(STAGE_PROCESS)
         result = process_trial(trial, opts, user_chain(opts))

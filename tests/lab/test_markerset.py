@@ -9,6 +9,7 @@ from tests.helpers import DATA
 
 import gidsym
 from gidsym import DataError
+from gidsym.errors import InputError
 from gidsym.lab.c3d import C3DFile, _leg_axis_points
 from gidsym.lab.markerset import MarkerSetError, build_leg, load_markerset, parse_markerset, presets, processing_values
 from gidsym.lab.pig import chord, davis_offsets, signed_angle
@@ -367,3 +368,54 @@ def test_offset_point_along_a_direction_by_measured_widths():
     assert np.allclose(leg["p_shank"], m["RKNE"] + 0.057 * u, rtol=0, atol=1e-15)
     text = "MarkerDiameter not in PROCESSING (as RMarkerDiameter or MarkerDiameter) nor given: 14 assumed"
     assert any(text in str(n) for n in notes)
+
+
+@needs_walk
+def test_measurements_given_where_no_marker_set_uses_them_are_refused():
+    # read_c3d(measurements=) with the axis points (or the fixed marker recipe) ignored them silently
+    for frames in ("axis-points", "markers"):
+        with pytest.raises(InputError, match=r"measurements \['RKneeWidth'\] given, but frames='" + frames):
+            gidsym.read_c3d(WALK, side="right", frames=frames, measurements={"RKneeWidth": 100.0})
+
+
+@needs_walk
+def test_a_length_of_zero_is_not_measured_and_a_negative_one_refused(tmp_path):
+    # Vicon stores 0 for a measurement not entered: RKneeWidth = 0 gave a knee centre half a marker
+    # from the knee marker, silently; a negative width likewise
+    def zero(c):
+        c["parameters"]["PROCESSING"]["RKneeWidth"]["value"] = [0.0]
+
+    p = _rewrite(tmp_path, "zero_knee.c3d", zero)
+    with pytest.raises(DataError, match=r"RKneeWidth are not in the file's PROCESSING group.*0 is stored for one not "
+                                        r"entered"):
+        gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=WALK_MARKERS)
+    with pytest.raises(DataError, match=r"RKneeWidth = -100: the marker set 'plug-in-gait' .* reads it as a length "
+                                        r"\(mm\): expected a positive value"):
+        gidsym.read_c3d(WALK, side="right", frames="plug-in-gait", measurements=dict(WALK_MARKERS, RKneeWidth=-100.0))
+    ok = gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=dict(WALK_MARKERS, RKneeWidth=109.0))
+    assert np.isfinite(ok.R).any()
+
+
+def test_cli_measurement_values_must_be_finite_and_given_once(tmp_path, capsys):
+    from gidsym import cli
+
+    for items, match in ((["RKneeWidth=nan"], "expected a finite number"),
+                         (["RKneeWidth=100", "RKneeWidth=120"], "RKneeWidth given twice")):
+        args = ["run", "--preset", "lower_limb", str(WALK), "--frames", "plug-in-gait", "-o", str(tmp_path / "o")]
+        for it in items:
+            args += ["--measurement", it]
+        assert cli.main(args) == 2
+        assert match in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.skipif(not (DATA / "dumas_sample").is_dir(), reason="the Dumas toolbox sample is absent")
+def test_c3d_options_on_a_toolbox_folder_are_refused(tmp_path, capsys):
+    # --frames, --static, --measurement... on a toolbox folder were ignored, the run "succeeded"
+    from gidsym import cli
+
+    folder = str(DATA / "dumas_sample" / "Lower_Limb_Gait")
+    assert cli.main(["run", "--preset", "lower_limb", folder, "--frames", "plug-in-gait", "-o", str(tmp_path / "o"),
+                     "--no-plots"]) == 2
+    err = capsys.readouterr().err
+    assert "Lower_Limb_Gait" in err and "frames" in err and "apply to .c3d trials only" in err
