@@ -125,3 +125,24 @@ def test_lab_moments_missing_is_a_clear_error(tmp_path):
     c.write(str(tmp_path / "renamed.c3d"))
     with pytest.raises(DataError, match=r"renamed.c3d: no stored lab moments \(points RKneeMoment missing\)"):
         lab_moments(tmp_path / "renamed.c3d", "right")
+
+
+@needs_walk
+def test_lab_moments_follow_the_files_moment_unit(tmp_path):
+    # lab_moments divided by 1000 whatever POINT:MOMENT_UNITS said (its own N·mm/kg table and sign
+    # map, beside gidsym.lab.stored_moments and gidsym.lab.conventions): a file in N·m/kg came out
+    # 1000 times too small
+    import ezc3d
+
+    c = ezc3d.c3d(str(datasets.walk_path()))
+    labels = list(c["parameters"]["POINT"]["LABELS"]["value"])
+    for s in "RL":
+        for j in ("Ankle", "Knee", "Hip"):
+            c["data"]["points"][:3, labels.index(f"{s}{j}Moment")] /= 1000.0
+    c.add_parameter("POINT", "MOMENT_UNITS", ["Nm"])
+    c.write(str(tmp_path / "nm.c3d"))
+    for side in ("right", "left"):
+        M, on_plate = lab_moments(datasets.walk_path(), side)
+        M2, on_plate2 = lab_moments(tmp_path / "nm.c3d", side)
+        assert np.array_equal(on_plate, on_plate2)
+        np.testing.assert_allclose(M2, M, rtol=1e-6, atol=1e-9)

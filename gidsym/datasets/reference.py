@@ -2,7 +2,8 @@
 and their comparison with gidsym's (correlation, RMS difference, slope).
 
 The lab (Plug-in Gait / pyCGM2) stores joint moments as points ``{R,L}{Ankle,Knee,Hip}Moment``
-in N·mm/kg, columns (sagittal, frontal, transverse), in the distal segment's frame, with its
+(N·mm/kg by default; the unit is POINT:MOMENT_UNITS, read by :mod:`gidsym.lab.stored_moments`),
+columns (sagittal, frontal, transverse), in the distal segment's frame, with its
 own sign convention: the EXTERNAL moment signed as the joint angles (flexion, adduction,
 internal rotation, ankle dorsiflexion positive, the same on both sides). gidsym's: the internal
 moment ON the distal segment about its ISB axes (X forward, Y up, Z to the right on both legs).
@@ -34,10 +35,12 @@ OUR_AXIS = {"sagittal": 2, "frontal": 0, "transverse": 1}  # Z, X, Y of the dist
 
 
 def lab_sign(component: str, side: str, joint: str) -> float:
-    """Factor taking the lab's stored component to ours (module docstring)."""
-    if component == "sagittal":
-        return {"Ankle": -1.0, "Knee": 1.0, "Hip": -1.0}[joint]
-    return -1.0 if side == "right" else 1.0  # frontal (our X), transverse (our Y)
+    """Factor taking the lab's stored component to ours (module docstring): the ``plug-in-gait``
+    convention's sign (:func:`gidsym.lab.conventions.moment_factor`, derived from the joint angles'
+    definitions; ±1, its own inverse)."""
+    from ..lab.conventions import convention, moment_factor
+
+    return float(moment_factor(convention("plug-in-gait"), joint.lower(), component, side))
 
 
 def lab_moments(path: Union[str, Path], side: str = "right") -> Tuple[np.ndarray, np.ndarray]:
@@ -45,6 +48,7 @@ def lab_moments(path: Union[str, Path], side: str = "right") -> Tuple[np.ndarray
     (T, 3 joints ankle/knee/hip, 3 axes X/Y/Z of the distal segment) N·m/kg, and the (T,)
     frames where the lab applied a plate. :class:`DataError` when the file stores no moments."""
     from ..lab.c3d import C3DFile
+    from ..lab.stored_moments import stored_moments
 
     f = C3DFile(path)
     s = {"right": "R", "left": "L"}[side]
@@ -52,9 +56,10 @@ def lab_moments(path: Union[str, Path], side: str = "right") -> Tuple[np.ndarray
     missing = [n for n in need if n not in f.points]
     if missing:
         raise DataError(f"{f.path}: no stored lab moments (points {', '.join(missing)} missing)")
+    per_kg, _ = stored_moments(f, side)  # N·m/kg, from POINT:MOMENT_UNITS
     M = np.full((f.T, 3, 3), np.nan)
     for i, j in enumerate(LAB_JOINTS):
-        stored = f.points[f"{s}{j}Moment"] / f.scale / 1000  # N·mm/kg (read as mm) → N·m/kg
+        stored = per_kg[j.lower()]
         for c, comp in enumerate(COMPONENTS):
             M[:, i, OUR_AXIS[comp]] = lab_sign(comp, side, j) * stored[:, c]
     on_plate = np.all(np.isfinite(f.points[f"{s}GroundReactionForce"]), axis=1)
