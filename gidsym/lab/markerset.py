@@ -145,11 +145,11 @@ def parse_markerset(text: str, filename: str = "<string>") -> MarkerSet:
     optional = meas.get("optional", {})
     if not (isinstance(required, list) and all(isinstance(x, str) for x in required)):
         raise err("measurements", "required", "measurements.required: expected a list of measurement names")
-    if not (isinstance(optional, dict) and all(isinstance(v, (int, float)) for v in optional.values())):
+    if not (isinstance(optional, dict) and all(_number(v) for v in optional.values())):
         raise err("measurements", "optional", "measurements.optional: expected name = number (NaN: absent)")
     clusters = dict(doc.get("clusters", {}))
     limit = clusters.pop("max_residual_mm", MAX_RESIDUAL_MM)
-    if not (isinstance(limit, (int, float)) and limit > 0):
+    if not (_number(limit) and limit > 0):
         raise err("clusters", "max_residual_mm", "clusters.max_residual_mm: expected a positive number (mm)")
     for k, v in clusters.items():
         if not (isinstance(v, list) and len(v) >= 3 and all(isinstance(x, str) for x in v)):
@@ -211,6 +211,11 @@ def _check_point(key: str, p: Any, err: Any) -> None:
     for f in ("width", "rotation"):
         if f in p and not isinstance(p[f], str):
             raise err(f"{f!r}: expected a measurement name, got {p[f]!r}")
+    if "scale" in p and not _number(p["scale"]):
+        raise err(f"'scale': expected a number, got {p['scale']!r}")
+    if "distance" in p and not all(isinstance(t, str) or _number(t) for t in
+                                   (p["distance"] if isinstance(p["distance"], list) else [p["distance"]])):
+        raise err(f"'distance': expected a measurement name, a number (mm) or a list of them, got {p['distance']!r}")
     if "score" in p and not (isinstance(p["score"], list) and all(isinstance(x, str) for x in p["score"])):
         raise err("score: expected [PROXIMAL_CLUSTER, DISTAL_CLUSTER] (cluster names)")
     if "{S}" not in key:
@@ -242,6 +247,11 @@ def _check_point(key: str, p: Any, err: Any) -> None:
         for f in ("toward", "distance"):
             if f not in p:
                 raise err(f"offset: field {f!r} missing")
+
+
+def _number(v: Any) -> bool:
+    """An int or a float, not a bool (TOML's true would read as 1)."""
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
 def _names(p: Dict[str, Any]) -> List[str]:
@@ -287,7 +297,8 @@ def _check_segment(name: str, sg: Any, err: Any) -> None:
     if axes[0] == axes[1]:
         raise err(f"primary and secondary both give axis {axes[0]}: expected two different axes", "secondary")
     for r in sg.get("rotate", []):
-        if not (isinstance(r, dict) and r.get("axis") in ("X", "Y", "Z") and isinstance(r.get("angle"), (str, int, float))):
+        if not (isinstance(r, dict) and r.get("axis") in ("X", "Y", "Z") and (isinstance(r.get("angle"), str)
+                                                                            or _number(r.get("angle")))):
             raise err("rotate: expected a list of { axis = \"X\" | \"Y\" | \"Z\", angle = MEASUREMENT or number (rad) }")
 
 

@@ -252,6 +252,16 @@ secondary = { axis = "Z", segment = "shank", along = "Z" }
     ('"{S}KJC" = { midpoint = ["{S}KNE", "{S}KNM"] }',
      '"{S}KJC" = { chord = "{S}KNE", joint = "{S}HJC", wand = "{S}THI", width = 60 }',
      r"f\.toml:6: point '\{S\}KJC': 'width': expected a measurement name, got 60"),
+    # a string where a number is expected, a boolean taken as a number (was a bare ValueError at build time,
+    # or true read as 1)
+    ('"{S}KJC" = { midpoint = ["{S}KNE", "{S}KNM"] }',
+     '"{S}KJC" = { offset = "{S}KNE", toward = "{S}KNM", distance = 10.0, scale = "half" }',
+     r"f\.toml:6: point '\{S\}KJC': 'scale': expected a number, got 'half'"),
+    ('"{S}KJC" = { midpoint = ["{S}KNE", "{S}KNM"] }',
+     '"{S}KJC" = { offset = "{S}KNE", toward = "{S}KNM", distance = [true] }',
+     r"f\.toml:6: point '\{S\}KJC': 'distance': expected a measurement name, a number \(mm\) or a list of them"),
+    ('name = "t"', 'name = "t"\n[measurements]\noptional = { MarkerDiameter = true }',
+     r"f\.toml:3: measurements.optional: expected name = number"),
     # {S} (one per side) in what is common to both sides (was: the file, without line nor segment)
     ('secondary = { axis = "X", from = "MPSI", to = "MASI" }', 'secondary = { axis = "X", from = "{S}PSI", to = "MASI" }',
      r"f\.toml:11: segment 'pelvis': secondary: '\{S\}PSI' has \{S\} \(one per side\), but the pelvis is one for both"),
