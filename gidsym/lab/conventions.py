@@ -104,6 +104,10 @@ class Motion:
 _FLEX_FWD = Motion("flexion", "distal", "anterior", "extension")  # hip, shoulder, elbow, wrist (palmar)
 _ADD = Motion("adduction", "distal", "medial", "abduction")
 _INT = Motion("internal rotation", "anterior", "medial", "external rotation")
+#: The forearm's and hand's own names for the same rotations (anatomical position, palms forward):
+#: pronation turns the palm (anterior) medially, ulnar deviation the hand's distal end medially.
+_PRONATION = Motion("pronation", "anterior", "medial", "supination")
+_ULNAR = Motion("ulnar deviation", "distal", "medial", "radial deviation")
 #: The positive sense of each joint's angles, per plane (Plug-in Gait's and the clinical angles':
 #: flexion, adduction, internal rotation, dorsiflexion, inversion), by joint kind (:func:`joint_kind`).
 MOTIONS: Dict[str, Dict[str, Motion]] = {
@@ -112,14 +116,15 @@ MOTIONS: Dict[str, Dict[str, Motion]] = {
     "ankle": {"sagittal": Motion("dorsiflexion", "anterior", "proximal", "plantarflexion"),
               "frontal": Motion("inversion", "distal", "medial", "eversion"), "transverse": _INT},
     "shoulder": {"sagittal": _FLEX_FWD, "frontal": _ADD, "transverse": _INT},
-    "elbow": {"sagittal": _FLEX_FWD, "frontal": _ADD, "transverse": _INT},
-    "wrist": {"sagittal": _FLEX_FWD, "frontal": _ADD, "transverse": _INT},
+    "elbow": {"sagittal": _FLEX_FWD, "frontal": _ADD, "transverse": _PRONATION},
+    "wrist": {"sagittal": _FLEX_FWD, "frontal": _ULNAR, "transverse": _PRONATION},
 }
 #: The moment that tends to produce a motion.
 AGENT = {"flexion": "flexor", "extension": "extensor", "adduction": "adductor", "abduction": "abductor",
          "internal rotation": "internal rotator", "external rotation": "external rotator",
          "dorsiflexion": "dorsiflexor", "plantarflexion": "plantarflexor", "inversion": "invertor",
-         "eversion": "evertor"}
+         "eversion": "evertor", "pronation": "pronator", "supination": "supinator",
+         "ulnar deviation": "ulnar deviator", "radial deviation": "radial deviator"}
 
 
 def joint_kind(joint: str) -> Optional[str]:
@@ -163,7 +168,7 @@ CONVENTIONS: Dict[str, Convention] = {c.name: c for c in (
                "(flexion, adduction, internal rotation, dorsiflexion) on both sides, per kg of body mass"),
     Convention("isb-internal", False, "opposite", "jcs", None, False,
                "internal moment in the JCS (ISB, Grood & Suntay), + when extensor, abductor, external rotator, "
-               "plantarflexor on both sides"),
+               "plantarflexor on both sides (supinator, radial deviator at the elbow and wrist)"),
 )}
 DEFAULT = "axes"
 

@@ -344,3 +344,18 @@ def test_filtered_load_is_the_wrench_low_passed_at_a_fixed_point():
     assert np.all(np.isnan(out.grf[60:63])) and np.all(np.isfinite(out.grf[:60])) and np.all(np.isfinite(out.grf[63:]))
     loaded = np.isfinite(out.grf[:, 1]) & (out.grf[:, 1] >= 20)
     assert loaded.sum() > 60 and np.max(np.abs(out.grm[loaded][:, [0, 2]])) < 1e-9
+
+
+def test_forearm_and_hand_motions_have_their_own_names():
+    # the elbow's and wrist's transverse moment was called "internal rotator" (the pronator), the
+    # wrist's frontal one "adductor" (the ulnar deviator); the signs stay those of internal rotation
+    # and adduction (the same rotations: palm → medial, the hand's distal end → medial)
+    isb, pig = cv.convention("isb-internal"), cv.convention("plug-in-gait")
+    for side in ("right", "left"):
+        assert cv.meaning(isb, "elbow", "transverse", side) == ("supinator", "pronator")
+        assert cv.meaning(isb, "wrist", "frontal", side) == ("radial deviator", "ulnar deviator")
+        assert cv.meaning(pig, "wrist", "transverse", side) == ("supinator", "pronator")
+        for plane, same in (("transverse", "hip"), ("frontal", "hip")):
+            for joint in ("elbow", "wrist"):
+                assert cv.angle_sign(joint, plane, side) == cv.angle_sign(same, plane, side)
+    assert cv.external_name("pronator") == "external supination moment"
