@@ -52,7 +52,7 @@ from typing import Any, Dict, List, Tuple, Union
 
 import numpy as np
 
-from ..errors import DataError
+from ..errors import DataError, InputError
 from .arrays import finite_runs
 from .events import align_events, stance_mask
 from .forceplate import (DEFAULT_THRESHOLD_N, Assignment, Foot, Plate, PlateData, PlateGeometryError, assign_feet, channel_units,
@@ -82,11 +82,19 @@ def clear_cache() -> None:
     _CACHE.clear()
 
 
+def _own_dicts(state: Dict[str, Any]) -> Dict[str, Any]:
+    """A parse's attributes with dicts of their own (``points`` copied, ``params`` deep-copied):
+    a reading that adds a point or changes a parameter leaves the kept parse alone; the arrays
+    stay shared (read-only)."""
+    return {**state, "points": dict(state["points"]), "params": copy.deepcopy(state["params"])}
+
+
 class C3DFile:
     """The parts of a C3D file the trial needs, validated, in SI.
 
     The parse is kept for the next :class:`C3DFile` of the same path while the file holds
-    the same bytes (compared in full, so an edited file is parsed again), the last
+    the same bytes (compared in full, so an edited file is parsed again; a file replaced while
+    ezc3d parses it is not kept), the last
     :data:`CACHE_SIZE` files within :data:`CACHE_BYTES` (:func:`clear_cache`). The arrays (``points``, ``analogs``) are
     then shared between the readings and read-only: copy one before changing it."""
 
@@ -100,7 +108,7 @@ class C3DFile:
         hit = _CACHE.get(key)
         if hit is not None and hit[0] == raw:
             _CACHE.move_to_end(key)
-            self.__dict__.update(hit[1])
+            self.__dict__.update(_own_dicts(hit[1]))
             return
         check_size(self.path)
         self._parse()
@@ -109,8 +117,9 @@ class C3DFile:
             a.setflags(write=False)
         size = len(raw) + self.analogs.nbytes + sum(a.nbytes for a in self.points.values())
         _CACHE.pop(key, None)
-        if size <= CACHE_BYTES:
-            _CACHE[key] = (raw, {k: v for k, v in self.__dict__.items() if k not in ("path", "plate_notes")}, size)
+        if size <= CACHE_BYTES and self.path.read_bytes() == raw:  # not replaced while ezc3d parsed it
+            _CACHE[key] = (raw, _own_dicts({k: v for k, v in self.__dict__.items() if k not in ("path", "plate_notes")}),
+                           size)
         while len(_CACHE) > CACHE_SIZE or sum(e[2] for e in _CACHE.values()) > CACHE_BYTES:
             _CACHE.popitem(last=False)
 
@@ -663,6 +672,9 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     if side not in SIDES:
         raise DataError(f"side {side!r}: expected one of {sorted(SIDES)}")
     ms = None if frames in FRAMES else _markerset(frames)
+    if ms is None and measurements:
+        raise InputError(f"{path}: measurements {sorted(measurements)} given, but frames={frames!r} uses none "
+                         "(subject measurements are for a marker set: frames='plug-in-gait', 'isb' or a FILE.toml)")
     f = C3DFile(path)
     notes: List[Note] = []
     legs = {}

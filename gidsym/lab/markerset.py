@@ -20,7 +20,7 @@ A marker-set file says, per segment (``pelvis``, ``thigh``, ``shank``, ``foot``)
     rotate = [{ axis = "Y", angle = "-TibialTorsion" }]              # about the frame's own axes
 
 A name that is not a point is a marker of the trial; a point with ``fallback = NAME`` is that
-point or marker instead when one of its markers is not in the trial (``SACR`` for the PSIS).
+point or marker instead when one of its markers is not in the trial (or never measured) (``SACR`` for the PSIS).
 Axes: ``X``, ``Y``, ``Z`` (or ``-X``…),
 ``lateral`` / ``medial`` (``+Z`` / ``−Z`` on the right side, ``−Z`` / ``+Z`` on the left: the
 mirroring); a direction is ``from``/``to`` points or another segment's axis (``segment``,
@@ -145,11 +145,11 @@ def parse_markerset(text: str, filename: str = "<string>") -> MarkerSet:
     optional = meas.get("optional", {})
     if not (isinstance(required, list) and all(isinstance(x, str) for x in required)):
         raise err("measurements", "required", "measurements.required: expected a list of measurement names")
-    if not (isinstance(optional, dict) and all(isinstance(v, (int, float)) for v in optional.values())):
+    if not (isinstance(optional, dict) and all(_number(v) for v in optional.values())):
         raise err("measurements", "optional", "measurements.optional: expected name = number (NaN: absent)")
     clusters = dict(doc.get("clusters", {}))
     limit = clusters.pop("max_residual_mm", MAX_RESIDUAL_MM)
-    if not (isinstance(limit, (int, float)) and limit > 0):
+    if not (_number(limit) and limit > 0):
         raise err("clusters", "max_residual_mm", "clusters.max_residual_mm: expected a positive number (mm)")
     for k, v in clusters.items():
         if not (isinstance(v, list) and len(v) >= 3 and all(isinstance(x, str) for x in v)):
@@ -205,6 +205,24 @@ def _check_point(key: str, p: Any, err: Any) -> None:
     extra = sorted(set(p) - allowed - {"fallback"})
     if extra:
         raise err(f"unknown field(s) {extra} for a {kind} point (expected {sorted(allowed)})")
+    for f in ("marker", "offset", "toward", "chord", "joint", "wand", "landmark", "cluster", "frame", "origin"):
+        if f in p and not isinstance(p[f], str):
+            raise err(f"{f!r}: expected a point or marker name, got {p[f]!r}")
+    for f in ("width", "rotation"):
+        if f in p and not isinstance(p[f], str):
+            raise err(f"{f!r}: expected a measurement name, got {p[f]!r}")
+    if "scale" in p and not _number(p["scale"]):
+        raise err(f"'scale': expected a number, got {p['scale']!r}")
+    if "distance" in p and not all(isinstance(t, str) or _number(t) for t in
+                                   (p["distance"] if isinstance(p["distance"], list) else [p["distance"]])):
+        raise err(f"'distance': expected a measurement name, a number (mm) or a list of them, got {p['distance']!r}")
+    if "score" in p and not (isinstance(p["score"], list) and all(isinstance(x, str) for x in p["score"])):
+        raise err("score: expected [PROXIMAL_CLUSTER, DISTAL_CLUSTER] (cluster names)")
+    if "{S}" not in key:
+        for v in _names(p):
+            if "{S}" in v:
+                raise err(f"{v!r} has {{S}} (one per side), but the point's name has none: name it \"{{S}}{key}\" "
+                          "or use R/L names")
     if "fallback" in p and not isinstance(p["fallback"], str):
         raise err("fallback: expected a point or marker name (used when a marker of this point is not in the trial)")
     if kind == "midpoint" and not (isinstance(p["midpoint"], list) and len(p["midpoint"]) >= 2
@@ -231,6 +249,19 @@ def _check_point(key: str, p: Any, err: Any) -> None:
                 raise err(f"offset: field {f!r} missing")
 
 
+def _number(v: Any) -> bool:
+    """An int or a float, not a bool (TOML's true would read as 1)."""
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _names(p: Dict[str, Any]) -> List[str]:
+    """The strings of a point's fields (names of points, markers, clusters, measurements)."""
+    out: List[str] = []
+    for v in p.values():
+        out += [x for x in (v if isinstance(v, list) else [v]) if isinstance(x, str)]
+    return out
+
+
 def _check_segment(name: str, sg: Any, err: Any) -> None:
     if not isinstance(sg, dict):
         raise err("expected a table")
@@ -242,6 +273,8 @@ def _check_segment(name: str, sg: Any, err: Any) -> None:
             raise err(f"field {f!r} missing")
     if not isinstance(sg["origin"], str):
         raise err("origin: expected a point or marker name")
+    if name == "pelvis" and "{S}" in sg["origin"]:
+        raise err(f"origin: {sg['origin']!r} has {{S}} (one per side), but the pelvis is one for both", "origin")
     axes = []
     for f in ("primary", "secondary"):
         d = sg[f]
@@ -252,13 +285,20 @@ def _check_segment(name: str, sg: Any, err: Any) -> None:
             raise err(f"{f}: axis {d['axis']!r} needs a side; the pelvis is one for both", f)
         if not (("from" in d and "to" in d) or (("segment" in d or "cluster" in d) and d.get("along") in AXES)):
             raise err(f"{f}: expected from/to points, segment/along or cluster/along", f)
+        for k in ("from", "to", "cluster"):
+            if k in d and not isinstance(d[k], str):
+                raise err(f"{f}: {k!r}: expected a {'cluster' if k == 'cluster' else 'point or marker'} name, "
+                          f"got {d[k]!r}", f)
+            if name == "pelvis" and k in d and "{S}" in d[k]:
+                raise err(f"{f}: {d[k]!r} has {{S}} (one per side), but the pelvis is one for both: use R/L names", f)
         if "segment" in d and d["segment"] not in SEGMENTS:
             raise err(f"{f}: segment {d['segment']!r}: expected one of {list(SEGMENTS)}", f)
         axes.append(d["axis"].lstrip("-").replace("lateral", "Z").replace("medial", "Z"))
     if axes[0] == axes[1]:
         raise err(f"primary and secondary both give axis {axes[0]}: expected two different axes", "secondary")
     for r in sg.get("rotate", []):
-        if not (isinstance(r, dict) and r.get("axis") in ("X", "Y", "Z") and isinstance(r.get("angle"), (str, int, float))):
+        if not (isinstance(r, dict) and r.get("axis") in ("X", "Y", "Z") and (isinstance(r.get("angle"), str)
+                                                                            or _number(r.get("angle")))):
             raise err("rotate: expected a list of { axis = \"X\" | \"Y\" | \"Z\", angle = MEASUREMENT or number (rad) }")
 
 
@@ -298,6 +338,8 @@ class _Evaluation:
         self._points: Dict[str, np.ndarray] = {}
         self._axes: Dict[Tuple[str, str], np.ndarray] = {}
         self._stack: List[str] = []
+        self._measured: set = set()  # markers of the trial seen finite at some frame
+        self.zero_stored: set = set()  # lengths PROCESSING stores as 0 (not entered): absent
 
     # -- names -------------------------------------------------------------------------------------------
     def measure(self, name: str, side: str, user: str) -> float:
@@ -316,6 +358,12 @@ class _Evaluation:
                         raise DataError(f"{key} = {v:g}: the marker set {self.ms.name!r} ({self.ms.path}) reads it as an "
                                         "angle in radians, and it exceeds π: degrees? give it in radians "
                                         "(--measurement NAME=VALUE)")
+                    if name not in self.angles and v <= 0:
+                        if src is self.processing and v == 0:  # what Vicon stores for a measurement not entered
+                            self.zero_stored.add(key)
+                            continue
+                        raise DataError(f"{key} = {v:g}: the marker set {self.ms.name!r} ({self.ms.path}) reads it as a "
+                                        "length (mm): expected a positive value")
                     return v
         if name in self.ms.optional:
             v = self.ms.optional[name]
@@ -338,6 +386,10 @@ class _Evaluation:
             key, side = "{S}" + name[1:], "right" if name[0] == "R" else "left"
         if key not in self.ms.points:
             if name in self.markers:
+                if name in self._measured or np.isfinite(self.markers[name]).any():
+                    self._measured.add(name)
+                    return self.markers[name]
+                self.missing_markers.setdefault(f"{name} (in the file, missing at all {self.T} frames)", []).append(user)
                 return self.markers[name]
             self.missing_markers.setdefault(name, []).append(user)
             return np.full((self.T, 3), np.nan)
@@ -542,13 +594,14 @@ def build_leg(ms: MarkerSet, markers: Dict[str, np.ndarray], processing: Dict[st
     if ev.missing_markers:
         parts = [f"{m} (for {', '.join(dict.fromkeys(u))})" for m, u in ev.missing_markers.items()]
         raise MarkerSetError(f"{where}: the marker set {ms.name!r} ({ms.path}) needs the marker(s) "
-                             f"{', '.join(ev.missing_markers)}, not in the trial ({len(markers)} points: "
+                             f"{', '.join(ev.missing_markers)}, not in the trial or never measured ({len(markers)} points: "
                              f"{', '.join(list(markers)[:15])}…): {'; '.join(parts)}")
     if ev.missing_measures:
         raise DataError(f"{where}: the subject measurement(s) {', '.join(sorted(ev.missing_measures))} are not in "
                         f"the file's PROCESSING group, and the marker set {ms.name!r} ({ms.path}) needs them "
                         "(mm, angles in rad): give them (read_c3d(..., measurements={'NAME': value}), gidsym run "
-                        "--measurement NAME=VALUE)")
+                        "--measurement NAME=VALUE)" + (f"; {', '.join(sorted(ev.zero_stored))} = 0 there: 0 is stored for "
+                                                       "one not entered" if ev.zero_stored else ""))
     return out, ev.notes
 
 

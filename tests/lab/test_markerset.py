@@ -9,6 +9,7 @@ from tests.helpers import DATA
 
 import gidsym
 from gidsym import DataError
+from gidsym.errors import InputError
 from gidsym.lab.c3d import C3DFile, _leg_axis_points
 from gidsym.lab.markerset import MarkerSetError, build_leg, load_markerset, parse_markerset, presets, processing_values
 from gidsym.lab.pig import chord, davis_offsets, signed_angle
@@ -171,6 +172,23 @@ def test_missing_marker_one_error_naming_it_and_its_users(tmp_path):
 
 
 @needs_walk
+def test_marker_never_measured_is_one_error_naming_it(tmp_path):
+    # RKNE labelled in the file but missing at every frame: was a silent all-NaN thigh (and a
+    # run that "succeeded" with no moment at all), the note not naming the marker
+    def blank(c):
+        i = c["parameters"]["POINT"]["LABELS"]["value"].index("RKNE")
+        c["data"]["points"][:3, i, :] = 0.0  # (0, 0, 0) and residual -1: missing
+        c["data"]["points"][3, i, :] = -1.0
+
+    p = _rewrite(tmp_path, "no_rkne.c3d", blank)
+    with pytest.raises(MarkerSetError) as e:
+        gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=WALK_MARKERS)
+    msg = str(e.value)
+    assert "RKNE (in the file, missing at all" in msg and "point '{S}KJC'" in msg and "plug-in-gait.toml:" in msg
+    assert str(p) in msg
+
+
+@needs_walk
 def test_marker_gap_is_nan_frames_and_a_note(tmp_path):
     def gap(c):
         labels = c["parameters"]["POINT"]["LABELS"]["value"]
@@ -226,6 +244,29 @@ secondary = { axis = "Z", segment = "shank", along = "Z" }
     ('name = "t"', 'name = "t"\nunits = "mm"', r"f\.toml:2: unknown top-level key\(s\) \['units'\]"),
     ("origin = \"{S}KJC\"\n", "origin = \"{S}KJC\"\nrotate = [{ axis = \"Y\", angle = \"Twist\" }]\n",
      r"f\.toml:1[0-9]: segment 'shank': rotation angle 'Twist' is no measurement"),
+    # wrong types where a point or marker name is expected (was a bare TypeError, no file or line)
+    ('primary = { axis = "X", from = "{S}HEE", to = "{S}TOE" }', 'primary = { axis = "X", from = "{S}HEE", to = 5 }',
+     r"f\.toml:22: segment 'foot': primary: 'to': expected a point or marker name, got 5"),
+    ('"{S}KJC" = { midpoint = ["{S}KNE", "{S}KNM"] }', '"{S}KJC" = { offset = 7, toward = "{S}KNM", distance = 1.0 }',
+     r"f\.toml:6: point '\{S\}KJC': 'offset': expected a point or marker name, got 7"),
+    ('"{S}KJC" = { midpoint = ["{S}KNE", "{S}KNM"] }',
+     '"{S}KJC" = { chord = "{S}KNE", joint = "{S}HJC", wand = "{S}THI", width = 60 }',
+     r"f\.toml:6: point '\{S\}KJC': 'width': expected a measurement name, got 60"),
+    # a string where a number is expected, a boolean taken as a number (was a bare ValueError at build time,
+    # or true read as 1)
+    ('"{S}KJC" = { midpoint = ["{S}KNE", "{S}KNM"] }',
+     '"{S}KJC" = { offset = "{S}KNE", toward = "{S}KNM", distance = 10.0, scale = "half" }',
+     r"f\.toml:6: point '\{S\}KJC': 'scale': expected a number, got 'half'"),
+    ('"{S}KJC" = { midpoint = ["{S}KNE", "{S}KNM"] }',
+     '"{S}KJC" = { offset = "{S}KNE", toward = "{S}KNM", distance = [true] }',
+     r"f\.toml:6: point '\{S\}KJC': 'distance': expected a measurement name, a number \(mm\) or a list of them"),
+    ('name = "t"', 'name = "t"\n[measurements]\noptional = { MarkerDiameter = true }',
+     r"f\.toml:3: measurements.optional: expected name = number"),
+    # {S} (one per side) in what is common to both sides (was: the file, without line nor segment)
+    ('secondary = { axis = "X", from = "MPSI", to = "MASI" }', 'secondary = { axis = "X", from = "{S}PSI", to = "MASI" }',
+     r"f\.toml:11: segment 'pelvis': secondary: '\{S\}PSI' has \{S\} \(one per side\), but the pelvis is one for both"),
+    ('MASI = { midpoint = ["LASI", "RASI"] }', 'MASI = { midpoint = ["LASI", "{S}ASI"] }',
+     r"f\.toml:3: point 'MASI': '\{S\}ASI' has \{S\} \(one per side\), but the point's name has none"),
 ])
 def test_bad_markerset_file_one_clear_error(tmp_path, old, new, match):
     assert old in GOOD
@@ -337,3 +378,54 @@ def test_offset_point_along_a_direction_by_measured_widths():
     assert np.allclose(leg["p_shank"], m["RKNE"] + 0.057 * u, rtol=0, atol=1e-15)
     text = "MarkerDiameter not in PROCESSING (as RMarkerDiameter or MarkerDiameter) nor given: 14 assumed"
     assert any(text in str(n) for n in notes)
+
+
+@needs_walk
+def test_measurements_given_where_no_marker_set_uses_them_are_refused():
+    # read_c3d(measurements=) with the axis points (or the fixed marker recipe) ignored them silently
+    for frames in ("axis-points", "markers"):
+        with pytest.raises(InputError, match=r"measurements \['RKneeWidth'\] given, but frames='" + frames):
+            gidsym.read_c3d(WALK, side="right", frames=frames, measurements={"RKneeWidth": 100.0})
+
+
+@needs_walk
+def test_a_length_of_zero_is_not_measured_and_a_negative_one_refused(tmp_path):
+    # Vicon stores 0 for a measurement not entered: RKneeWidth = 0 gave a knee centre half a marker
+    # from the knee marker, silently; a negative width likewise
+    def zero(c):
+        c["parameters"]["PROCESSING"]["RKneeWidth"]["value"] = [0.0]
+
+    p = _rewrite(tmp_path, "zero_knee.c3d", zero)
+    with pytest.raises(DataError, match=r"RKneeWidth are not in the file's PROCESSING group.*0 is stored for one not "
+                                        r"entered"):
+        gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=WALK_MARKERS)
+    with pytest.raises(DataError, match=r"RKneeWidth = -100: the marker set 'plug-in-gait' .* reads it as a length "
+                                        r"\(mm\): expected a positive value"):
+        gidsym.read_c3d(WALK, side="right", frames="plug-in-gait", measurements=dict(WALK_MARKERS, RKneeWidth=-100.0))
+    ok = gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=dict(WALK_MARKERS, RKneeWidth=109.0))
+    assert np.isfinite(ok.R).any()
+
+
+def test_cli_measurement_values_must_be_finite_and_given_once(tmp_path, capsys):
+    from gidsym import cli
+
+    for items, match in ((["RKneeWidth=nan"], "expected a finite number"),
+                         (["RKneeWidth=100", "RKneeWidth=120"], "RKneeWidth given twice")):
+        args = ["run", "--preset", "lower_limb", str(WALK), "--frames", "plug-in-gait", "-o", str(tmp_path / "o")]
+        for it in items:
+            args += ["--measurement", it]
+        assert cli.main(args) == 2
+        assert match in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.skipif(not (DATA / "dumas_sample").is_dir(), reason="the Dumas toolbox sample is absent")
+def test_c3d_options_on_a_toolbox_folder_are_refused(tmp_path, capsys):
+    # --frames, --static, --measurement... on a toolbox folder were ignored, the run "succeeded"
+    from gidsym import cli
+
+    folder = str(DATA / "dumas_sample" / "Lower_Limb_Gait")
+    assert cli.main(["run", "--preset", "lower_limb", folder, "--frames", "plug-in-gait", "-o", str(tmp_path / "o"),
+                     "--no-plots"]) == 2
+    err = capsys.readouterr().err
+    assert "Lower_Limb_Gait" in err and "frames" in err and "apply to .c3d trials only" in err
