@@ -5,7 +5,8 @@ For the model ``NAME`` and each derivative function ``F`` of the folder, ``F_mex
 of :func:`gidsym.evaluate` (``p``, ``pddot``, ``q``, ``qdot``, ``qddot`` or ``omega``, ``alpha``,
 ``acom``; ``cop_L``, ``grf_L``, ``grm_L`` per load, ``cop``/``grf``/``grm`` for a load named
 ``ground``; ``gravity``; optional ``mass``, ``com``, ``inertia``, required where the chain
-declares them free), arrays with the frame index last (``[3, n, T]``, ``[4, n, T]``, ``[3, T]``:
+declares them free; the regressor's gateway accepts and does not use them, as
+:func:`gidsym.regressor`), arrays with the frame index last (``[3, n, T]``, ``[4, n, T]``, ``[3, T]``:
 MATLAB's column-major storage of these is the batch layout, so they go to C without a copy;
 ``inertia`` ``[3, 3, n]`` is the one input converted, to the six tensor elements). ``out.F``,
 ``out.M`` are ``[3, n, T]``; a Jacobian ``out.J`` is ``[6n, k, T]`` (dense layout) or
@@ -15,8 +16,9 @@ MATLAB's column-major storage of these is the batch layout, so they go to C with
 Bad input raises a MATLAB error with an identifier ``gidsym:F:<what>`` (the template lists
 them) and a message naming the field, the expected size and what was found, the segment and
 frame of a quaternion that is not of unit norm (:data:`gidsym.backends.batch.QUAT_NORM_TOL`, NaN
-passes as in Python). The MEX checks of ``inertia`` are finiteness and symmetry (Python's
-:func:`gidsym.evaluate` also checks that it is positive definite).
+passes as in Python). ``inertia`` is checked as :func:`gidsym.model.chain.check_inertia` does:
+finite, symmetric, physical (principal moments ≥ 0, ``I1 + I2 ≥ I3``, to
+:data:`gidsym.model.chain.INERTIA_RTOL` of its largest entry).
 
 ``build_mex.m`` compiles the folder's sources once (``mex -c``) and links each gateway, with
 MATLAB's ``mex`` or Octave's (the same commands). Text only.
@@ -29,7 +31,7 @@ from typing import Dict, List, Sequence
 from ..backends.batch import QUAT_NORM_TOL
 from ..core.signature import Signature
 from ..errors import InputError
-from ..model.chain import Chain
+from ..model.chain import INERTIA_RTOL, Chain
 from .folder_derivatives import Derivative
 from .library import CFunction, chain_context, model_functions
 from .templates import render
@@ -99,11 +101,15 @@ def _gateway(chain: Chain, fn: CFunction, header: str, origin: str, derivative: 
         bsp = {"mass": ctx["mass"], "com": [x for row in ctx["com"] for x in row],  # type: ignore[attr-defined]
                "inertia": [x for row in ctx["inertia"] for x in row]}  # type: ignore[attr-defined]
     per_frame = [s for s in inputs if s["per_frame"]]
+    # The regressor does not use the BSPs; it takes them (class-checked, not used) as gidsym.regressor
+    # does, so that one struct serves every gateway of the folder.
+    ignored = [] if "mass" in names else ["mass", "com", "inertia"]
     return render(
         "mex.c.j2", origin=origin, fn=fn.name, header=header, n=n, chain_name=chain.name,
         segments=chain.names, inputs=inputs, aliases=aliases, outputs=outputs, cells=cells, indices=indices,
-        extra=extra, bsp=bsp, quat_tol=repr(QUAT_NORM_TOL), first_frame_slot=per_frame[0]["name"],
-        field_names=names + [str(a["alias"]) for a in aliases], n_required=len(per_frame),
+        extra=extra, bsp=bsp, quat_tol=repr(QUAT_NORM_TOL), inertia_rtol=repr(INERTIA_RTOL),
+        first_frame_slot=per_frame[0]["name"],
+        field_names=names + [str(a["alias"]) for a in aliases] + ignored, n_required=len(per_frame), ignored=ignored,
         out_fields=[o["name"] for o in outputs] + [c["name"] for c in cells] + [c["name"] for c in indices],
     )
 

@@ -140,6 +140,13 @@ BAD = [  # (Octave statements making in2 from in, identifier, part of the messag
     ("in2 = in; I = repmat(eye(3), [1 1 3]); I(1, 2, 3) = 0.5; in2.inertia = I;", "badValue",
      "in.inertia, segment 'thigh': not symmetric"),
     ("in2 = in; in2.cop = in.cop_ground;", "badValue", "in.cop_ground given twice"),
+    ("in2 = in; in2.gravity = sparse([0; 0; -9.81]);", "badClass",
+     "in.gravity: expected a full double array, got a sparse double"),
+    ("in2 = in; in2.inertia = repmat(-0.01 * eye(3), [1 1 3]);", "badValue",
+     "in.inertia, segment 'foot': not a physical inertia tensor: principal moments [-0.01, -0.01, -0.01] kg*m^2"),
+    ("in2 = in; in2.inertia = repmat(eye(3), [1 1 3]); in2.inertia(:, :, 2) = diag([0.01 0.01 0.03]);", "badValue",
+     "in.inertia, segment 'shank': not a physical inertia tensor: principal moments [0.01, 0.01, 0.03] kg*m^2 "
+     "must be >= 0 and satisfy I1 + I2 >= I3"),
     ("in2 = 5;", "usage", "usage: out = lower_limb_mex(in)"),
 ]
 
@@ -202,3 +209,23 @@ def test_mex_sparse_jacobian_of_a_tree_with_named_loads(tmp_path):
     assert rel_err(_read(tmp_path, "J", (4, nnz)), ref["values"]) <= 1e-12
     assert np.array_equal(_read(tmp_path, "R", (nnz,)), ref["row"] + 1)
     assert np.array_equal(_read(tmp_path, "C", (nnz,)), ref["col"] + 1)
+
+
+def test_mex_usage_and_the_regressor_takes_the_same_struct(built):
+    """Two outputs asked for: a usage error with an identifier (not Octave's own); the
+    regressor gateway accepts in.mass, in.com, in.inertia (as gidsym.regressor: it does not
+    use them), so one struct serves every gateway of the folder."""
+    chain, folder = built
+    arrays = c_folder.example_inputs(chain, T=T)
+    bsp = chain.bsp_arrays()
+    script = _write_inputs(chain, folder, arrays)
+    script += ("try\n  [o1, o2] = lower_limb_mex(in);\n  printf('no error\\n');\ncatch e\n"
+               "  printf('%s | %s\\n', e.identifier, e.message);\nend\n"
+               "r0 = lower_limb_regressor_mex(in);\n")
+    script += _write_inputs(chain, folder, {k: bsp[k] for k in ("mass", "com")}).replace("in = struct();\n", "")
+    script += "in.inertia = repmat(eye(3), [1 1 3]);\n"
+    script += ("try\n  r = lower_limb_regressor_mex(in);\n  printf('same %d\\n', isequal(r.Y, r0.Y));\ncatch e\n"
+               "  printf('%s | %s\\n', e.identifier, e.message);\nend\n")
+    first, second = _octave(folder, script).splitlines()[:2]
+    assert first.startswith("gidsym:lower_limb:usage | ") and "one output" in first, first
+    assert second == "same 1", second
