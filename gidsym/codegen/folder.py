@@ -117,6 +117,9 @@ def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
     sources = [f"{name}.c", f"{name}_batch.c"]
     derivatives = folder_derivatives.derivative_functions(chain, entry, form, name, jacobians, regressor,
                                                           jacobian_layout)
+    if jacobian_layout != "dense" and not derivatives:
+        raise InputError(f"--jacobian-layout {jacobian_layout}: the folder has no derivative function to lay out; "
+                         "add --jacobians GROUP,... or --regressor")
     if derivatives:
         files.update(folder_derivatives.derivative_sources(chain, derivatives, entry, form, name, jacobian_layout))
         sources += [f"{name}_derivatives.c", f"{name}_derivatives_batch.c"]

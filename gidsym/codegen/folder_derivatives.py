@@ -69,8 +69,9 @@ class DerivativeSpec:
 
 
 def parse_jacobians(text: Optional[str]) -> List[str]:
-    """``"bsp,kinematics,loads"`` → the groups, checked (order kept, no repeats)."""
-    if not text:
+    """``"bsp,kinematics,loads"`` → the groups, checked (order kept, no repeats); ``None`` (the
+    option not given) → ``[]``, an empty text is an error."""
+    if text is None:
         return []
     groups = [g.strip() for g in text.split(",") if g.strip()]
     bad = [g for g in groups if g not in JACOBIAN_GROUPS]

@@ -242,6 +242,11 @@ def test_derivative_options_are_checked():
         folder_derivatives.parse_jacobians("bsp,legs")
     with pytest.raises(InputError, match="jacobian-layout"):
         folder_derivatives.check_layout("csr")
+    with pytest.raises(InputError, match="expected a comma-separated list"):
+        folder_derivatives.parse_jacobians("")  # --jacobians '' is not "no Jacobians"
+    assert folder_derivatives.parse_jacobians(None) == []
+    with pytest.raises(InputError, match=r"--jacobian-layout sparse: .*add --jacobians GROUP,\.\.\. or --regressor"):
+        c_folder.folder_sources(chain, jacobian_layout="sparse")  # an option without effect is not ignored
     with pytest.raises(InputError, match=r"exceed MATLAB's 63 characters; choose a shorter C prefix with --name"):
         c_folder.folder_sources(chain, name="a" * 40, jacobians=["kinematics"], mex=True)
     assert "b" * 40 + "_mex.c" in c_folder.folder_sources(chain, name="b" * 40, jacobians=["loads"], mex=True)
