@@ -76,6 +76,17 @@ def test_make_check_with_and_without_the_simd_macro(folders):
     assert re.search(r"lower_limb_scs_batch_lanes: 37 frames, [248] per vector", simd)
 
 
+def test_simd_folder_of_one_segment_builds_strictly_with_the_macro(tmp_path):
+    """A chain without child segments (one segment): the lanes kernels' child-wrench helper is
+    unused; the strict build with -DGIDSYM_SIMD still passes (seen failing:
+    -Werror=unused-function) and the vector drivers equal the scalar ones."""
+    chain = gidsym.Chain([gidsym.Segment("s", mass=2.0, com=(0, -0.1, 0), inertia=np.diag([0.01, 0.02, 0.025]))],
+                         name="uno")
+    c_folder.write_folder(chain, tmp_path, simd=True)
+    out = _check_ok(tmp_path, STRICT + " -DGIDSYM_SIMD")
+    assert re.search(r"uno_batch_lanes: 37 frames, [248] per vector in this build: bitwise equal", out), out
+
+
 def _perturbed(folder, tmp_path, function, output_index, delta):
     """A copy of the folder where the first value function writes to output output_index is
     off by delta (an edit of CasADi's generated code)."""
