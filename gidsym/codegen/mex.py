@@ -126,6 +126,9 @@ def mex_sources(chain: Chain, entry: str, form: str, name: str, origin: str, der
     if long:
         raise InputError(f"--mex: the gateway name(s) {', '.join(long)} exceed MATLAB's {MATLAB_NAME_MAX} characters; "
                          "choose a shorter C prefix with --name")
+    if name == "build":  # NAME_mex would be the build script's name: MATLAB and Octave call a MEX before an .m
+        raise InputError("--mex: the gateway build_mex would be shadowed by (and, once built, shadow) the build "
+                         "script build_mex.m; choose another --name")
     model = model_functions(chain, entry, form, name)[0]
     files = {f"{name}_mex.c": _gateway(chain, model, f"{name}.h", origin, None, layout)}
     for d in derivatives:

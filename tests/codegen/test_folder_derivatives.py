@@ -261,6 +261,8 @@ def test_derivative_options_are_checked():
     with pytest.raises(InputError, match=r"exceed MATLAB's 63 characters; choose a shorter C prefix with --name"):
         c_folder.folder_sources(chain, name="a" * 40, jacobians=["kinematics"], mex=True)
     assert "b" * 40 + "_mex.c" in c_folder.folder_sources(chain, name="b" * 40, jacobians=["loads"], mex=True)
+    with pytest.raises(InputError, match=r"--mex: the gateway build_mex would be shadowed by .*choose another --name"):
+        c_folder.folder_sources(chain, name="build", mex=True)  # build_mex.c next to the build script build_mex.m
 
 
 def test_motion_entry_jacobians_pass_make_check(tmp_path):
