@@ -121,11 +121,14 @@ MATLAB_NAME_MAX = 63
 def mex_sources(chain: Chain, entry: str, form: str, name: str, origin: str, derivatives: Sequence[Derivative],
                 layout: str) -> Dict[str, str]:
     """``{NAME_mex.c, F_mex.c for each derivative F, build_mex.m}`` (module docstring)."""
-    Signature(chain, entry=entry)  # the entry is checked
     long = [f"{fn}_mex" for fn in [name] + [d.spec.name for d in derivatives] if len(fn) + 4 > MATLAB_NAME_MAX]
     if long:
         raise InputError(f"--mex: the gateway name(s) {', '.join(long)} exceed MATLAB's {MATLAB_NAME_MAX} characters; "
                          "choose a shorter C prefix with --name")
+    fields = [s.name for s in Signature(chain, entry=entry).inputs if len(s.name) > MATLAB_NAME_MAX]
+    if fields:
+        raise InputError(f"--mex: the input field(s) {', '.join(fields)} exceed MATLAB's {MATLAB_NAME_MAX} characters "
+                         "(namelengthmax); give the load a shorter name")
     if name == "build":  # NAME_mex would be the build script's name: MATLAB and Octave call a MEX before an .m
         raise InputError("--mex: the gateway build_mex would be shadowed by (and, once built, shadow) the build "
                          "script build_mex.m; choose another --name")

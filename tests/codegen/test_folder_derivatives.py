@@ -263,6 +263,10 @@ def test_derivative_options_are_checked():
     assert "b" * 40 + "_mex.c" in c_folder.folder_sources(chain, name="b" * 40, jacobians=["loads"], mex=True)
     with pytest.raises(InputError, match=r"--mex: the gateway build_mex would be shadowed by .*choose another --name"):
         c_folder.folder_sources(chain, name="build", mex=True)  # build_mex.c next to the build script build_mex.m
+    loaded = gidsym.Chain([gidsym.Segment("s", mass=1.0, com=(0, 0, 0), inertia=np.eye(3) * 0.01, loads=("l" * 60,))],
+                          name="zz")  # slot cop_lll... of 64 characters: a C name, not a MATLAB field name
+    with pytest.raises(InputError, match=r"--mex: the input field\(s\) cop_l+, grf_l+, grm_l+ exceed MATLAB's 63"):
+        c_folder.folder_sources(loaded, mex=True)
 
 
 def test_motion_entry_jacobians_pass_make_check(tmp_path):
