@@ -8,7 +8,9 @@ SIMD drivers, on the example's frames.
   (pass within ``1e-12 max(1, |W|)``: the identity is exact up to rounding for unit quaternions,
   so the check normalises the example's rounded quaternions first);
 * with ``--simd``: ``NAME_batch_lanes`` and ``NAME_scs_batch_lanes`` bitwise equal to the scalar
-  drivers on the example's frames repeated (:data:`SIMD_FRAMES`).
+  drivers on the example's frames repeated (:data:`SIMD_FRAMES`); on an FMA target
+  (``__FP_FAST_FMA``), where a GNU C mode or clang may contract ``a*b+c`` differently in the two,
+  within ``1e-12 max(1, |W|)`` (reported as not bitwise).
 
 The inputs are written into the program (``slots``: the example's frames, the chain's BSPs with
 deterministic stand-ins for free ones, so that a chain with free BSPs is checked too). Exit

@@ -87,6 +87,21 @@ def test_simd_folder_of_one_segment_builds_strictly_with_the_macro(tmp_path):
     assert re.search(r"uno_batch_lanes: 37 frames, [248] per vector in this build: bitwise equal", out), out
 
 
+
+def test_simd_self_test_passes_in_gnu_c_mode_on_an_fma_target(tmp_path):
+    """make CFLAGS="-O2 -march=native -DGIDSYM_SIMD" check (GNU C mode: gcc contracts a*b+c
+    into FMAs, differently in the scalar and the vector code) failed the lanes checks on an FMA
+    machine (seen failing); they now pass to 1e-12 of the wrench's scale, saying so, and stay
+    bitwise in ISO mode (test above)."""
+    chain = random_tree(np.random.default_rng(11))
+    c_folder.write_folder(chain, tmp_path, simd=True)
+    out = _check_ok(tmp_path, "-O2 -march=native -DGIDSYM_SIMD -Wall -Wextra -Werror")
+    for fn in ("batch_lanes", "scs_batch_lanes"):
+        assert re.search(rf"^{chain.name}_{fn}: 37 frames, \d+ per vector in this build: (bitwise equal to the scalar "
+                         r"driver|max \|lanes - scalar\| = \S+ \(tolerance \S+: FMA contraction differs; -std=c99 "
+                         r"makes it bitwise\)), ok$", out, re.M), out
+
+
 def _perturbed(folder, tmp_path, function, output_index, delta):
     """A copy of the folder where the first value function writes to output output_index is
     off by delta (an edit of CasADi's generated code)."""
