@@ -138,6 +138,9 @@ def derivative_functions(chain: Chain, entry: str = "quaternion", form: str = "l
     check_layout(layout)
     out = []
     for spec in derivative_specs(chain, entry, name, jacobians, regressor):
+        if not spec.columns:  # only loads can have none; C has no zero-size arrays
+            raise InputError(f"--jacobians {spec.group}: chain {chain.name!r} has no load, so this Jacobian has no "
+                             "column; leave the group out")
         base = jacobian_function(chain, spec.group, entry, form) if spec.kind == "jacobian" \
             else regressor_function(chain, form)
         f = renamed(base, spec.name)

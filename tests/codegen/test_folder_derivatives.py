@@ -271,6 +271,10 @@ def test_derivative_options_are_checked():
     with pytest.raises(InputError, match="expected a comma-separated list"):
         folder_derivatives.parse_jacobians("")  # --jacobians '' is not "no Jacobians"
     assert folder_derivatives.parse_jacobians(None) == []
+    unloaded = gidsym.Chain([gidsym.Segment("a", mass=1.0, com=(0, -0.1, 0), inertia=np.eye(3) * 0.01, loads=())],
+                            name="unloaded")  # no load: the loads Jacobian would have no column (zero-size C arrays)
+    with pytest.raises(InputError, match=r"--jacobians loads: chain 'unloaded' has no load"):
+        c_folder.folder_sources(unloaded, jacobians=["bsp", "loads"])
     with pytest.raises(InputError, match=r"--jacobian-layout sparse: .*add --jacobians GROUP,\.\.\. or --regressor"):
         c_folder.folder_sources(chain, jacobian_layout="sparse")  # an option without effect is not ignored
     with pytest.raises(InputError, match=r"exceed MATLAB's 63 characters; choose a shorter C prefix with --name"):
