@@ -69,8 +69,9 @@ class DerivativeSpec:
 
 
 def parse_jacobians(text: Optional[str]) -> List[str]:
-    """``"bsp,kinematics,loads"`` → the groups, checked (order kept, no repeats)."""
-    if not text:
+    """``"bsp,kinematics,loads"`` → the groups, checked (order kept, no repeats); ``None`` (the
+    option not given) → ``[]``, an empty text is an error."""
+    if text is None:
         return []
     groups = [g.strip() for g in text.split(",") if g.strip()]
     bad = [g for g in groups if g not in JACOBIAN_GROUPS]
@@ -137,6 +138,9 @@ def derivative_functions(chain: Chain, entry: str = "quaternion", form: str = "l
     check_layout(layout)
     out = []
     for spec in derivative_specs(chain, entry, name, jacobians, regressor):
+        if not spec.columns:  # only loads can have none; C has no zero-size arrays
+            raise InputError(f"--jacobians {spec.group}: chain {chain.name!r} has no load, so this Jacobian has no "
+                             "column; leave the group out")
         base = jacobian_function(chain, spec.group, entry, form) if spec.kind == "jacobian" \
             else regressor_function(chain, form)
         f = renamed(base, spec.name)

@@ -76,6 +76,32 @@ def test_make_check_with_and_without_the_simd_macro(folders):
     assert re.search(r"lower_limb_scs_batch_lanes: 37 frames, [248] per vector", simd)
 
 
+def test_simd_folder_of_one_segment_builds_strictly_with_the_macro(tmp_path):
+    """A chain without child segments (one segment): the lanes kernels' child-wrench helper is
+    unused; the strict build with -DGIDSYM_SIMD still passes (seen failing:
+    -Werror=unused-function) and the vector drivers equal the scalar ones."""
+    chain = gidsym.Chain([gidsym.Segment("s", mass=2.0, com=(0, -0.1, 0), inertia=np.diag([0.01, 0.02, 0.025]))],
+                         name="uno")
+    c_folder.write_folder(chain, tmp_path, simd=True)
+    out = _check_ok(tmp_path, STRICT + " -DGIDSYM_SIMD")
+    assert re.search(r"uno_batch_lanes: 37 frames, [248] per vector in this build: bitwise equal", out), out
+
+
+
+def test_simd_self_test_passes_in_gnu_c_mode_on_an_fma_target(tmp_path):
+    """make CFLAGS="-O2 -march=native -DGIDSYM_SIMD" check (GNU C mode: gcc contracts a*b+c
+    into FMAs, differently in the scalar and the vector code) failed the lanes checks on an FMA
+    machine (seen failing); they now pass to 1e-12 of the wrench's scale, saying so, and stay
+    bitwise in ISO mode (test above)."""
+    chain = random_tree(np.random.default_rng(11))
+    c_folder.write_folder(chain, tmp_path, simd=True)
+    out = _check_ok(tmp_path, "-O2 -march=native -DGIDSYM_SIMD -Wall -Wextra -Werror")
+    for fn in ("batch_lanes", "scs_batch_lanes"):
+        assert re.search(rf"^{chain.name}_{fn}: 37 frames, \d+ per vector in this build: (bitwise equal to the scalar "
+                         r"driver|max \|lanes - scalar\| = \S+ \(tolerance \S+: FMA contraction differs; -std=c99 "
+                         r"makes it bitwise\)), ok$", out, re.M), out
+
+
 def _perturbed(folder, tmp_path, function, output_index, delta):
     """A copy of the folder where the first value function writes to output output_index is
     off by delta (an edit of CasADi's generated code)."""
@@ -242,9 +268,24 @@ def test_derivative_options_are_checked():
         folder_derivatives.parse_jacobians("bsp,legs")
     with pytest.raises(InputError, match="jacobian-layout"):
         folder_derivatives.check_layout("csr")
+    with pytest.raises(InputError, match="expected a comma-separated list"):
+        folder_derivatives.parse_jacobians("")  # --jacobians '' is not "no Jacobians"
+    assert folder_derivatives.parse_jacobians(None) == []
+    unloaded = gidsym.Chain([gidsym.Segment("a", mass=1.0, com=(0, -0.1, 0), inertia=np.eye(3) * 0.01, loads=())],
+                            name="unloaded")  # no load: the loads Jacobian would have no column (zero-size C arrays)
+    with pytest.raises(InputError, match=r"--jacobians loads: chain 'unloaded' has no load"):
+        c_folder.folder_sources(unloaded, jacobians=["bsp", "loads"])
+    with pytest.raises(InputError, match=r"--jacobian-layout sparse: .*add --jacobians GROUP,\.\.\. or --regressor"):
+        c_folder.folder_sources(chain, jacobian_layout="sparse")  # an option without effect is not ignored
     with pytest.raises(InputError, match=r"exceed MATLAB's 63 characters; choose a shorter C prefix with --name"):
         c_folder.folder_sources(chain, name="a" * 40, jacobians=["kinematics"], mex=True)
     assert "b" * 40 + "_mex.c" in c_folder.folder_sources(chain, name="b" * 40, jacobians=["loads"], mex=True)
+    with pytest.raises(InputError, match=r"--mex: the gateway build_mex would be shadowed by .*choose another --name"):
+        c_folder.folder_sources(chain, name="build", mex=True)  # build_mex.c next to the build script build_mex.m
+    loaded = gidsym.Chain([gidsym.Segment("s", mass=1.0, com=(0, 0, 0), inertia=np.eye(3) * 0.01, loads=("l" * 60,))],
+                          name="zz")  # slot cop_lll... of 64 characters: a C name, not a MATLAB field name
+    with pytest.raises(InputError, match=r"--mex: the input field\(s\) cop_l+, grf_l+, grm_l+ exceed MATLAB's 63"):
+        c_folder.folder_sources(loaded, mex=True)
 
 
 def test_motion_entry_jacobians_pass_make_check(tmp_path):
