@@ -38,7 +38,7 @@ from ..core.spatial import sym6_from_matrix
 from ..errors import ChainError
 from ..model.chain import Chain
 from .casadi_c import CASADI_INT, CASADI_REAL, casadi_code
-from .names import check_identifier
+from .names import MAX_NAME_LENGTH, MAX_SUFFIX_LENGTH, check_identifier
 from .templates import render
 
 
@@ -104,7 +104,7 @@ def c_function(
     """Describe ``f`` as a :class:`CFunction`. ``per_frame``: names of its inputs given once per
     frame (the others are constants); ``slots``: optional documentation (frame, unit, meaning)
     by name. Every output is per frame."""
-    check_identifier("function name", f.name())
+    check_identifier("function name", f.name(), max_length=MAX_NAME_LENGTH + MAX_SUFFIX_LENGTH)  # NAME_<suffix>
     names_in = list(f.name_in())
     per_frame = set(per_frame)
     unknown = sorted(per_frame - set(names_in))
@@ -113,7 +113,8 @@ def c_function(
     docs = slots or {}
 
     def port(name: str, sparsity: ca.Sparsity, pf: bool, group: str) -> Port:
-        check_identifier(f"slot of function {f.name()!r}", name, symbol=False)
+        check_identifier(f"slot of function {f.name()!r}", name, symbol=False,
+                         max_length=MAX_NAME_LENGTH + MAX_SUFFIX_LENGTH)  # cop_<load>
         s = docs.get(name)
         slot = Slot(name, sparsity.size1(), s.per_segment if s else False, pf, s.group if s else group,
                     s.frame if s else "-", s.unit if s else "-", s.description if s else "", s.load if s else None)

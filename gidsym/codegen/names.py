@@ -78,9 +78,12 @@ C_RESERVED_PREFIXES = ("casadi_", "CASADI_", "gidsym_", "GIDSYM_", "pthread_", "
 #: ``NAME_NAME_scs.c`` of a split library, cache entries) under the common 255-byte limit of a
 #: file name, and in longer C symbols and CasADi slot names (``cop_LOAD``).
 MAX_NAME_LENGTH = 64
+#: Names derived from those (``NAME_jacobian_kinematics``, slots ``cop_<load>``) may be this much longer.
+MAX_SUFFIX_LENGTH = 32
 
 
-def check_identifier(kind: str, name: str, symbol: bool = True, error: type = ValueError) -> str:
+def check_identifier(kind: str, name: str, symbol: bool = True, error: type = ValueError,
+                     max_length: int = MAX_NAME_LENGTH) -> str:
     """``name`` if it is a C identifier and, for a ``symbol`` (a function or library prefix),
     none of the C library's identifiers (:data:`C_LIBRARY`), not a reserved prefix, not a file
     or header name of the folder; else ``error`` naming ``kind`` (e.g. the chain file field it
@@ -93,8 +96,8 @@ def check_identifier(kind: str, name: str, symbol: bool = True, error: type = Va
     (:func:`gidsym.compiled.solver.check_header_names`)."""
     if not isinstance(name, str) or not _IDENT.match(name) or name in NOT_IDENTIFIERS:
         raise error(f"{kind} {name!r}: expected a C identifier (letters, digits, _; not a C keyword)")
-    if len(name) > MAX_NAME_LENGTH:
-        raise error(f"{kind} {name[:40]!r}... ({len(name)} characters): too long, at most {MAX_NAME_LENGTH} "
+    if len(name) > max_length:
+        raise error(f"{kind} {name[:40]!r}... ({len(name)} characters): too long, at most {max_length} "
                     "characters (it names files and C symbols)")
     if symbol:
         why = None

@@ -30,7 +30,7 @@ from ..backends.batch import Batch
 from ..backends.casadi_model import count_operations
 from ..codegen import casadi_c
 from ..codegen.library import chain_context, chain_origin, c_function
-from ..codegen.names import check_identifier
+from ..codegen.names import MAX_NAME_LENGTH, MAX_SUFFIX_LENGTH, check_identifier
 from ..core.signature import Signature, Slot
 from ..model.chain import Chain
 from .cache import cache_root
@@ -153,7 +153,7 @@ def compiled(
     name = str(f.name())
     doc = f"outputs {', '.join(f.name_out())} per frame (layout at the top of this header)"
     described = c_function(f, per_frame, slots, doc)
-    lib_name = check_identifier("library name", f"{name}_c")
+    lib_name = check_identifier("library name", f"{name}_c", max_length=MAX_NAME_LENGTH + MAX_SUFFIX_LENGTH)
     origin = f"{chain_origin(chain, sig.entry, form)}, function {name}"
     library = build_functions([described], lib_name, origin, BuildOptions(level, march), cache_dir,
                               chain=chain_context(chain), title=f"{lib_name}: {name} over batches of frames",

@@ -75,7 +75,12 @@ def test_long_names_are_refused_with_the_maximum(tmp_path):
     from gidsym.codegen.names import MAX_NAME_LENGTH
 
     assert MAX_NAME_LENGTH == 64
-    Chain([seg("a" * 64, loads=["g" * 64])], name="c" * 64)  # the maximum itself is fine
+    # the maximum itself is fine, and so are the names derived from it (NAME_jacobian_kinematics,
+    # the slot cop_<load>: 68 characters gave generate a ValueError before)
+    longest = Chain([seg("a" * 64, loads=["g" * 64])], name="c" * 64)
+    from gidsym.codegen import folder as c_folder
+
+    c_folder.write_folder(longest, tmp_path / "longest", jacobians=("kinematics", "loads"), regressor=True)
     for n in (65, 246, 300):
         with pytest.raises(ChainError, match=rf"chain name 'c+'\.\.\. \({n} characters\): too long, at most 64"):
             Chain([seg("a")], name="c" * n)
