@@ -29,15 +29,22 @@ may then write the same files again, atomically). Temporaries of a write killed 
 journal existed, of a trial that no retry wrote, are removed by the next write of those names.
 
 **The table** (:data:`COLUMNS`): one row per trial, side, joint, quantity (``force``,
-``moment``, ``power``), component (``e1 e2 e3`` in the JCS, ``x y z`` in the ICS or a segment's
-SCS; ``""`` for power), recorded frame and gait cycle, with ``coordinates`` (the frame of the
-components: ``jcs``, ``ics``, ``proximal``, ``distal``), ``time`` (s), ``percent`` (of the
-cycle), ``plated`` (the cycle's stance has a plate under it, :func:`gidsym.lab.outputs.cycle_on_plate`),
-``value`` in ``unit`` (SI: N, N·m, W, not normalised; the wrench BY the proximal segment ON the
-distal one, :mod:`gidsym.lab.outputs`) and the subject's ``body_mass`` (kg) and ``height`` (m),
-NaN when unknown. The values come from the leg's :class:`gidsym.lab.process.Result` arrays
-(:func:`gidsym.lab.outputs.joint_wrench` in ``--frame``/``--projection``,
-:func:`gidsym.lab.outputs.joint_power`), not from the CSV's column names. Cycles: every
+``moment``, ``power``), plane (``sagittal``, ``frontal``, ``transverse``; ``""`` for power and
+in the ICS, which has no anatomical planes), component (the frame's axis the value is about or
+along: ``e1 e2 e3`` in the JCS, ``x y z`` in the ICS or a segment's SCS; ``""`` for power; the
+plane's axis differs between joints: the ankle's transverse component is ``e2``, the knee's
+``e3``), recorded frame and gait cycle, with ``coordinates`` (the frame of the components:
+``jcs``, ``ics``, ``proximal``, ``distal``), ``convention`` (the sign convention of the run,
+:mod:`gidsym.lab.conventions`), ``time`` (s), ``percent`` (of the cycle), ``plated`` (the
+cycle's stance has a plate under it, :func:`gidsym.lab.outputs.cycle_on_plate`), ``value`` in
+``unit`` and the subject's ``body_mass`` (kg) and ``height`` (m), NaN when unknown. The values
+are the per-trial CSV's numbers: the columns of
+:func:`gidsym.lab.conventions.joint_moments` (``--convention``, ``--frame``, ``--projection``;
+signed and scaled by the convention: ``axes`` gives the internal wrench BY the proximal segment
+ON the distal one about the frame's axes, in N, N·m, with the left leg's frontal and transverse
+signs opposite to the right's, docs/method.md §11; ``plug-in-gait`` is per kg: N/kg, N·m/kg,
+W/kg) and :func:`gidsym.lab.outputs.joint_power` (scaled alike), computed from the leg's
+:class:`gidsym.lab.process.Result` arrays, not read back from the CSV. Cycles: every
 complete gait cycle of the leg's side within the recorded times, numbered from 0; a cycle's
 rows run from the last frame at or before its foot strike to the first frame at or after the
 next one, so ``percent`` reaches a little (less than a frame) below 0 and above 100 and a curve
@@ -45,11 +52,13 @@ interpolated on 0–100 % needs no extrapolation (a frame at the boundary of two
 both). Frames in no complete cycle have ``cycle`` −1 and ``percent`` NaN.
 
 **Resume.** Each part records (parquet metadata) the SHA-256 of the trial's input content (the
-C3D file's bytes, or every file of a toolbox folder), of the settings (every option, the chain
-file's and static trial's content instead of their paths, gidsym's version), the run's id and
-the leg's other files. With ``resume``, a trial whose every leg has such a part matching the
-current input and settings, and all its files, is not processed again; its parts go into the
-table as they are. The table is always rebuilt from the parts of every trial of the run.
+C3D file's bytes, or every file of a toolbox folder), of the settings (every option, the
+convention included, frame and projection as the convention resolves them, the chain file's
+and static trial's content instead of their paths, gidsym's version, the table's columns), the
+run's id, the convention, frame and projection, and the leg's other files. With ``resume``, a
+trial whose every leg has such a part matching the current input and settings, and all its
+files, is not processed again (a run with another ``--convention`` processes every trial
+again); its parts go into the table as they are. The table is always rebuilt from the parts of every trial of the run.
 """
 
 from __future__ import annotations
@@ -72,8 +81,11 @@ from .._fs import recover, write_atomic
 from ..errors import GidsymError
 from ..model.chain import Chain
 from . import runner
+from .conventions import DEFAULT as DEFAULT_CONVENTION
+from .conventions import PLANES, joint_moments, resolve
+from .conventions import convention as named_convention
 from .events import gait_cycles
-from .outputs import axis_labels, body_mass, cycle_on_plate, joint_names, joint_power, joint_wrench
+from .outputs import body_mass, cycle_on_plate, joint_power
 from .process import Result
 
 if TYPE_CHECKING:
@@ -84,9 +96,10 @@ if TYPE_CHECKING:
 TABLE = "cohort.parquet"
 PART_SUFFIX = "_table.parquet"
 #: The table's columns, in order.
-COLUMNS = ("trial", "side", "joint", "quantity", "component", "coordinates", "frame", "time", "cycle", "plated", "percent",
-           "value", "unit", "body_mass", "height")
-#: Quantity → (unit, number of components).
+COLUMNS = ("trial", "side", "joint", "quantity", "plane", "component", "coordinates", "convention", "frame", "time",
+           "cycle", "plated", "percent", "value", "unit", "body_mass", "height")
+#: Quantity → (its SI unit, number of components); the table's ``unit`` is the convention's
+#: (:class:`gidsym.lab.conventions.JointMoments`: ``N·m/kg``... for ``plug-in-gait``).
 QUANTITIES = {"force": ("N", 3), "moment": ("N·m", 3), "power": ("W", 1)}
 #: The parquet metadata key of a part's (and the table's) record.
 META_KEY = b"gidsym.cohort"
@@ -109,7 +122,8 @@ def schema() -> "pyarrow.Schema":
     """The pyarrow schema of the table (:data:`COLUMNS`)."""
     pa = _pa()
     s, f8 = pa.string(), pa.float64()
-    types = {"trial": s, "side": s, "joint": s, "quantity": s, "component": s, "coordinates": s, "frame": pa.int32(),
+    types = {"trial": s, "side": s, "joint": s, "quantity": s, "plane": s, "component": s, "coordinates": s,
+             "convention": s, "frame": pa.int32(),
              "time": f8, "cycle": pa.int32(), "plated": pa.bool_(), "percent": f8, "value": f8, "unit": s,
              "body_mass": f8, "height": f8}
     return pa.schema([(c, types[c]) for c in COLUMNS])
@@ -145,21 +159,23 @@ def cycle_rows(result: Result, side: Optional[str] = None) -> Tuple[np.ndarray, 
     return f[order], n[order], p[order], pl[order]
 
 
-def leg_table(result: Result, trial: str, side: Optional[str] = None, frame: str = "jcs",
-              projection: str = "non-orthogonal") -> "pyarrow.Table":
-    """The rows of one processed leg (:data:`COLUMNS`): every joint's force and moment
-    components in ``frame`` (:func:`gidsym.lab.outputs.joint_wrench`) and its power, at the
+def leg_table(result: Result, trial: str, side: Optional[str] = None, convention: str = DEFAULT_CONVENTION,
+              frame: Optional[str] = None, projection: Optional[str] = None) -> "pyarrow.Table":
+    """The rows of one processed leg (:data:`COLUMNS`): every joint's force and moment columns
+    and its power as the per-trial CSV holds them (:func:`gidsym.lab.conventions.joint_moments`
+    in the named ``convention``, ``frame``, ``projection``: None for the convention's), at the
     frames of :func:`cycle_rows`; ``trial``: its name in the table."""
     pa = _pa()
-    w = joint_wrench(result, frame, projection)
-    values = {"force": w["F"], "moment": w["M"], "power": joint_power(result)[:, :, None]}
-    comps = [a.lower() for a in axis_labels(frame)]
+    jm = joint_moments(result, convention, frame, projection)
+    values = {"force": jm.F, "moment": jm.M, "power": joint_power(result)[:, :, None] * jm.scale}
+    units = {"force": jm.unit_F, "moment": jm.unit_M, "power": jm.unit_power}
+    planes = jm.components == PLANES  # the ICS has none: its columns are X Y Z
     fr, cyc, pct, plated = cycle_rows(result, side)
     t = np.asarray(result.time, dtype=float)
     R = fr.size
     mass = body_mass(result)  # None (NaN) unless finite and > 0
     height = result.trial.height
-    series = [(i, j, q, k) for i, j in enumerate(joint_names(result)) for q, (_, nk) in QUANTITIES.items()
+    series = [(i, j, q, k) for i, j in enumerate(jm.joints) for q, (_, nk) in QUANTITIES.items()
               for k in range(nk)]
     S = len(series)
 
@@ -175,15 +191,17 @@ def leg_table(result: Result, trial: str, side: Optional[str] = None, frame: str
         "side": pa.array(np.full(S * R, side or result.trial.side or "", dtype=object), pa.string()),
         "joint": strings([j for _, j, _, _ in series]),
         "quantity": strings([q for _, _, q, _ in series]),
-        "component": strings([comps[k] if q != "power" else "" for _, _, q, k in series]),
-        "coordinates": pa.array(np.full(S * R, frame, dtype=object), pa.string()),
+        "plane": strings([jm.components[k] if q != "power" and planes else "" for _, _, q, k in series]),
+        "component": strings([jm.axes[i][k].lower() if q != "power" else "" for i, _, q, k in series]),
+        "coordinates": pa.array(np.full(S * R, jm.frame, dtype=object), pa.string()),
+        "convention": pa.array(np.full(S * R, jm.convention.name, dtype=object), pa.string()),
         "frame": np.tile(fr, S).astype(np.int32),
         "time": np.tile(t[fr], S),
         "cycle": np.tile(cyc, S).astype(np.int32),
         "plated": np.tile(plated, S),
         "percent": np.tile(pct, S),
         "value": np.concatenate([values[q][fr, i, k] for i, _, q, k in series]) if S else np.zeros(0),
-        "unit": strings([QUANTITIES[q][0] for _, _, q, _ in series]),
+        "unit": strings([units[q] for _, _, q, _ in series]),
         "body_mass": const(mass),
         "height": const(height),
     }
@@ -228,7 +246,8 @@ def read_cohort(out: Union[str, Path]) -> "pandas.DataFrame":
         raise GidsymError(f"{path}: cannot read the cohort table: {e}") from e
     missing = [c for c in COLUMNS if c not in table.column_names]
     if missing:
-        raise GidsymError(f"{path}: not a gidsym cohort table (no column {', '.join(missing)})")
+        raise GidsymError(f"{path}: not a cohort table of this gidsym version (no column {', '.join(missing)}): "
+                          "run the trials into that folder again (--resume redoes every trial of an older layout)")
     return table.to_pandas()
 
 
@@ -262,9 +281,14 @@ def _version() -> str:
 
 def settings_digest(opts: runner.RunOptions) -> str:
     """SHA-256 of what a trial's outputs depend on besides its input: every option but the
-    output folder, the chain file and the static trial by their content, gidsym's version."""
+    output folder (the convention among them; ``frame`` and ``projection`` as the convention
+    resolves them, so ``None`` and ``"jcs"`` of ``axes`` are one setting), the chain file and
+    the static trial by their content, gidsym's version and the table's columns (a part of an
+    older layout is never resumed)."""
     d = dataclasses.asdict(opts)
     d.pop("out")
+    d["frame"], d["projection"] = resolve(named_convention(opts.convention), opts.frame, opts.projection)
+    d["table_columns"] = list(COLUMNS)
     for key in ("chain_file", "static"):
         if d.get(key):
             d[key] = "sha256:" + file_digest(Path(d[key]))
@@ -280,6 +304,7 @@ class RunRecord:
     id: str
     settings: str
     resume: bool = False
+    convention: str = DEFAULT_CONVENTION
 
 
 @dataclass
@@ -333,10 +358,12 @@ def _trial_task(path: str, stem: str, opts: runner.RunOptions, run: RunRecord) -
         part = f"{leg}{PART_SUFFIX}"
 
         def extra(files: Mapping[str, bytes]) -> Dict[str, bytes]:
+            table = leg_table(result, name, side, opts.convention, opts.frame, opts.projection)
+            frame, projection = resolve(named_convention(opts.convention), opts.frame, opts.projection)
             record = {"run": run.id, "input_sha256": digest, "settings_sha256": run.settings,
                       "files": sorted(files), "trial": name, "side": side or result.trial.side or "",
-                      "frame": opts.frame, "projection": opts.projection}
-            return {part: parquet_bytes(leg_table(result, name, side, opts.frame, opts.projection), record)}
+                      "convention": opts.convention, "frame": frame, "projection": projection}
+            return {part: parquet_bytes(table, record)}
 
         def written(folder: Path) -> bool:  # under the folder's lock: another attempt of this run wrote it
             rec = part_record(folder / part)
@@ -425,7 +452,8 @@ def run(paths: Sequence[Path], opts: runner.RunOptions, client: Any = None, sche
     stems = runner.trial_stems(list(paths), opts.side)
     runner.user_chain(opts)  # a bad chain file fails here, once
     recover(out)
-    record = RunRecord(id=secrets.token_hex(8), settings=settings_digest(opts), resume=resume)
+    record = RunRecord(id=secrets.token_hex(8), settings=settings_digest(opts), resume=resume,
+                       convention=opts.convention)
     outcomes: Dict[str, Outcome] = {}
     with dask_client(client, scheduler, jobs) as c:
         from dask.distributed import as_completed
@@ -472,7 +500,7 @@ def write_table(out: Path, parts: Sequence[str], record: RunRecord) -> int:
             raise GidsymError(f"{out / part}: cannot read this trial's part of the cohort table: {e}") from e
     table = pa.concat_tables(tables) if tables else schema().empty_table()
     write_atomic(out / TABLE, parquet_bytes(table, {"run": record.id, "settings_sha256": record.settings,
-                                                    "parts": list(parts)}))
+                                                    "convention": record.convention, "parts": list(parts)}))
     return int(table.num_rows)
 
 
@@ -508,7 +536,7 @@ def run_cohort(trials: Union[str, Path, Sequence[Union[str, Path]]], chain: Unio
     (module docstring). ``chain``: a chain file (``.toml``), a preset name
     (``"lower_limb"``), a :class:`gidsym.Chain` (saved as ``out/cohort_chain.toml`` for the
     workers), or None (the trials' own BSPs). ``process_options``: those of ``gidsym run``
-    (:class:`gidsym.lab.runner.RunOptions`: ``frame``, ``projection``, ``derivatives``,
+    (:class:`gidsym.lab.runner.RunOptions`: ``convention``, ``frame``, ``projection``, ``derivatives``,
     ``cutoff_hz``, ``backend``, ``side``, ``plots``, ``uncertainty``, ``body_mass``...).
     ``progress``: a progress bar on stderr. A trial that fails is in the reports with its
     error; the others go on."""
