@@ -23,7 +23,8 @@ same motion's on the right leg (an adductor moment is ``+e2`` on the right, ``�
 left; the medio-lateral force likewise; docs/method.md §11). Averaging both sides would cancel
 them. So for an ``axes`` table holding both sides, forces and moments are **drawn per side**: a
 mean ± 1 SD band for each side (right blue, left orange; each trial side's curve grey under
-them), never pooled; the panel titles say what ``+`` means on each side. Power (a scalar) and the
+them), never pooled; the panel titles say what ``+`` means on each side (``+ adductor (R),
+abductor (L)``). Power (a scalar) and the
 tables of the named conventions (``isb-internal``, ``plug-in-gait``: the same sign for the same
 motion on both sides) are pooled across sides. To pool every plane, run the trials with
 ``--convention isb-internal`` (or ``plug-in-gait``).
@@ -146,7 +147,7 @@ def _positive(conv: Optional[Convention], quantity: str, joint: str, plane: str,
         said.append((side, pos))
     if len({p for _, p in said}) == 1:
         return f"+ {said[0][1]}"
-    return "+ " + ", ".join(f"{p} ({s})" for s, p in said)
+    return "+ " + ", ".join(f"{p} ({s[:1].upper() or '?'})" for s, p in said)  # (R), (L)
 
 
 def cohort_curves(df: "pandas.DataFrame", quantity: str = "moment", points: int = 101,
@@ -253,12 +254,12 @@ def curves_figure_of(g: GroupCurves) -> Any:
         sd = None if sd is None else sd[:, None, :, 0]
         joints, comps, titles = [""], list(g.joints), [list(g.joints)]
     if g.by_side:
-        band = "mean ± 1 SD per side, not pooled (axes convention: left and right signs differ)"
+        band = "mean ± 1 SD per side, not pooled (axes convention: the sides' signs differ)"
     else:
         band = f"mean ± 1 SD of {n0} trial sides" if sd is not None else "1 trial side"
     fig = curves_figure(mean, joints, comps, sd, x=g.percent, ylabel=f"{g.quantity} ({g.unit})",
                         xlabel="% gait cycle (foot strike to foot strike)", each=each, titles=titles,
-                        title=f"cohort: {_TITLES[g.quantity]}, convention {g.convention}, {g.axes} frame; "
+                        title=f"cohort: {_TITLES[g.quantity]}, convention {g.convention}, {g.axes} frame\n"
                               f"each trial side (grey), {band}")
     if g.by_side:
         from matplotlib.lines import Line2D

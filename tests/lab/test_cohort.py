@@ -211,14 +211,14 @@ def test_axes_tables_of_both_sides_are_drawn_side_by_side_not_pooled():
     np.testing.assert_allclose(bands[1][2], mean_r * flip, rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(bands[1][3], sd_r, rtol=1e-12, atol=1e-12)
     assert np.nanmax(np.abs(mean_r[:, 1, 1])) > 1.0  # the knee's frontal moment: pooling would give 0
-    assert g.titles[1][1] == "knee frontal (e2)\n+ adductor (right), abductor (left)"
+    assert g.titles[1][1] == "knee frontal (e2)\n+ adductor (R), abductor (L)"
     assert g.titles[1][0] == "knee sagittal (e1)\n+ extensor"  # the same on both sides
     fig = report.curves_figure_of(g)
     panels = fig.axes[:9]
     assert all(len(ax.collections) == 2 for ax in panels)  # two ± 1 SD bands in every panel
     assert "per side, not pooled" in fig.get_suptitle()
     force = report.cohort_curves(df, "force", per_kg=False)
-    assert force.by_side and force.titles[1][0] == "knee sagittal (e1)\n+ lateral (right), medial (left)"
+    assert force.by_side and force.titles[1][0] == "knee sagittal (e1)\n+ lateral (R), medial (L)"
     power = report.cohort_curves(df, "power", per_kg=False)  # a scalar: the same meaning on both sides
     assert not power.by_side and [n for _, n, _, _ in power.bands()] == [4]
     named = pd.concat([cohort.leg_table(ra, "a", "right", "isb-internal").to_pandas(),
