@@ -99,13 +99,16 @@ def _check_items(name: str, value: object) -> None:
 
 
 def prepare(
-    chain: Chain, arrays: Mapping[str, object], entry: str = "quaternion", check_quaternions: bool = True
+    chain: Chain, arrays: Mapping[str, object], entry: str = "quaternion", check_quaternions: bool = True,
+    place_unloaded_cops: bool = True,
 ) -> Batch:
     """Check names, shapes, dtypes, quaternion norms and BSP overrides; raise one clear
     :class:`InputError` naming the input, segment, frame and what was expected.
 
     ``check_quaternions=False`` leaves the norm check to the caller (the compiled solver does
-    it in C while evaluating, then calls :func:`check_quaternions` for the message)."""
+    it in C while evaluating, then calls :func:`check_quaternions` for the message);
+    ``place_unloaded_cops=False`` leaves the swing-phase rule of :func:`_place_unloaded_cops`
+    to the caller (the compiled solver's C drivers apply it frame by frame)."""
     sig = Signature(chain, entry=entry, bsp="input")
     n = chain.n
     arrays = dict(arrays)
@@ -150,7 +153,8 @@ def prepare(
         raise InputError("no frames: the inputs have T = 0")
     if check_quaternions:
         _check_quaternions(chain, frames["q"])
-    _place_unloaded_cops(chain, frames)
+    if place_unloaded_cops:
+        _place_unloaded_cops(chain, frames)
     g = _as_float("gravity", arrays["gravity"])
     if g.shape != (3,) or not np.all(np.isfinite(g)):
         raise InputError(f"input 'gravity': expected 3 finite numbers (m/s², ICS), got {g.tolist()}")

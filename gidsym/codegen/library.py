@@ -236,14 +236,15 @@ def library_sources(
 
 
 def threads_source(functions: Sequence[CFunction], name: str, origin: str, lanes: bool = False) -> str:
-    """``NAME_threads.c``: ``NAME_run(fn, T, in, out, threads, q, q_size, q_tol, &bad, &n_bad,
-    &used)``, frames split over POSIX threads. ``lanes``: run the ``F_batch_lanes`` drivers of
+    """``NAME_threads.c``: ``NAME_run(fn, T, in, out, threads, stream, q, q_size, q_tol, &bad,
+    &n_bad, &used)``, frames split over POSIX threads (``stream``: the lane drivers' ``_nt`` forms,
+    outputs stored bypassing the cache). ``lanes``: run the ``F_batch_lanes`` drivers of
     ``NAME_lanes.c`` (frames split at multiples of their vector width) and add
     ``NAME_run_blocked(scs, T, in, out, threads, &used)``, the blocked layout split the same way."""
     return render(
         "threads.c.j2", origin=origin, name=name,
-        drivers=[{"name": fn.name, "batch": f"{fn.name}_batch_lanes" if lanes else f"{fn.name}_batch"}
-                 for fn in functions],
+        drivers=[{"name": fn.name, "batch": f"{fn.name}_batch_lanes" if lanes else f"{fn.name}_batch",
+                  "stream": f"{fn.name}_batch_lanes_nt" if lanes else f"{fn.name}_batch"} for fn in functions],
         lanes_fn=f"{name}_lanes" if lanes else None,
         casadi_real=CASADI_REAL,
         casadi_int=CASADI_INT,

@@ -23,8 +23,19 @@ functions are the CasADi graphs of the same functions, printed instruction by in
 whole-chain code, so the results are bitwise identical to it (the tests hold them equal).
 Blocks of ``W`` frames start at multiples of ``W`` of the absolute frame index (the threaded
 runner splits at such multiples); the last ``T mod W`` frames go through the whole-chain code.
-The same driver over the blocked layout (:mod:`gidsym.compiled.blocked`) is
-``NAME_run_blocked_range``.
+
+Frame-major arrays (the batch interface) are read in *tiles* of :data:`TILE_FRAMES` frames
+(whole vectors): each per-frame input of the tile is transposed into the blocked layout in a
+buffer that stays in L1 (``W × W`` register transposes, :func:`transpose_code`; with ``W = 2``
+the two frames are read straight from the arrays, cheaper than a transposed copy), the driver
+runs on the buffer, and the outputs are transposed back into the frame-major arrays, with
+cache-bypassing (streaming) stores when the caller asks for them (fresh output arrays). No
+packing pass over the whole arrays. In a frame where a load's centre of pressure has a NaN and
+its force and moment are exactly zero (a swing phase), the tile's copy of the centre of pressure
+is the loaded segment's proximal point (the rule of :func:`gidsym.backends.batch.prepare`, as
+the whole-chain driver applies it): the caller need not place it (the blocked driver takes its
+inputs as given). The same driver over the blocked layout
+(:mod:`gidsym.compiled.blocked`) is ``NAME_run_blocked_range``.
 
 Only the operations the model uses are printed (``+ − × ÷``, negation, square, twice,
 constants); anything else raises ``NotImplementedError`` (the whole-chain path still works).
@@ -42,6 +53,10 @@ from ..model.chain import Chain
 from ..core.signature import Signature
 from .casadi_c import CASADI_INT, CASADI_REAL
 from .templates import render
+
+#: frames per tile of the frame-major driver: a multiple of every vector width (2, 4, 8), and
+#: a tile of outputs (``8 × 3 n`` doubles) is a whole number of 64-byte cache lines
+TILE_FRAMES = 8
 
 _BINARY = {ca.OP_ADD: "+", ca.OP_SUB: "-", ca.OP_MUL: "*", ca.OP_DIV: "/"}
 
@@ -82,6 +97,30 @@ def lane_code(f: ca.Function, cname: str) -> str:
     return "\n".join(lines)
 
 
+def transpose_code(width: int) -> str:
+    """C statements transposing ``width`` vectors ``r[0] .. r[width - 1]`` of ``width`` lanes
+    in place (``r[i]`` lane ``j`` becomes ``r[j]`` lane ``i``), with ``GIDSYM_SHUF(a, b, i0,
+    ...)`` (lane ``k`` of the result: lane ``i_k`` of ``a`` if ``i_k < width``, else lane
+    ``i_k - width`` of ``b``). ``log2(width)`` stages, each exchanging the off-diagonal
+    ``d × d`` blocks of every ``2d × 2d`` block (``d = width / 2, ..., 1``); exact (moves only)."""
+    if width < 2 or width & (width - 1):
+        raise ValueError(f"width {width}: expected a power of two >= 2")
+    lines = ["  gidsym_v lo, hi;"] if width > 1 else []
+    d = width // 2
+    while d >= 1:
+        lo = [j if not j & d else width + j - d for j in range(width)]
+        hi = [j + d if not j & d else width + j for j in range(width)]
+        for i in range(width):
+            if i & d:
+                continue
+            lines.append(f"  lo = GIDSYM_SHUF(r[{i}], r[{i + d}], {', '.join(map(str, lo))});")
+            lines.append(f"  hi = GIDSYM_SHUF(r[{i}], r[{i + d}], {', '.join(map(str, hi))});")
+            lines.append(f"  r[{i}] = lo;")
+            lines.append(f"  r[{i + d}] = hi;")
+        d //= 2
+    return "\n".join(lines)
+
+
 def _sym(name: str, n: int) -> Tuple[ca.SX, Tuple[Any, ...]]:
     s = ca.SX.sym(name, n)
     return s, tuple(s[k] for k in range(n))
@@ -116,8 +155,8 @@ def step_functions(entry: str, form: str) -> Dict[str, ca.Function]:
 
 def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str) -> str:
     """``NAME_lanes.c``: the step functions over lanes and ``NAME_batch_lanes`` / ``NAME_scs_batch_lanes``
-    (same arguments and layout as the batch drivers), compiled only where GNU vector
-    extensions and AVX are available (``GIDSYM_LANES`` > 0)."""
+    (same arguments and layout as the batch drivers; ``..._lanes_nt``: outputs stored bypassing
+    the cache), compiled only where GNU vector extensions and AVX are available (``GIDSYM_LANES`` > 0)."""
     fns = step_functions(entry, form)
     sig = Signature(chain, entry=entry)
     n = chain.n
@@ -135,6 +174,10 @@ def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str) ->
     step_in = [str(x) for x in fns["step"].name_in()]
     streams = [{"expr": f"in[{slot_index[s.name]}]", "size": s.size(n), "write": 0} for s in sig.inputs if s.per_frame]
     streams += [{"expr": f"out[{j}]", "size": 3 * n, "write": 1} for j in range(2)]
+    frame_slots = [{"index": slot_index[s.name], "size": s.size(n)} for s in sig.inputs if s.per_frame]
+    tile_offsets: Dict[int, int] = {}
+    for fs in frame_slots:  # each per-frame input's tile buffer, in doubles per frame of the tile
+        tile_offsets[int(fs["index"])] = sum(int(f["size"]) for f in frame_slots[:len(tile_offsets)])
     return render(
         "lanes.c.j2",
         origin=origin,
@@ -149,6 +192,15 @@ def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str) ->
         segments=segments,
         q_offset=_offset(step_in, fns["step"], "q"),
         streams=streams,
+        frame_slots=frame_slots,
+        tile_offsets=tile_offsets,
+        tile_in_size=sum(int(f["size"]) for f in frame_slots),
+        tile_frames=TILE_FRAMES,
+        load_slots=[slot_index[f"{k}_{ld}"] for ld in chain.loads for k in ("cop", "grf", "grm")],
+        unloaded=[{"load": ld, "segment": i, "segment_name": chain.names[i], "cop": slot_index[f"cop_{ld}"],
+                   "grf": slot_index[f"grf_{ld}"], "grm": slot_index[f"grm_{ld}"], "p": slot_index["p"]}
+                  for ld, i in chain.loads.items()],
+        transposes={w: transpose_code(w) for w in (2, 4, 8)},
         n_in=len(sig.inputs),
         casadi_real=CASADI_REAL,
         casadi_int=CASADI_INT,

@@ -124,7 +124,7 @@ class CompiledLibrary:
             raise LibraryDamaged(f"{self.path} has no function {self.name}_run (another library?)") from None
         run.restype = ctypes.c_int
         run.argtypes = [ctypes.c_int, ctypes.c_longlong, ctypes.POINTER(_c_ptrs), ctypes.POINTER(_c_ptrs),
-                        ctypes.c_int, _c_ptrs, ctypes.c_longlong, ctypes.c_double,
+                        ctypes.c_int, ctypes.c_int, _c_ptrs, ctypes.c_longlong, ctypes.c_double,
                         ctypes.POINTER(ctypes.c_longlong), ctypes.POINTER(ctypes.c_longlong),
                         ctypes.POINTER(ctypes.c_int)]
         self._run = run
@@ -176,11 +176,14 @@ class CompiledLibrary:
         outputs: Sequence[Optional[np.ndarray]],
         threads: int = 1,
         quaternions: Optional[np.ndarray] = None,
+        stream: bool = False,
     ) -> Tuple[int, int]:
         """Low level: ``inputs``/``outputs`` in the function's slot order, each None (zeros /
         skipped) or a C-contiguous float64 array of exactly ``T × nnz`` (per frame) or ``nnz``
         (constant) values, unchecked beyond that. ``quaternions``: an input array whose
-        groups of 4 are checked. Returns ``(first bad frame or -1, number of bad quaternions)``."""
+        groups of 4 are checked. ``stream``: the outputs are fresh arrays, written with stores
+        that bypass the cache where the library's lane drivers can. Returns ``(first bad frame
+        or -1, number of bad quaternions)``."""
         f = self._fn(fname)
         if not isinstance(threads, (int, np.integer)) or isinstance(threads, bool) or threads < 1:
             raise ValueError(f"threads {threads!r}: expected an integer >= 1")
@@ -208,7 +211,7 @@ class CompiledLibrary:
             if q_size % 4 or quaternions.size != q_size * T or not quaternions.flags.c_contiguous:
                 raise ValueError("quaternions: expected a C-contiguous array of T groups of 4k values")
             q_ptr = quaternions.ctypes.data
-        status = self._run(f.index, T, in_ptr, out_ptr, int(threads), q_ptr, q_size, _QUAT_NORM_TOL,
+        status = self._run(f.index, T, in_ptr, out_ptr, int(threads), int(bool(stream)), q_ptr, q_size, _QUAT_NORM_TOL,
                            ctypes.byref(bad), ctypes.byref(n_bad), ctypes.byref(used))
         self.last_threads = int(used.value)
         if status == 2:

@@ -80,6 +80,12 @@ def code_fingerprint() -> str:
     return h.hexdigest()
 
 
+#: Fewest frames for which fresh output arrays are written with stores that bypass the cache
+#: (larger than the caches: the outputs would not be read from them anyway; a short batch's
+#: outputs are left in cache for the caller)
+STREAM_FRAMES = 1 << 15
+
+
 class Solver:
     """A compiled chain model (build it with :func:`compile`)."""
 
@@ -116,7 +122,8 @@ class Solver:
         operating system's zeroing of fresh memory); results not in ``out`` are allocated. An
         ``out`` array that shares memory with another output or with an input raises
         :class:`~gidsym.errors.InputError` naming both."""
-        batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=False)
+        # the swing-phase cop rule and the quaternion check run in C, frame by frame
+        batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=False, place_unloaded_cops=False)
         if out:
             given = {k: v for k, v in arrays.items() if isinstance(v, np.ndarray)}
             for nm, a in out.items():
@@ -142,6 +149,7 @@ class Solver:
             raise InputError(f"out: unknown output(s) {unknown}; the outputs are {names}")
         outputs: List[Optional[np.ndarray]] = []
         results: List[np.ndarray] = []
+        fresh = True
         for nm in names:
             a = out.get(nm)
             if a is None:
@@ -149,6 +157,8 @@ class Solver:
             elif not (isinstance(a, np.ndarray) and a.shape == (T, n, 3) and a.dtype == np.float64
                       and a.flags.c_contiguous and a.flags.writeable):
                 raise InputError(f"out[{nm!r}]: expected a writeable C-contiguous float64 array of shape ({T}, {n}, 3)")
+            else:
+                fresh = False
             for other, b in zip(names, results):
                 if _overlap(a, b):
                     raise InputError(f"out[{nm!r}] and out[{other!r}] share memory: each output needs its own array")
@@ -160,7 +170,8 @@ class Solver:
             # a misaligned output is written through an aligned buffer, copied into it afterwards
             outputs.append(a if a.flags.aligned else np.empty((T, n, 3)))
         fname = self.name + ("_scs" if scs else "")
-        bad, _ = self.library.call_arrays(fname, T, inputs, outputs, threads, quaternions=inputs[self._q_index])
+        bad, _ = self.library.call_arrays(fname, T, inputs, outputs, threads, quaternions=inputs[self._q_index],
+                                          stream=fresh and T >= STREAM_FRAMES)
         if bad >= 0:
             check_quaternions(self.chain, batch.frames["q"])  # raises the batch interface's message
         for r, o in zip(results, outputs):

@@ -112,3 +112,57 @@ def test_native_build_rounds_like_the_default_on_every_frame():
     scalar = gidsym.compile(chain, simd=False)(scs=True, **inp)
     for k in ("F", "M", "F_scs", "M_scs"):
         assert np.array_equal(native[k], scalar[k]), k
+
+
+@pytest.mark.parametrize("key", ["chain4", "tree"])
+def test_frame_major_tiles_swing_phase_and_streaming(key, pairs, monkeypatch):
+    """issue 11 item 1: frame-major arrays are transposed tile by tile inside the C code (no
+    packing pass), fresh outputs written with streaming stores. Bitwise the whole-chain code on
+    every frame, tail frames (T not a multiple of the tile or the vector) included, with and
+    without streaming, 1-3 threads; a swing phase (cop NaN, grf = grm = 0) now placed by the C
+    drivers themselves (Python's pass removed) gives the numpy reference's finite wrenches, a
+    NaN cop under a load stays NaN in that frame only."""
+    from gidsym.compiled import solver as c_solver
+
+    chain, scalar, default, lanes = pairs[key]
+    T = 3 * 1024 + 8 * 3 + 5  # tiles of 8 frames, a partial tile and a scalar tail
+    inp = batch_inputs(smooth_motion(chain, T, np.random.default_rng(25)))
+    loads = sorted(chain.loads)
+    assert loads, "the chain needs a load for this test"
+    L = loads[0]
+    swing = np.r_[3:40, 1030:1041, T - 3:T]  # inside tiles, across a thread split, in the scalar tail
+    inp[f"cop_{L}"][swing] = np.nan
+    inp[f"grf_{L}"][swing] = 0.0
+    inp[f"grm_{L}"][swing] = 0.0
+    inp[f"cop_{L}"][100] = np.nan  # loaded: missing data
+    num = gidsym.evaluate(chain, "numpy", scs=True, **inp)
+    ref = scalar(scs=True, **inp)
+    good = np.setdiff1d(np.arange(T), [100])
+    assert np.all(np.isfinite(ref["M"][good])) and np.any(np.isnan(ref["M"][100]))
+    assert rel_err(ref["M"][good], num["M"][good]) <= 1e-12
+    for stream_frames in (c_solver.STREAM_FRAMES, 1):
+        monkeypatch.setattr(c_solver, "STREAM_FRAMES", stream_frames)
+        for solver in (default, lanes):
+            for threads in (1, 3):
+                out = solver(scs=True, threads=threads, **inp)
+                for k in ref:
+                    assert np.array_equal(out[k], ref[k], equal_nan=True), (k, threads, solver.lanes, stream_frames)
+
+
+def test_tile_transposes_are_exact():
+    """The W x W register transposes of the tiles (gidsym.codegen.simd.transpose_code),
+    interpreted on index arrays: r[i][j] becomes r[j][i] for every width."""
+    for W in (2, 4, 8):
+        r = [np.arange(W) + 10 * i for i in range(W)]
+        tmp = {}
+        for line in simd.transpose_code(W).splitlines()[1:]:
+            m = re.match(r"\s*(lo|hi) = GIDSYM_SHUF\(r\[(\d+)\], r\[(\d+)\], (.*)\);", line)
+            if m:
+                both = np.concatenate([r[int(m[2])], r[int(m[3])]])
+                tmp[m[1]] = both[[int(x) for x in m[4].split(",")]]
+            else:
+                m = re.match(r"\s*r\[(\d+)\] = (lo|hi);", line)
+                r[int(m[1])] = tmp[m[2]]
+        assert np.array_equal(np.array(r), np.arange(W)[:, None] + 10 * np.arange(W)[None, :]), W
+    with pytest.raises(ValueError, match="power of two"):
+        simd.transpose_code(3)
