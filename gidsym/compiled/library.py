@@ -36,6 +36,7 @@ load is a :class:`~gidsym.errors.CompilerError`).
 
 from __future__ import annotations
 
+import array
 import ctypes
 import logging
 import os
@@ -119,6 +120,7 @@ class CompiledLibrary:
         self._lib = ctypes.CDLL(str(self.path))
         try:
             run = getattr(self._lib, f"{self.name}_run")
+            packed = getattr(self._lib, f"{self.name}_run_packed")
         except AttributeError:
             _unload(self._lib)
             raise LibraryDamaged(f"{self.path} has no function {self.name}_run (another library?)") from None
@@ -128,6 +130,9 @@ class CompiledLibrary:
                         ctypes.POINTER(ctypes.c_longlong), ctypes.POINTER(ctypes.c_longlong),
                         ctypes.POINTER(ctypes.c_int)]
         self._run = run
+        packed.restype = ctypes.c_int
+        packed.argtypes = [ctypes.c_void_p, ctypes.c_double]
+        self._run_packed = packed
         lanes = getattr(self._lib, f"{self.name}_lanes", None) if man.get("lanes") else None
         if lanes is not None:
             lanes.restype = ctypes.c_int
@@ -219,6 +224,35 @@ class CompiledLibrary:
         if status != 0:
             raise RuntimeError(f"{self.name}: function {fname!r} failed (status {status})")
         return int(bad.value), int(n_bad.value)
+
+    def function_index(self, fname: str) -> int:
+        """The number of function ``fname`` in ``NAME_run``'s table."""
+        return self._fn(fname).index
+
+    def packed_args(self, fn: int, T: int, inputs: Sequence[int], outputs: Sequence[int], threads: int,
+                    stream: bool, q_ptr: int, q_size: int) -> "array.array[int]":
+        """Lowest level: the argument block of ``NAME_run_packed`` (one ``NAME_run`` call), for
+        :meth:`run_packed` (the fast paths of :mod:`gidsym.compiled.calls`). ``inputs``,
+        ``outputs``: data addresses in slot order, unchecked; ``q_ptr`` the quaternions checked
+        (``q_size`` values per frame, 0: none)."""
+        return array.array("q", [fn, T, threads, int(stream), q_ptr, q_size, len(inputs), len(outputs), -1, 0, 0,
+                                 *inputs, *outputs])
+
+    def run_packed(self, block: "array.array[int]", address: int) -> int:
+        """Run ``NAME_run_packed`` on a :meth:`packed_args` block (``address``: its data,
+        ``block.buffer_info()[0]``); the first frame with a bad quaternion, or -1."""
+        status = self._run_packed(address, _QUAT_NORM_TOL)
+        if status:
+            self._status_error(status, self.functions[block[0]])
+        self.last_threads = block[10]
+        return block[8]
+
+    def _status_error(self, status: int, fname: str) -> None:
+        if status == -1:
+            raise ValueError(f"{self.name}: bad function number or too many arrays for {fname!r}")
+        if status == 2:
+            raise MemoryError(f"{self.name}: out of memory for the work arrays")
+        raise RuntimeError(f"{self.name}: function {fname!r} failed (status {status})")
 
     def run_blocked(self, scs: bool, frames: int, inputs: Sequence[np.ndarray], outputs: Sequence[np.ndarray],
                     threads: int = 1) -> None:

@@ -59,6 +59,7 @@ from ..core.signature import Signature
 from ..errors import ChainError, InputError
 from ..model.chain import Chain
 from . import blocked as blocked_layout
+from . import calls
 from .blocked import Blocked
 from .cache import BuiltLibrary, build_library, cache_root, recipe, recipe_lookup, recipe_record
 from .library import CompiledLibrary, functions_manifest, load_or_rebuild
@@ -80,12 +81,6 @@ def code_fingerprint() -> str:
     return h.hexdigest()
 
 
-#: Fewest frames for which fresh output arrays are written with stores that bypass the cache
-#: (larger than the caches: the outputs would not be read from them anyway; a short batch's
-#: outputs are left in cache for the caller)
-STREAM_FRAMES = 1 << 15
-
-
 class Solver:
     """A compiled chain model (build it with :func:`compile`)."""
 
@@ -101,6 +96,13 @@ class Solver:
         self._q_index = [s.name for s in self._inputs].index("q")
         #: frames per vector of the compiled code (1: the whole-chain functions, one frame at a time)
         self.lanes = library.lanes if simd else 1
+        self._spec: Optional[calls.CallSpec] = None
+
+    def _calls(self) -> "calls.CallSpec":
+        """The fast path's checks (:mod:`gidsym.compiled.calls`), made at the first call."""
+        if self._spec is None:
+            self._spec = calls.CallSpec(self)
+        return self._spec
 
     def __repr__(self) -> str:
         return (f"<gidsym.Solver {self.name!r}: chain {self.chain.name!r}, {self.chain.n} segments, entry {self.entry!r}, "
@@ -121,7 +123,13 @@ class Solver:
         previous call of a stream of equal-length batches: it saves allocating and the
         operating system's zeroing of fresh memory); results not in ``out`` are allocated. An
         ``out`` array that shares memory with another output or with an input raises
-        :class:`~gidsym.errors.InputError` naming both."""
+        :class:`~gidsym.errors.InputError` naming both. Arrays that are already what the C
+        code reads skip the Python validation (:mod:`gidsym.compiled.calls`: same results and
+        errors, microseconds for one frame)."""
+        if out is None and type(threads) is int and threads >= 1:
+            ready = self._calls().ready(arrays)
+            if ready is not None:
+                return calls.run(self, ready[0], ready[1], ready[2], threads, scs)
         # the swing-phase cop rule and the quaternion check run in C, frame by frame
         batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=False, place_unloaded_cops=False)
         if out:
@@ -171,13 +179,24 @@ class Solver:
             outputs.append(a if a.flags.aligned else np.empty((T, n, 3)))
         fname = self.name + ("_scs" if scs else "")
         bad, _ = self.library.call_arrays(fname, T, inputs, outputs, threads, quaternions=inputs[self._q_index],
-                                          stream=fresh and T >= STREAM_FRAMES)
+                                          stream=fresh and T >= calls.STREAM_FRAMES)
         if bad >= 0:
             check_quaternions(self.chain, batch.frames["q"])  # raises the batch interface's message
         for r, o in zip(results, outputs):
             if o is not None and r is not o:
                 r[...] = o
         return dict(zip(names, results))
+
+    def bind(self, *, threads: int = 1, scs: bool = False, **arrays: object) -> "calls.BoundCall":
+        """Validate ``arrays`` (the batch interface, as :meth:`__call__`) once and bind them:
+        ``call = solver.bind(**arrays)``; ``call()`` evaluates on the arrays' current values
+        (update them in place) into ``call.out["F"]``, ``call.out["M"]`` (and ``"F_scs"``,
+        ``"M_scs"`` when ``scs``), with the quaternion check and NaN semantics of the plain
+        call. The per-frame inputs must be C-contiguous aligned float64 numpy arrays (they are
+        read in place); gravity and BSPs are taken now. The contract:
+        :mod:`gidsym.compiled.calls`."""
+        batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=True, place_unloaded_cops=False)
+        return calls.BoundCall(self, batch, arrays, threads, scs)
 
     def pack(self, **arrays: object) -> Blocked:
         """The batch interface's ``arrays`` (validated as :meth:`__call__` does, quaternions

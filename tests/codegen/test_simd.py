@@ -122,7 +122,7 @@ def test_frame_major_tiles_swing_phase_and_streaming(key, pairs, monkeypatch):
     without streaming, 1-3 threads; a swing phase (cop NaN, grf = grm = 0) now placed by the C
     drivers themselves (Python's pass removed) gives the numpy reference's finite wrenches, a
     NaN cop under a load stays NaN in that frame only."""
-    from gidsym.compiled import solver as c_solver
+    from gidsym.compiled import calls
 
     chain, scalar, default, lanes = pairs[key]
     T = 3 * 1024 + 8 * 3 + 5  # tiles of 8 frames, a partial tile and a scalar tail
@@ -140,8 +140,8 @@ def test_frame_major_tiles_swing_phase_and_streaming(key, pairs, monkeypatch):
     good = np.setdiff1d(np.arange(T), [100])
     assert np.all(np.isfinite(ref["M"][good])) and np.any(np.isnan(ref["M"][100]))
     assert rel_err(ref["M"][good], num["M"][good]) <= 1e-12
-    for stream_frames in (c_solver.STREAM_FRAMES, 1):
-        monkeypatch.setattr(c_solver, "STREAM_FRAMES", stream_frames)
+    for stream_frames in (calls.STREAM_FRAMES, 1):
+        monkeypatch.setattr(calls, "STREAM_FRAMES", stream_frames)
         for solver in (default, lanes):
             for threads in (1, 3):
                 out = solver(scs=True, threads=threads, **inp)

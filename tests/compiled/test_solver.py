@@ -350,4 +350,6 @@ def test_misaligned_inputs_and_outputs_give_the_aligned_bits(chains, solvers, mo
         assert not F.flags.aligned and F.flags.writeable
         res = solver(out={"F": F}, **mis)
         assert res["F"] is F and np.array_equal(F, ref["F"]) and np.array_equal(res["M"], ref["M"])
-    assert len(seen) == 6 and all(off == 0 for call in seen for off in call), seen
+    # the aligned reference calls take the fast path (gidsym.compiled.calls, which leaves
+    # misaligned data to this validating path): the 4 misaligned calls come here
+    assert len(seen) == 4 and all(off == 0 for call in seen for off in call), seen

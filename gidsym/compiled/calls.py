@@ -1,0 +1,280 @@
+"""Cheap calls of a compiled solver: the plain call's fast path and the bound call.
+
+.. code-block:: python
+
+    out = solver(**arrays)             # T = 1: a few microseconds when the arrays are ready
+    call = solver.bind(**arrays)       # validates once, binds the arrays
+    for t in frames:
+        arrays["q"][...] = ...         # update the bound input arrays IN PLACE
+        call()                         # evaluates on them: call.out["F"], call.out["M"]
+
+*Fast path* (:meth:`CallSpec.ready`): when every per-frame input is already what the C code
+reads (an exact ``numpy.ndarray``, float64, C-contiguous, aligned, of the expected trailing
+shape, all with the same ``T >= 1`` frames), no BSP override is given (``mass``, ``com``,
+``inertia``) and ``gravity`` is 3 finite numbers, the solver skips
+:func:`gidsym.backends.batch.prepare` (whose checks cost ~100 µs per call): the swing-phase cop
+rule and the quaternion check run in C as for every call, and a bad quaternion raises the batch
+interface's own message. Anything else takes the validating path (same errors as before).
+
+*Bound call* (:class:`BoundCall`, ``solver.bind(**arrays)``): the arrays are validated by the
+batch interface once; the call then evaluates on the very same arrays (zero copy), with the
+quaternion check and the NaN semantics of the plain call. Its contract:
+
+* the per-frame input arrays are read IN PLACE at every call: update their values, never
+  rebind them (``arrays["q"] = new`` is not seen: the call keeps reading the bound array), and
+  each must be a C-contiguous aligned float64 ``numpy.ndarray`` (else :meth:`Solver.bind
+  <gidsym.compiled.solver.Solver.bind>` raises :class:`~gidsym.errors.InputError`: a copy would
+  not see the updates);
+* their shapes and dtypes must not change: a changed shape (``a.shape = ...``, ``resize``) is
+  detected at the next call (:class:`~gidsym.errors.InputError`); the arrays are kept alive by the
+  call (numpy refuses to ``resize`` an array with other references);
+* ``gravity`` and the BSPs (``mass``, ``com``, ``inertia``) are taken at ``bind`` time (copied):
+  to change them, bind again;
+* the outputs ``call.out["F"]``, ``call.out["M"]`` (and ``"F_scs"``, ``"M_scs"`` with
+  ``scs=True``) are allocated once and overwritten by every call (copy them to keep them);
+* a call is not re-entrant: one thread at a time per bound call (``threads=k`` splits the frames
+  of one call in C as the plain call does).
+
+The data pointer of an array is read from numpy's array object (:func:`data_pointer`), its
+offset checked once against ``ndarray.ctypes.data``; without that (another layout), the
+ordinary ``ctypes.data`` (slower) is used.
+"""
+
+from __future__ import annotations
+
+import array
+import ctypes
+import operator
+from typing import TYPE_CHECKING, Dict, List, Mapping, Optional, Tuple
+
+import numpy as np
+
+from ..backends.batch import Batch, check_quaternions
+from ..errors import InputError
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .solver import Solver
+
+#: Fewest frames for which fresh output arrays are written with stores that bypass the cache
+#: (larger than the caches: the outputs would not be read from them anyway; a short batch's
+#: outputs are left in cache for the caller)
+STREAM_FRAMES = 1 << 15
+
+_F8 = np.dtype(np.float64)
+_shape = operator.attrgetter("shape")
+_VOID_P = ctypes.c_void_p
+
+
+def _probe_offset() -> Optional[int]:
+    """The byte offset of the data pointer in numpy's array object (after the Python object
+    header), checked on two arrays; None when it does not match (then ``ctypes.data``)."""
+    off = object.__basicsize__
+    try:
+        for a in (np.zeros(3), np.arange(5.0)[1:]):
+            if _VOID_P.from_address(id(a) + off).value != a.ctypes.data:
+                return None
+    except (ValueError, OverflowError):  # pragma: no cover - exotic builds
+        return None
+    return off
+
+
+_OFFSET = _probe_offset()
+_from_address = _VOID_P.from_address
+
+
+def data_pointer(a: np.ndarray) -> int:
+    """The address of ``a``'s first value (an exact ``numpy.ndarray``)."""
+    if _OFFSET is not None:
+        return int(_VOID_P.from_address(id(a) + _OFFSET).value or 0)
+    return int(a.ctypes.data)
+
+
+class CallSpec:
+    """What the fast path of one solver checks and passes: input names (the ``ground`` aliases
+    ``cop``, ``grf``, ``grm`` included), expected trailing shapes, the chain's constant slots."""
+
+    def __init__(self, solver: "Solver") -> None:
+        chain = solver.chain
+        self.solver = solver
+        self.n = chain.n
+        inputs = solver.signature.inputs
+        self.n_in = len(inputs)
+        #: accepted name -> (slot index, trailing shape) of every per-frame input
+        self.frame_inputs: Dict[str, Tuple[int, Tuple[int, ...]]] = {}
+        for i, s in enumerate(inputs):
+            if s.per_frame:
+                self.frame_inputs[s.name] = (i, (chain.n, s.rows) if s.per_segment else (s.rows,))
+        self.aliases = {k: f"{k}_ground" for k in ("cop", "grf", "grm")} if "ground" in chain.loads else {}
+        self.q_index = [s.name for s in inputs].index("q")
+        b = chain.bsp_arrays()
+        self.constants: Optional[Dict[int, np.ndarray]] = None
+        if not any(np.isnan(b[k]).any() for k in ("mass", "com", "inertia")):  # no free BSP
+            from ..core.spatial import sym6_from_matrix
+
+            idx = {s.name: i for i, s in enumerate(inputs)}
+            self.constants = {idx["mass"]: np.ascontiguousarray(b["mass"], dtype=np.float64),
+                              idx["com"]: np.ascontiguousarray(b["com"], dtype=np.float64),
+                              idx["inertia"]: np.ascontiguousarray(sym6_from_matrix(b["inertia"]), dtype=np.float64)}
+        self.gravity_index = [s.name for s in inputs].index("gravity")
+        self._gravity: Dict[object, Tuple[np.ndarray, int]] = {}
+        #: every accepted per-frame name (aliases included) -> (slot index, trailing shape)
+        self.accepted = dict(self.frame_inputs)
+        self.accepted.update({k: self.frame_inputs[v] for k, v in self.aliases.items()})
+        #: the input addresses with the chain's constants filled in (None: a BSP is free)
+        self.template: Optional[List[int]] = None
+        if self.constants is not None:
+            self.template = [0] * self.n_in
+            for i, c in self.constants.items():
+                self.template[i] = data_pointer(c)
+        self.n_frame = len(self.frame_inputs)
+        self.fn = solver.library.function_index(solver.name)
+        self.fn_scs = solver.library.function_index(solver.name + "_scs")
+
+
+    def _gravity_pointer(self, g: object) -> int:
+        """The address of ``g`` as a validated (3,) float64 array when it is plainly 3 finite
+        floats (a float64 array or a tuple or list of Python floats), else 0."""
+        if type(g) is np.ndarray:
+            if g.dtype != _F8 or g.shape != (3,):
+                return 0
+            key: object = g.tobytes()
+        elif type(g) in (tuple, list) and len(g) == 3:  # type: ignore[arg-type]
+            if not (type(g[0]) is float and type(g[1]) is float and type(g[2]) is float):  # type: ignore[index]
+                return 0  # integers, bools, strings...: the validating path decides
+            key = tuple(g)  # type: ignore[arg-type]
+        else:
+            return 0
+        hit = self._gravity.get(key)
+        if hit is None:
+            arr = np.array(g, dtype=np.float64)
+            if not np.all(np.isfinite(arr)):
+                return 0
+            if len(self._gravity) > 64:
+                self._gravity.clear()
+            hit = self._gravity[key] = (arr, data_pointer(arr))
+        return hit[1]
+
+    def ready(self, arrays: Mapping[str, object]) -> Optional[Tuple[int, List[int], np.ndarray]]:
+        """``(T, input pointers, q)`` when ``arrays`` can go to C as they are (module
+        docstring), else None (the caller validates with the batch interface)."""
+        if self.template is None or len(arrays) != self.n_frame + 1:
+            return None
+        ptrs = self.template.copy()
+        T = -1
+        q = None
+        accepted = self.accepted
+        f8, ndarray, address, off = _F8, np.ndarray, _from_address, _OFFSET
+        for name, a in arrays.items():
+            spec = accepted.get(name)
+            if spec is None:
+                if name != "gravity":
+                    return None
+                g = self._gravity_pointer(a)
+                if not g:
+                    return None
+                ptrs[self.gravity_index] = g
+                continue
+            if type(a) is not ndarray or a.dtype is not f8 and a.dtype != f8:
+                return None
+            i, tail = spec
+            shape = a.shape
+            if shape[1:] != tail or not a.flags.c_contiguous:
+                return None
+            if T != shape[0]:
+                if T >= 0:
+                    return None
+                T = shape[0]
+            if ptrs[i]:  # a name given twice (cop and cop_ground)
+                return None
+            p = address(id(a) + off).value if off is not None else a.ctypes.data
+            if not p or p % 8:
+                return None
+            ptrs[i] = p
+            if i == self.q_index:
+                q = a
+        if T < 1 or q is None:
+            return None
+        return T, ptrs, q
+
+
+def run(solver: "Solver", T: int, ptrs: List[int], q: np.ndarray, threads: int, scs: bool
+        ) -> Dict[str, np.ndarray]:
+    """Evaluate on validated input pointers (:meth:`CallSpec.ready`), fresh outputs."""
+    spec = solver._spec
+    assert spec is not None
+    n = spec.n
+    names = _NAMES[scs]
+    outs = [np.empty((T, n, 3)) for _ in names]
+    block = array.array("q", [spec.fn_scs if scs else spec.fn, T, threads, T >= STREAM_FRAMES, data_pointer(q), 4 * n,
+                              spec.n_in, len(outs), -1, 0, 0])
+    block.extend(ptrs)
+    block.extend([data_pointer(o) for o in outs])
+    if solver.library.run_packed(block, block.buffer_info()[0]) >= 0:
+        check_quaternions(solver.chain, q)  # raises the batch interface's message
+    return dict(zip(names, outs))
+
+
+_NAMES = {False: ("F", "M"), True: ("F", "M", "F_scs", "M_scs")}
+
+
+class BoundCall:
+    """``solver.bind(**arrays)``: evaluate again and again on the same arrays (module docstring).
+    ``call()`` returns ``call.out``; ``call.T`` frames, ``call.threads``."""
+
+    def __init__(self, solver: "Solver", batch: Batch, given: Mapping[str, object], threads: int, scs: bool) -> None:
+        if not isinstance(threads, (int, np.integer)) or isinstance(threads, bool) or threads < 1:
+            raise ValueError(f"threads {threads!r}: expected an integer >= 1")
+        self.solver = solver
+        self.T = batch.T
+        self.threads = int(threads)
+        n = solver.chain.n
+        spec = solver._calls()
+        ptrs: List[int] = [0] * spec.n_in
+        keep: List[np.ndarray] = []
+        self._bound: List[Tuple[str, np.ndarray, Tuple[int, ...]]] = []
+        for name, a in given.items():
+            slot = spec.frame_inputs.get(name) or spec.frame_inputs.get(spec.aliases.get(name, ""))
+            if slot is None:
+                continue  # a constant: taken from the batch below
+            i, _ = slot
+            if not (type(a) is np.ndarray and a.dtype == _F8 and a.flags.c_contiguous and a.flags.aligned):
+                what = (f"a {type(a).__name__}" if type(a) is not np.ndarray else
+                        f"an array of dtype {a.dtype}" + ("" if a.flags.c_contiguous else ", not C-contiguous")
+                        + ("" if a.flags.aligned else ", not aligned"))
+                raise InputError(f"bind: input {name!r} is {what}; a bound call reads its arrays in place at every "
+                                 "call, so each per-frame input must be a C-contiguous aligned float64 numpy array "
+                                 "(e.g. np.ascontiguousarray(x, dtype=float)), updated in place")
+            ptrs[i] = data_pointer(a)
+            self._bound.append((name, a, a.shape))
+        for i, s in enumerate(solver.signature.inputs):
+            if not s.per_frame:
+                c = np.array(batch.slot(s.name), dtype=np.float64, order="C")  # a copy: taken at bind time
+                keep.append(c)
+                ptrs[i] = data_pointer(c)
+        self._q = next(a for nm, a, _ in self._bound
+                       if spec.frame_inputs.get(nm, spec.frame_inputs.get(spec.aliases.get(nm, ""), (-1,)))[0]
+                       == spec.q_index)
+        names = ("F", "M", "F_scs", "M_scs") if scs else ("F", "M")
+        #: the outputs, (T, n, 3) each, overwritten by every call
+        self.out: Dict[str, np.ndarray] = {k: np.empty((self.T, n, 3)) for k in names}
+        self._keep = keep
+        lib = solver.library
+        self._block = lib.packed_args(spec.fn_scs if scs else spec.fn, self.T, ptrs,
+                                      [data_pointer(o) for o in self.out.values()], self.threads, False,
+                                      data_pointer(self._q), 4 * n)
+        self._address = self._block.buffer_info()[0]
+        self._shapes = tuple(s for _, _, s in self._bound)
+        self._arrays = tuple(a for _, a, _ in self._bound)
+        self._run = lib.run_packed
+
+    def __call__(self) -> Dict[str, np.ndarray]:
+        """Evaluate on the bound arrays' current values: ``self.out``. A quaternion not of unit
+        norm raises the plain call's :class:`~gidsym.errors.InputError`."""
+        if tuple(map(_shape, self._arrays)) != self._shapes:
+            for name, a, shape in self._bound:
+                if a.shape != shape:
+                    raise InputError(f"bound call: input {name!r} changed shape from {shape} to {a.shape} since "
+                                     "bind(); bind the arrays again")
+        if self._run(self._block, self._address) >= 0:
+            check_quaternions(self.solver.chain, self._q)
+        return self.out

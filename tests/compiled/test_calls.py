@@ -1,0 +1,151 @@
+"""Cheap calls (issue 11 item 2, gidsym.compiled.calls): the plain call's fast path (arrays
+already what the C code reads skip the Python validation) and the bound call
+``solver.bind(**arrays)``. Both give bitwise the validating path's results, the batch
+interface's errors, NaN in the NaN frames only."""
+
+import numpy as np
+import pytest
+
+import gidsym
+from gidsym import InputError
+from gidsym.backends.batch import prepare
+from gidsym.compiled import calls
+from gidsym.reference.cases import batch_inputs, rel_err, smooth_motion
+
+
+@pytest.fixture(scope="module")
+def setup():
+    chain = gidsym.lower_limb()  # a load named "ground": the cop/grf/grm aliases
+    solver = gidsym.compile(chain)
+    inp = batch_inputs(smooth_motion(chain, 40, np.random.default_rng(11)))
+    inp = {k: v if k == "gravity" else np.ascontiguousarray(v, dtype=np.float64) for k, v in inp.items()}
+    return chain, solver, inp
+
+
+def _slow(solver, inp, scs=False):
+    """The validating path (gidsym.backends.batch.prepare, then the C drivers)."""
+    batch = prepare(solver.chain, inp, entry=solver.entry, check_quaternions=False, place_unloaded_cops=False)
+    return solver.evaluate_batch(batch, scs=scs)
+
+
+@pytest.mark.parametrize("T", [1, 2, 3, 40])
+def test_fast_path_is_taken_and_bitwise_the_validating_path(setup, T, monkeypatch):
+    chain, solver, inp = setup
+    sub = {k: v if k == "gravity" else v[:T] for k, v in inp.items()}
+    taken = []
+    real = calls.run
+    monkeypatch.setattr(calls, "run", lambda *a: taken.append(1) or real(*a))
+    for scs in (False, True):
+        fast = solver(scs=scs, **sub)
+        ref = _slow(solver, sub, scs)
+        assert sorted(fast) == sorted(ref)
+        for k in ref:
+            assert fast[k].shape == (T, chain.n, 3) and np.array_equal(fast[k], ref[k]), (T, scs, k)
+    assert len(taken) == 2
+    num = gidsym.evaluate(chain, "numpy", **sub)
+    assert rel_err(fast["M"], num["M"]) <= 1e-12
+    # the aliases, gravity as a tuple of floats: fast; lists, integers, overrides: the validating path
+    alias = {("cop" if k == "cop_ground" else "grf" if k == "grf_ground" else "grm" if k == "grm_ground" else k): v
+             for k, v in sub.items()}
+    g = tuple(float(x) for x in np.asarray(sub["gravity"]))
+    assert np.array_equal(solver(**dict(alias, gravity=g))["M"], fast["M"])
+    assert len(taken) == 3
+    mis = np.frombuffer(b"\0" + sub["p"].tobytes(), dtype=np.float64, offset=1).reshape(sub["p"].shape)
+    slow_variants = [dict(sub, p=mis), dict(sub, p=sub["p"].tolist()), dict(sub, gravity=[int(x) if x == int(x) else x for x in g]),
+                     dict(sub, mass=chain.bsp_arrays()["mass"]), dict(sub, q=np.asfortranarray(sub["q"]))]
+    for v in slow_variants:
+        assert np.array_equal(solver(**v)["M"], fast["M"])
+    assert len(taken) == 3
+
+
+def test_fast_path_keeps_the_batch_interface_errors(setup):
+    chain, solver, inp = setup
+    one = {k: v if k == "gravity" else v[:1] for k, v in inp.items()}
+    with pytest.raises(InputError, match=r"input 'p': expected shape \(T, 3, 3\)"):
+        solver(**dict(one, p=one["p"][:, :2]))
+    with pytest.raises(InputError, match="has 2 frames"):
+        solver(**dict(one, pddot=inp["pddot"][:2]))
+    with pytest.raises(InputError, match=r"given twice"):
+        solver(**dict(one, cop=one["cop_ground"]))
+    with pytest.raises(InputError, match="expected 3 finite numbers"):
+        solver(**dict(one, gravity=(0.0, float("nan"), 0.0)))
+    with pytest.raises(InputError, match="no frames"):
+        solver(**{k: v if k == "gravity" else v[:0] for k, v in inp.items()})
+    q = one["q"].copy()
+    q[0, 1] *= 1.01
+    with pytest.raises(InputError) as fast_err:
+        solver(**dict(one, q=q))
+    with pytest.raises(InputError) as np_err:
+        gidsym.evaluate(chain, "numpy", **dict(one, q=q))
+    assert str(fast_err.value) == str(np_err.value) and "segment 'shank', frame 0" in str(fast_err.value)
+
+
+def test_bound_call_in_place_updates_nan_and_quaternions(setup):
+    chain, solver, inp = setup
+    arrays = {k: v if k == "gravity" else v[:1].copy() for k, v in inp.items()}
+    call = solver.bind(scs=True, **arrays)
+    out = call()
+    assert out is call.out and sorted(out) == ["F", "F_scs", "M", "M_scs"]
+    ref = solver(scs=True, **arrays)
+    for k in ref:
+        assert np.array_equal(out[k], ref[k]), k
+    F_first = out["F"].copy()
+    for t in (5, 17, 39):  # the user updates the bound arrays in place
+        for k, v in arrays.items():
+            if k != "gravity":
+                v[...] = inp[k][t:t + 1]
+        res = call()
+        assert res["F"] is call.out["F"]
+        ref = solver(scs=True, **{k: v if k == "gravity" else inp[k][t:t + 1] for k, v in arrays.items()})
+        for k in ref:
+            assert np.array_equal(res[k], ref[k]), (t, k)
+    assert not np.array_equal(call.out["F"], F_first)
+    arrays["pddot"][0, 2, 0] = np.nan  # NaN: that frame's outputs, as the plain call
+    res = call()
+    assert np.isnan(res["F"][0, 2]).any() and np.array_equal(res["M"], solver(**arrays)["M"], equal_nan=True)
+    arrays["pddot"][...] = inp["pddot"][39:40]
+    good = arrays["q"].copy()
+    arrays["q"][0, 1] *= 1.01
+    with pytest.raises(InputError) as bound_err:
+        call()
+    with pytest.raises(InputError) as plain_err:
+        solver(**arrays)
+    assert str(bound_err.value) == str(plain_err.value) and "quaternion norm" in str(bound_err.value)
+    arrays["q"][...] = good
+    assert np.array_equal(call()["M"], solver(**arrays)["M"])
+
+
+def test_bound_call_many_frames_threads_and_swing_phase(setup):
+    chain, solver, _ = setup
+    T = 2 * 1024 + 13
+    inp = batch_inputs(smooth_motion(chain, T, np.random.default_rng(12)))
+    inp = {k: v if k == "gravity" else np.ascontiguousarray(v, dtype=np.float64) for k, v in inp.items()}
+    call = solver.bind(threads=2, **inp)
+    inp["cop_ground"][100:200] = np.nan  # a swing phase written after bind
+    inp["grf_ground"][100:200] = 0.0
+    inp["grm_ground"][100:200] = 0.0
+    res = call()
+    assert solver.library.last_threads == 2
+    ref = gidsym.compile(chain, simd=False)(**inp)  # the whole-chain code, validated
+    assert np.array_equal(res["M"], ref["M"]) and np.all(np.isfinite(res["M"]))
+
+
+def test_bind_contract_errors(setup):
+    chain, solver, inp = setup
+    arrays = {k: v if k == "gravity" else v[:4].copy() for k, v in inp.items()}
+    with pytest.raises(InputError, match=r"bind: input 'q' is an array of dtype float32.*in place"):
+        solver.bind(**dict(arrays, q=arrays["q"].astype(np.float32)))
+    with pytest.raises(InputError, match=r"bind: input 'p' is an array of dtype float64, not C-contiguous"):
+        solver.bind(**dict(arrays, p=np.asfortranarray(arrays["p"])))
+    with pytest.raises(InputError, match=r"bind: input 'pddot' is a list"):
+        solver.bind(**dict(arrays, pddot=arrays["pddot"].tolist()))
+    with pytest.raises(InputError, match="unknown input"):  # the batch interface's checks first
+        solver.bind(**dict(arrays, omega=arrays["p"]))
+    call = solver.bind(**arrays)
+    before = call()["M"].copy()
+    arrays["gravity"] = (0.0, -9.81, 0.0) if np.asarray(arrays["gravity"])[1] == 0 else (0.0, 0.0, -9.81)
+    # constants are taken at bind time: not seen
+    assert np.array_equal(call()["M"], before)
+    arrays["p"].shape = (4, 9)  # the same memory, another shape: detected
+    with pytest.raises(InputError, match=r"input 'p' changed shape from \(4, 3, 3\) to \(4, 9\)"):
+        call()
