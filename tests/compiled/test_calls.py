@@ -51,7 +51,8 @@ def test_fast_path_is_taken_and_bitwise_the_validating_path(setup, T, monkeypatc
     assert np.array_equal(solver(**dict(alias, gravity=g))["M"], fast["M"])
     assert len(taken) == 3
     mis = np.frombuffer(b"\0" + sub["p"].tobytes(), dtype=np.float64, offset=1).reshape(sub["p"].shape)
-    slow_variants = [dict(sub, p=mis), dict(sub, p=sub["p"].tolist()), dict(sub, gravity=[int(x) if x == int(x) else x for x in g]),
+    slow_variants = [dict(sub, p=mis), dict(sub, p=sub["p"].tolist()),
+                     dict(sub, gravity=[int(x) if x == int(x) else x for x in g]),
                      dict(sub, mass=chain.bsp_arrays()["mass"]), dict(sub, q=np.asfortranarray(sub["q"]))]
     for v in slow_variants:
         assert np.array_equal(solver(**v)["M"], fast["M"])
