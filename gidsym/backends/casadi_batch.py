@@ -11,8 +11,10 @@ from .batch import Batch
 from .casadi_model import cached_function
 
 #: Frames per call of the CasADi virtual machine: its arguments and results are copied into
-#: CasADi matrices, so one call over 10⁶ frames held several GB; chunks bound that memory.
-CHUNK_FRAMES = 65536
+#: CasADi matrices, so one call over 10⁶ frames held several GB; chunks bound that memory (at
+#: 10⁶ frames of the lower limb, beyond the outputs: ~3 GB unchunked, ~200 MB with chunks of
+#: 65536 frames, ~55 MB with 16384, and no slower: benchmarks/RESULTS.md)
+CHUNK_FRAMES = 16384
 
 
 def slot_args(batch: Batch) -> Dict[str, np.ndarray]:
