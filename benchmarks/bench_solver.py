@@ -1,8 +1,9 @@
 """Benchmark: the compiled solver against CasADi's virtual machine, the numpy reference and
 Pinocchio's rnea called per frame from Python, all measured in the same run.
 
-    python benchmarks/bench_solver.py                       # N = 1e3 .. 1e6, n = 3, 7, 15
-    python -m gidsym bench --frames 1000 10000 --segments 3 --repeat 1   # quicker
+    python -m gidsym bench                                  # issue 11's table (benchmarks/bench_goals.py)
+    python -m gidsym bench --grid                           # this grid: N = 1e3 .. 1e6, n = 3, 7, 15
+    python -m gidsym bench --grid --frames 1000 10000 --segments 3 --repeat 1   # quicker
 
 Chains: n = 3 the lower-limb preset, n = 7 a random serial chain, n = 15 the full-body preset
 (a tree). Inputs: a smooth motion (tests/cases.py) of up to 20 000 frames tiled to N frames,
@@ -169,7 +170,14 @@ COLUMNS = ["C 1t", "C 2t", "C 1t native", "C 2t native", "kernel", "C blocked", 
 
 
 def main(argv: List[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="gidsym bench", description=__doc__.split("\n\n")[0])
+    """``gidsym bench``: without ``--grid`` the table of benchmarks/bench_goals.py, else this grid."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if "--grid" not in argv:
+        import bench_goals
+
+        return bench_goals.main(argv)
+    argv.remove("--grid")
+    ap = argparse.ArgumentParser(prog="gidsym bench --grid", description=__doc__.split("\n\n")[0])
     ap.add_argument("--frames", type=float, nargs="+", default=[1e3, 1e4, 1e5, 1e6])
     ap.add_argument("--segments", type=int, nargs="+", default=[3, 7, 15])
     ap.add_argument("--repeat", type=int, default=3, help="best of this many runs (peers slower than 2 s: 1 run)")

@@ -25,9 +25,21 @@ def test_generate_errors(tmp_path, capsys):
 
 
 def test_bench_runs(capsys):
-    assert main(["bench", "--frames", "200", "--segments", "3", "--repeat", "1", "--no-peers"]) == 0
+    assert main(["bench", "--grid", "--frames", "200", "--segments", "3", "--repeat", "1", "--no-peers"]) == 0
     out = capsys.readouterr().out
     assert "ns per segment per frame" in out and "C 1t" in out and "cold" in out
+
+
+def test_bench_goals_quick_prints_every_row(capsys, tmp_path):
+    """issue 11 item 5: gidsym bench prints every row of the issue's table (never a time asserted);
+    --data pointing at an empty folder: the trial rows say they are skipped."""
+    assert main(["bench", "--quick", "--segments", "3", "--data", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    for row in ("plain call, 2e+04 frames, n = 3, default build", "plain call, 2e+04 frames, n = 3, march=native",
+                "T = 1 plain call", "bound call (solver.bind)", "gidsym.process, toolbox gait sample",
+                "read_c3d + process, walk.c3d", "numpy floor", "pin.rnea", "QUICK"):
+        assert row in out, row
+    assert out.count("skipped: no ") == 2
 
 
 def test_generate_bad_names_and_folders(tmp_path, capsys):

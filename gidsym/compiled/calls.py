@@ -49,7 +49,7 @@ from typing import TYPE_CHECKING, Dict, List, Mapping, Optional, Tuple
 
 import numpy as np
 
-from ..backends.batch import Batch, check_quaternions
+from ..backends.batch import QUAT_NORM_TOL, Batch, check_quaternions
 from ..errors import InputError
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -263,9 +263,10 @@ class BoundCall:
                                       [data_pointer(o) for o in self.out.values()], self.threads, False,
                                       data_pointer(self._q), 4 * n)
         self._address = self._block.buffer_info()[0]
+        self._c = lib._run_packed  # NAME_run_packed itself: the call's one foreign call
+        self._lib = lib
         self._shapes = tuple(s for _, _, s in self._bound)
         self._arrays = tuple(a for _, a, _ in self._bound)
-        self._run = lib.run_packed
 
     def __call__(self) -> Dict[str, np.ndarray]:
         """Evaluate on the bound arrays' current values: ``self.out``. A quaternion not of unit
@@ -275,6 +276,11 @@ class BoundCall:
                 if a.shape != shape:
                     raise InputError(f"bound call: input {name!r} changed shape from {shape} to {a.shape} since "
                                      "bind(); bind the arrays again")
-        if self._run(self._block, self._address) >= 0:
+        status = self._c(self._address, QUAT_NORM_TOL)
+        block = self._block
+        if status:
+            self._lib._status_error(status, self._lib.functions[block[0]])
+        self._lib.last_threads = block[10]
+        if block[8] >= 0:
             check_quaternions(self.solver.chain, self._q)
         return self.out
