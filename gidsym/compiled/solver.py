@@ -27,6 +27,12 @@ quaternion the message is the batch interface's own. ``threads`` splits the fram
 contiguous blocks (at multiples of the vector width): every frame is computed by the same
 code, so any number of threads gives bitwise identical results. A frame with a NaN input gives NaN in that frame's outputs only.
 
+The C code reads the frame-major arrays in tiles of 8 frames transposed into its vector lanes
+(:mod:`gidsym.codegen.simd`) and writes fresh outputs with streaming stores. Arrays already as
+the C code reads them skip the Python validation, and ``call = solver.bind(**arrays)``
+validates once then evaluates on the same arrays, updated in place (:mod:`gidsym.compiled.calls`:
+the fast path and the bound call's contract).
+
 Optional blocked layout (:mod:`gidsym.compiled.blocked`, a layer below this one):
 ``solver.pack(**arrays)``, ``solver.run_blocked(blocked, threads=k)``, ``solver.unpack(result)``:
 the same step functions reading contiguous vectors of frames instead of gathering them.
