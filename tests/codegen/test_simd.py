@@ -166,3 +166,27 @@ def test_tile_transposes_are_exact():
         assert np.array_equal(np.array(r), np.arange(W)[:, None] + 10 * np.arange(W)[None, :]), W
     with pytest.raises(ValueError, match="power of two"):
         simd.transpose_code(3)
+
+
+def test_four_lane_build_bitwise_equal(pairs, monkeypatch):
+    """The 4-frame vectors (AVX, here march="haswell") and their 4 x 4 tile transposes: bitwise
+    the whole-chain code, tails, streaming and threads included (the 2- and 8-lane builds are
+    the fixture's)."""
+    from gidsym.compiled import calls
+
+    flags = set(re.findall(r"^flags\s*:(.*)$", _cpuinfo(), re.M)[0].split()) if _cpuinfo() else set()
+    if platform.machine() not in ("x86_64", "AMD64") or "avx2" not in flags:
+        pytest.skip("needs an x86-64 CPU with AVX2 to run a march=haswell build")
+    chain, scalar, _, _ = pairs["tree"]
+    four = gidsym.compile(chain, march="haswell")
+    assert four.lanes == 4
+    T = 2 * 1024 + 8 * 5 + 7
+    inp = batch_inputs(smooth_motion(chain, T, np.random.default_rng(26)))
+    inp["qdot"][9, 1] = np.nan
+    ref = scalar(scs=True, **inp)
+    for stream_frames in (calls.STREAM_FRAMES, 1):
+        monkeypatch.setattr(calls, "STREAM_FRAMES", stream_frames)
+        for threads in (1, 2):
+            out = four(scs=True, threads=threads, **inp)
+            for k in ref:
+                assert np.array_equal(out[k], ref[k], equal_nan=True), (k, threads, stream_frames)
