@@ -272,9 +272,10 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--form", choices=("lean", "paper"), default="lean")
     p.add_argument("--name", default=None, help="C symbol prefix and file names (default: the chain name)")
     p.set_defaults(func=cmd_generate)
-    p = sub.add_parser("bench", help="benchmark the compiled solver against CasADi, numpy and Pinocchio",
-                       add_help=False)
-    p.set_defaults(func=cmd_bench)  # its options are benchmarks/bench_solver.py's (gidsym bench --help)
+    p = sub.add_parser("bench", help="benchmark: issue 11's table, each row with its floor or peer measured in the "
+                                     "same run (--quick: a smoke test; --grid: ns per frame vs CasADi, numpy, "
+                                     "Pinocchio)", add_help=False)
+    p.set_defaults(func=cmd_bench)  # its options are benchmarks/bench_goals.py's / bench_solver.py's (gidsym bench --help)
     return ap
 
 
