@@ -205,10 +205,15 @@ def run(solver: "Solver", T: int, ptrs: List[int], q: np.ndarray, threads: int, 
     n = spec.n
     names = _NAMES[scs]
     outs = [np.empty((T, n, 3)) for _ in names]
-    block = array.array("q", [spec.fn_scs if scs else spec.fn, T, threads, T >= STREAM_FRAMES, data_pointer(q), 4 * n,
-                              spec.n_in, len(outs), -1, 0, 0])
-    block.extend(ptrs)
-    block.extend([data_pointer(o) for o in outs])
+    off = _OFFSET
+    if off is not None:
+        out_ptrs: List[int] = [_from_address(id(o) + off).value or 0 for o in outs]
+        q_ptr: int = _from_address(id(q) + off).value or 0
+    else:  # pragma: no cover - another array layout
+        out_ptrs = [o.ctypes.data for o in outs]
+        q_ptr = q.ctypes.data
+    block = array.array("q", [spec.fn_scs if scs else spec.fn, T, threads, T >= STREAM_FRAMES, q_ptr, 4 * n,
+                              spec.n_in, len(outs), -1, 0, 0, *ptrs, *out_ptrs])
     if solver.library.run_packed(block, block.buffer_info()[0]) >= 0:
         check_quaternions(solver.chain, q)  # raises the batch interface's message
     return dict(zip(names, outs))
