@@ -146,12 +146,12 @@ class CallSpec:
             return 0
         hit = self._gravity.get(key)
         if hit is None:
+            # entries are never dropped (a pointer handed out stays valid while another thread
+            # uses it); past 64 distinct gravities the validating path takes the new ones
             arr = np.array(g, dtype=np.float64)
-            if not np.all(np.isfinite(arr)):
+            if not np.all(np.isfinite(arr)) or len(self._gravity) >= 64:
                 return 0
-            if len(self._gravity) > 64:
-                self._gravity.clear()
-            hit = self._gravity[key] = (arr, data_pointer(arr))
+            hit = self._gravity.setdefault(key, (arr, data_pointer(arr)))
         return hit[1]
 
     def ready(self, arrays: Mapping[str, object]) -> Optional[Tuple[int, List[int], np.ndarray]]:
