@@ -29,7 +29,7 @@ Frame-major arrays (the batch interface) are read in *tiles* of :data:`TILE_FRAM
 buffer that stays in L1 (``W × W`` register transposes, :func:`transpose_code`; with ``W = 2``
 the two frames are read straight from the arrays, cheaper than a transposed copy), the driver
 runs on the buffer, and the outputs are transposed back into the frame-major arrays, with
-cache-bypassing (streaming) stores when the caller asks for them (fresh output arrays). No
+cache-bypassing (streaming) stores when the caller asks for them (see gidsym.compiled.calls.STREAM_FRAMES). No
 packing pass over the whole arrays. In a frame where a load's centre of pressure has a NaN and
 its force and moment are exactly zero (a swing phase), the tile's copy of the centre of pressure
 is the loaded segment's proximal point (the rule of :func:`gidsym.backends.batch.prepare`, as

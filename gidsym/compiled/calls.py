@@ -56,9 +56,11 @@ if TYPE_CHECKING:  # pragma: no cover
     from .solver import Solver
 
 #: Fewest frames for which fresh output arrays are written with stores that bypass the cache
-#: (larger than the caches: the outputs would not be read from them anyway; a short batch's
-#: outputs are left in cache for the caller)
-STREAM_FRAMES = 1 << 15
+#: (streaming stores), None: never. Off by default: on the project's machine (Linux, AMD EPYC
+#: with AVX-512) they measured 2-25 % SLOWER than plain stores on fresh outputs at 1e6 frames
+#: (the kernel zeroes a fresh page through the cache at first touch, and a streaming store then
+#: has to evict the line); benchmarks/RESULTS.md. ``1 << 15`` turns them on for long batches.
+STREAM_FRAMES: Optional[int] = None
 
 _F8 = np.dtype(np.float64)
 _shape = operator.attrgetter("shape")
@@ -212,7 +214,8 @@ def run(solver: "Solver", T: int, ptrs: List[int], q: np.ndarray, threads: int, 
     else:  # pragma: no cover - another array layout
         out_ptrs = [o.ctypes.data for o in outs]
         q_ptr = q.ctypes.data
-    block = array.array("q", [spec.fn_scs if scs else spec.fn, T, threads, T >= STREAM_FRAMES, q_ptr, 4 * n,
+    stream = STREAM_FRAMES is not None and T >= STREAM_FRAMES
+    block = array.array("q", [spec.fn_scs if scs else spec.fn, T, threads, stream, q_ptr, 4 * n,
                               spec.n_in, len(outs), -1, 0, 0, *ptrs, *out_ptrs])
     if solver.library.run_packed(block, block.buffer_info()[0]) >= 0:
         check_quaternions(solver.chain, q)  # raises the batch interface's message

@@ -28,7 +28,8 @@ contiguous blocks (at multiples of the vector width): every frame is computed by
 code, so any number of threads gives bitwise identical results. A frame with a NaN input gives NaN in that frame's outputs only.
 
 The C code reads the frame-major arrays in tiles of 8 frames transposed into its vector lanes
-(:mod:`gidsym.codegen.simd`) and writes fresh outputs with streaming stores. Arrays already as
+(:mod:`gidsym.codegen.simd`; streaming stores for fresh outputs: ``gidsym.compiled.calls.STREAM_FRAMES``,
+off by default). Arrays already as
 the C code reads them skip the Python validation, and ``call = solver.bind(**arrays)``
 validates once then evaluates on the same arrays, updated in place (:mod:`gidsym.compiled.calls`:
 the fast path and the bound call's contract).
@@ -184,8 +185,9 @@ class Solver:
             # a misaligned output is written through an aligned buffer, copied into it afterwards
             outputs.append(a if a.flags.aligned else np.empty((T, n, 3)))
         fname = self.name + ("_scs" if scs else "")
+        limit = calls.STREAM_FRAMES
         bad, _ = self.library.call_arrays(fname, T, inputs, outputs, threads, quaternions=inputs[self._q_index],
-                                          stream=fresh and T >= calls.STREAM_FRAMES)
+                                          stream=fresh and limit is not None and T >= limit)
         if bad >= 0:
             check_quaternions(self.chain, batch.frames["q"])  # raises the batch interface's message
         for r, o in zip(results, outputs):

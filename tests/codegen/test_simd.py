@@ -140,7 +140,7 @@ def test_frame_major_tiles_swing_phase_and_streaming(key, pairs, monkeypatch):
     good = np.setdiff1d(np.arange(T), [100])
     assert np.all(np.isfinite(ref["M"][good])) and np.any(np.isnan(ref["M"][100]))
     assert rel_err(ref["M"][good], num["M"][good]) <= 1e-12
-    for stream_frames in (calls.STREAM_FRAMES, 1):
+    for stream_frames in (None, 1):
         monkeypatch.setattr(calls, "STREAM_FRAMES", stream_frames)
         for solver in (default, lanes):
             for threads in (1, 3):
@@ -184,7 +184,7 @@ def test_four_lane_build_bitwise_equal(pairs, monkeypatch):
     inp = batch_inputs(smooth_motion(chain, T, np.random.default_rng(26)))
     inp["qdot"][9, 1] = np.nan
     ref = scalar(scs=True, **inp)
-    for stream_frames in (calls.STREAM_FRAMES, 1):
+    for stream_frames in (None, 1):
         monkeypatch.setattr(calls, "STREAM_FRAMES", stream_frames)
         for threads in (1, 2):
             out = four(scs=True, threads=threads, **inp)
