@@ -458,9 +458,10 @@ def parser() -> argparse.ArgumentParser:
                    help="add NAME_simd.c/.h: SIMD over frames when built with -DGIDSYM_SIMD (plain C99 without)")
     p.add_argument("--mex", action="store_true", help="add MATLAB / GNU Octave gateways NAME_mex.c and build_mex.m")
     p.set_defaults(func=cmd_generate)
-    p = sub.add_parser("bench", help="benchmark the compiled solver against CasADi, numpy and Pinocchio",
-                       add_help=False)
-    p.set_defaults(func=cmd_bench)  # its options are benchmarks/bench_solver.py's (gidsym bench --help)
+    p = sub.add_parser("bench", help="benchmark: issue 11's table, each row with its floor or peer measured in the "
+                                     "same run (--quick: a smoke test; --grid: ns per frame vs CasADi, numpy, "
+                                     "Pinocchio)", add_help=False)
+    p.set_defaults(func=cmd_bench)  # its options are benchmarks/bench_goals.py's / bench_solver.py's (gidsym bench --help)
     return ap
 
 

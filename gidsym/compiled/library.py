@@ -36,6 +36,7 @@ load is a :class:`~gidsym.errors.CompilerError`).
 
 from __future__ import annotations
 
+import array
 import ctypes
 import logging
 import os
@@ -119,15 +120,19 @@ class CompiledLibrary:
         self._lib = ctypes.CDLL(str(self.path))
         try:
             run = getattr(self._lib, f"{self.name}_run")
+            packed = getattr(self._lib, f"{self.name}_run_packed")
         except AttributeError:
             _unload(self._lib)
             raise LibraryDamaged(f"{self.path} has no function {self.name}_run (another library?)") from None
         run.restype = ctypes.c_int
         run.argtypes = [ctypes.c_int, ctypes.c_longlong, ctypes.POINTER(_c_ptrs), ctypes.POINTER(_c_ptrs),
-                        ctypes.c_int, _c_ptrs, ctypes.c_longlong, ctypes.c_double,
+                        ctypes.c_int, ctypes.c_int, _c_ptrs, ctypes.c_longlong, ctypes.c_double,
                         ctypes.POINTER(ctypes.c_longlong), ctypes.POINTER(ctypes.c_longlong),
                         ctypes.POINTER(ctypes.c_int)]
         self._run = run
+        packed.restype = ctypes.c_int
+        packed.argtypes = [ctypes.c_void_p, ctypes.c_double]
+        self._run_packed = packed
         lanes = getattr(self._lib, f"{self.name}_lanes", None) if man.get("lanes") else None
         if lanes is not None:
             lanes.restype = ctypes.c_int
@@ -176,11 +181,14 @@ class CompiledLibrary:
         outputs: Sequence[Optional[np.ndarray]],
         threads: int = 1,
         quaternions: Optional[np.ndarray] = None,
+        stream: bool = False,
     ) -> Tuple[int, int]:
         """Low level: ``inputs``/``outputs`` in the function's slot order, each None (zeros /
         skipped) or a C-contiguous float64 array of exactly ``T × nnz`` (per frame) or ``nnz``
         (constant) values, unchecked beyond that. ``quaternions``: an input array whose
-        groups of 4 are checked. Returns ``(first bad frame or -1, number of bad quaternions)``."""
+        groups of 4 are checked. ``stream``: the outputs are fresh arrays, written with stores
+        that bypass the cache where the library's lane drivers can. Returns ``(first bad frame
+        or -1, number of bad quaternions)``."""
         f = self._fn(fname)
         if not isinstance(threads, (int, np.integer)) or isinstance(threads, bool) or threads < 1:
             raise ValueError(f"threads {threads!r}: expected an integer >= 1")
@@ -208,7 +216,7 @@ class CompiledLibrary:
             if q_size % 4 or quaternions.size != q_size * T or not quaternions.flags.c_contiguous:
                 raise ValueError("quaternions: expected a C-contiguous array of T groups of 4k values")
             q_ptr = quaternions.ctypes.data
-        status = self._run(f.index, T, in_ptr, out_ptr, int(threads), q_ptr, q_size, _QUAT_NORM_TOL,
+        status = self._run(f.index, T, in_ptr, out_ptr, int(threads), int(bool(stream)), q_ptr, q_size, _QUAT_NORM_TOL,
                            ctypes.byref(bad), ctypes.byref(n_bad), ctypes.byref(used))
         self.last_threads = int(used.value)
         if status == 2:
@@ -216,6 +224,35 @@ class CompiledLibrary:
         if status != 0:
             raise RuntimeError(f"{self.name}: function {fname!r} failed (status {status})")
         return int(bad.value), int(n_bad.value)
+
+    def function_index(self, fname: str) -> int:
+        """The number of function ``fname`` in ``NAME_run``'s table."""
+        return self._fn(fname).index
+
+    def packed_args(self, fn: int, T: int, inputs: Sequence[int], outputs: Sequence[int], threads: int,
+                    stream: bool, q_ptr: int, q_size: int) -> "array.array[int]":
+        """Lowest level: the argument block of ``NAME_run_packed`` (one ``NAME_run`` call), for
+        :meth:`run_packed` (the fast paths of :mod:`gidsym.compiled.calls`). ``inputs``,
+        ``outputs``: data addresses in slot order, unchecked; ``q_ptr`` the quaternions checked
+        (``q_size`` values per frame, 0: none)."""
+        return array.array("q", [fn, T, threads, int(stream), q_ptr, q_size, len(inputs), len(outputs), -1, 0, 0,
+                                 *inputs, *outputs])
+
+    def run_packed(self, block: "array.array[int]", address: int) -> int:
+        """Run ``NAME_run_packed`` on a :meth:`packed_args` block (``address``: its data,
+        ``block.buffer_info()[0]``); the first frame with a bad quaternion, or -1."""
+        status = self._run_packed(address, _QUAT_NORM_TOL)
+        if status:
+            self._status_error(status, self.functions[block[0]])
+        self.last_threads = block[10]
+        return block[8]
+
+    def _status_error(self, status: int, fname: str) -> None:
+        if status == -1:
+            raise ValueError(f"{self.name}: bad function number or too many arrays for {fname!r}")
+        if status == 2:
+            raise MemoryError(f"{self.name}: out of memory for the work arrays")
+        raise RuntimeError(f"{self.name}: function {fname!r} failed (status {status})")
 
     def run_blocked(self, scs: bool, frames: int, inputs: Sequence[np.ndarray], outputs: Sequence[np.ndarray],
                     threads: int = 1) -> None:

@@ -27,6 +27,13 @@ quaternion the message is the batch interface's own. ``threads`` splits the fram
 contiguous blocks (at multiples of the vector width): every frame is computed by the same
 code, so any number of threads gives bitwise identical results. A frame with a NaN input gives NaN in that frame's outputs only.
 
+The C code reads the frame-major arrays in tiles of 8 frames transposed into its vector lanes
+(:mod:`gidsym.codegen.simd`; streaming stores for fresh outputs: ``gidsym.compiled.calls.STREAM_FRAMES``,
+off by default). Arrays already as
+the C code reads them skip the Python validation, and ``call = solver.bind(**arrays)``
+validates once then evaluates on the same arrays, updated in place (:mod:`gidsym.compiled.calls`:
+the fast path and the bound call's contract).
+
 Optional blocked layout (:mod:`gidsym.compiled.blocked`, a layer below this one):
 ``solver.pack(**arrays)``, ``solver.run_blocked(blocked, threads=k)``, ``solver.unpack(result)``:
 the same step functions reading contiguous vectors of frames instead of gathering them.
@@ -59,6 +66,7 @@ from ..core.signature import Signature
 from ..errors import ChainError, InputError
 from ..model.chain import Chain
 from . import blocked as blocked_layout
+from . import calls
 from .blocked import Blocked
 from .cache import BuiltLibrary, build_library, cache_root, recipe, recipe_lookup, recipe_record
 from .library import CompiledLibrary, functions_manifest, load_or_rebuild
@@ -95,6 +103,13 @@ class Solver:
         self._q_index = [s.name for s in self._inputs].index("q")
         #: frames per vector of the compiled code (1: the whole-chain functions, one frame at a time)
         self.lanes = library.lanes if simd else 1
+        self._spec: Optional[calls.CallSpec] = None
+
+    def _calls(self) -> "calls.CallSpec":
+        """The fast path's checks (:mod:`gidsym.compiled.calls`), made at the first call."""
+        if self._spec is None:
+            self._spec = calls.CallSpec(self)
+        return self._spec
 
     def __repr__(self) -> str:
         return (f"<gidsym.Solver {self.name!r}: chain {self.chain.name!r}, {self.chain.n} segments, entry {self.entry!r}, "
@@ -115,8 +130,15 @@ class Solver:
         previous call of a stream of equal-length batches: it saves allocating and the
         operating system's zeroing of fresh memory); results not in ``out`` are allocated. An
         ``out`` array that shares memory with another output or with an input raises
-        :class:`~gidsym.errors.InputError` naming both."""
-        batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=False)
+        :class:`~gidsym.errors.InputError` naming both. Arrays that are already what the C
+        code reads skip the Python validation (:mod:`gidsym.compiled.calls`: same results and
+        errors, microseconds for one frame)."""
+        if out is None and type(threads) is int and threads >= 1:
+            ready = self._calls().ready(arrays)
+            if ready is not None:
+                return calls.run(self, ready[0], ready[1], ready[2], threads, scs)
+        # the swing-phase cop rule and the quaternion check run in C, frame by frame
+        batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=False, place_unloaded_cops=False)
         if out:
             given = {k: v for k, v in arrays.items() if isinstance(v, np.ndarray)}
             for nm, a in out.items():
@@ -142,6 +164,7 @@ class Solver:
             raise InputError(f"out: unknown output(s) {unknown}; the outputs are {names}")
         outputs: List[Optional[np.ndarray]] = []
         results: List[np.ndarray] = []
+        fresh = True
         for nm in names:
             a = out.get(nm)
             if a is None:
@@ -149,6 +172,8 @@ class Solver:
             elif not (isinstance(a, np.ndarray) and a.shape == (T, n, 3) and a.dtype == np.float64
                       and a.flags.c_contiguous and a.flags.writeable):
                 raise InputError(f"out[{nm!r}]: expected a writeable C-contiguous float64 array of shape ({T}, {n}, 3)")
+            else:
+                fresh = False
             for other, b in zip(names, results):
                 if _overlap(a, b):
                     raise InputError(f"out[{nm!r}] and out[{other!r}] share memory: each output needs its own array")
@@ -160,13 +185,26 @@ class Solver:
             # a misaligned output is written through an aligned buffer, copied into it afterwards
             outputs.append(a if a.flags.aligned else np.empty((T, n, 3)))
         fname = self.name + ("_scs" if scs else "")
-        bad, _ = self.library.call_arrays(fname, T, inputs, outputs, threads, quaternions=inputs[self._q_index])
+        limit = calls.STREAM_FRAMES
+        bad, _ = self.library.call_arrays(fname, T, inputs, outputs, threads, quaternions=inputs[self._q_index],
+                                          stream=fresh and limit is not None and T >= limit)
         if bad >= 0:
             check_quaternions(self.chain, batch.frames["q"])  # raises the batch interface's message
         for r, o in zip(results, outputs):
             if o is not None and r is not o:
                 r[...] = o
         return dict(zip(names, results))
+
+    def bind(self, *, threads: int = 1, scs: bool = False, **arrays: object) -> "calls.BoundCall":
+        """Validate ``arrays`` (the batch interface, as :meth:`__call__`) once and bind them:
+        ``call = solver.bind(**arrays)``; ``call()`` evaluates on the arrays' current values
+        (update them in place) into ``call.out["F"]``, ``call.out["M"]`` (and ``"F_scs"``,
+        ``"M_scs"`` when ``scs``), with the quaternion check and NaN semantics of the plain
+        call. The per-frame inputs must be C-contiguous aligned float64 numpy arrays (they are
+        read in place); gravity and BSPs are taken now. The contract:
+        :mod:`gidsym.compiled.calls`."""
+        batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=True, place_unloaded_cops=False)
+        return calls.BoundCall(self, batch, arrays, threads, scs)
 
     def pack(self, **arrays: object) -> Blocked:
         """The batch interface's ``arrays`` (validated as :meth:`__call__` does, quaternions
