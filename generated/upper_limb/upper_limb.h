@@ -29,7 +29,7 @@
  * threshold. In a frame where a load's grf and grm are all exactly 0 and its cop has a NaN,
  * the <function>_batch drivers apply that load at the proximal point P of the loaded segment
  * instead (the lever arm multiplies a zero force: the load contributes nothing), so a swing
- * phase gives finite wrenches, as gidsym.batch.prepare does in Python. A NaN cop with a
+ * phase gives finite wrenches, as gidsym.backends.batch.prepare does in Python. A NaN cop with a
  * non-zero grf or grm is missing data: NaN in that frame. The per-frame functions themselves
  * (CasADi's, below) do not apply this rule.
  */
