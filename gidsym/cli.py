@@ -222,7 +222,7 @@ def _c3d_args(args: argparse.Namespace) -> dict:
     """``gidsym run``'s C3D reading options (:func:`gidsym.lab.runner.c3d_options`)."""
     return {"body_mass": args.body_mass, "height": args.height, "static": args.static,
             "plate_units": args.plate_units, "plates": args.plates, "frames": args.frames,
-            "measurements": _measurements(args.measurement or [])}
+            "measurements": _measurements(args.measurement or []), "edge_contacts": args.edge_contacts}
 
 
 def _measurements(items: list) -> dict | None:
@@ -262,6 +262,9 @@ def _add_c3d_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--plates", metavar="K=SIDE[,...]",
                    help="which foot stands on which plate, e.g. 1=left,2=right (others: none); default: decided "
                         "from the feet's markers and the centre of pressure")
+    p.add_argument("--edge-contacts", choices=("drop", "keep"), default=None,
+                   help="a plate contact cut by the start or end of the recording (loaded at its first or last frame): "
+                        "drop (default, as Vicon Nexus: no foot gets it, NaN for a foot over it) or keep (use it)")
 
 
 def _add_convention_args(p: argparse.ArgumentParser) -> None:

@@ -47,6 +47,7 @@ from __future__ import annotations
 
 import copy
 from collections import OrderedDict
+from dataclasses import replace
 from pathlib import Path
 from typing import Any, Dict, List, Tuple, Union
 
@@ -577,6 +578,22 @@ def parse_plates(spec: Union[str, Dict[int, str]], n_plates: int) -> Dict[int, s
     return out
 
 
+#: ``read_c3d(edge_contacts=)``: what to do with a plate contact cut by the recording's start or end.
+EDGE_CONTACTS = ("drop", "keep")
+
+
+def cut_contacts(contact: np.ndarray) -> np.ndarray:
+    """(T,) the frames of the contact runs of ``contact`` (T,) that touch the first or the last
+    frame: contacts whose start or end the recording does not see (incomplete), which motion
+    capture software does not assign to a foot (Vicon Nexus's force-plate auto-assignment)."""
+    c = np.asarray(contact, bool)
+    out = np.zeros(len(c), bool)
+    for a, b in finite_runs(c):
+        if a == 0 or b == len(c):
+            out[a:b] = True
+    return out
+
+
 def _chosen_plate(d: PlateData, chosen: Dict[int, str], names: List[str]) -> Assignment:
     """The user's assignment (``plates=``): the plate's load on the named foot at every contact frame."""
     T = len(d.contact)
@@ -651,7 +668,7 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
              body_mass: float | None = None, height: float | None = None,
              static: Union[str, Path, None] = None, plate_units: str | None = None,
              plates: Union[str, Dict[int, str], None] = None,
-             measurements: Dict[str, float] | None = None) -> Trial:
+             measurements: Dict[str, float] | None = None, edge_contacts: str = "drop") -> Trial:
     """One leg (``side``) of a C3D gait trial as a :class:`Trial` (module docstring):
     foot, shank, thigh with the pelvis above, loads ``plate1``… on the foot (the plates this
     foot touches; ``unmeasured``, NaN where the events put the foot on the ground off the
@@ -668,9 +685,14 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     (:func:`gidsym.lab.forceplate.assign_feet`). ``frames``: also a marker set, a preset
     (``"plug-in-gait"``, ``"isb"``) or a ``FILE.toml`` (:mod:`gidsym.lab.markerset`);
     ``measurements``: subject measurements it needs, used instead of the file's ``PROCESSING``
-    (``{"MarkerDiameter": 9.5, "RKneeWidth": 105}``, mm and rad)."""
+    (``{"MarkerDiameter": 9.5, "RKneeWidth": 105}``, mm and rad). ``edge_contacts``: a plate
+    contact that touches the first or the last frame of the recording (its start or end not
+    seen) is not used, ``"drop"`` (default, as Vicon Nexus's plate auto-assignment; a foot over
+    the plate there: NaN; :func:`cut_contacts`), or used as any other, ``"keep"``."""
     if side not in SIDES:
         raise DataError(f"side {side!r}: expected one of {sorted(SIDES)}")
+    if edge_contacts not in EDGE_CONTACTS:
+        raise InputError(f"edge_contacts {edge_contacts!r}: expected one of {list(EDGE_CONTACTS)}")
     ms = None if frames in FRAMES else _markerset(frames)
     if ms is None and measurements:
         raise InputError(f"{path}: measurements {sorted(measurements)} given, but frames={frames!r} uses none "
@@ -731,14 +753,22 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
         if not d.contact.any():
             notes.append(warning(f"{d.name}: never loaded above {threshold_n:g} N: ignored"))
             continue
+        cut = cut_contacts(d.contact) if edge_contacts == "drop" else np.zeros(f.T, bool)
+        if cut.any():  # contacts cut by the recording's start/end: no foot gets the plate there
+            by = " and the ".join(w for w, k in (("start", 0), ("end", -1)) if cut[k])
+            notes.append(warning(f"{d.name} contact {frame_list(np.flatnonzero(cut))}: contact cut by the {by} of the "
+                                 "recording: incomplete, not used (no foot gets its load; a foot over the plate "
+                                 "there: NaN); --edge-contacts keep to use it"))
+            d = replace(d, contact=d.contact & ~cut)
         if chosen is not None:
             a = _chosen_plate(d, chosen, list(feet) + [side])
         else:
             a = assign_feet(d, feet, up, f.rate, contact_radius)
         notes += a.notes
         mine = a.frames.get(side, np.zeros(f.T, bool))
-        # frames where the plate's wrench is missing (NaN analog samples) and this foot is over it
-        lost = ~np.all(np.isfinite(d.F), axis=1) & _over_plate(d.plate, feet[side], up, f.rate, events_stance)
+        # frames where the plate's wrench is missing (NaN analog samples) or not used (a cut
+        # contact) and this foot is over it
+        lost = (~np.all(np.isfinite(d.F), axis=1) | cut) & _over_plate(d.plate, feet[side], up, f.rate, events_stance)
         if not (mine.any() or lost.any()):
             continue
         covered |= mine | lost

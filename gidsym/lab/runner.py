@@ -78,6 +78,8 @@ class RunOptions:
     measurements: Optional[Dict[str, float]] = None
     convention: str = DEFAULT_CONVENTION
     filter_loads: bool = False
+    #: ``read_c3d(edge_contacts=)``: ``"drop"`` (its default) or ``"keep"`` the plate contacts cut by the recording
+    edge_contacts: Optional[str] = None
 
 
 def parse_uncertainty(specs: List[str]) -> Tuple[Tuple[str, str], ...]:
@@ -183,20 +185,20 @@ def trial_stems(paths: List[Path], side: Optional[str] = None) -> List[str]:
 
 def c3d_options(opts: RunOptions) -> Dict[str, Any]:
     """The keywords of ``gidsym.read_c3d`` that ``gidsym run``'s options give (``--body-mass``,
-    ``--height``, ``--static``, ``--plate-units``, ``--plates``); those not given are left out."""
+    ``--height``, ``--static``, ``--plate-units``, ``--plates``, ``--edge-contacts``); those not given are left out."""
     kw = {"body_mass": opts.body_mass, "height": opts.height, "static": opts.static,
           "plate_units": opts.plate_units, "plates": opts.plates, "measurements": opts.measurements,
-          "frames": None if opts.frames == "axis-points" else opts.frames}
+          "frames": None if opts.frames == "axis-points" else opts.frames, "edge_contacts": opts.edge_contacts}
     return {k: v for k, v in kw.items() if v is not None}
 
 
 def _refuse_c3d_only(path: Path, opts: RunOptions) -> None:
     """A :class:`DataError` when options that only a C3D trial uses are given for a toolbox folder
     (it holds its own frames and loads): ``--frames``, ``--measurement``, ``--static``, ``--plates``,
-    ``--plate-units``."""
+    ``--plate-units``, ``--edge-contacts``."""
     given = [flag for flag, v in (("--frames", opts.frames != "axis-points"), ("--measurement", opts.measurements),
                                   ("--static", opts.static), ("--plates", opts.plates),
-                                  ("--plate-units", opts.plate_units)) if v]
+                                  ("--plate-units", opts.plate_units), ("--edge-contacts", opts.edge_contacts)) if v]
     if given:
         raise DataError(f"{path}: {', '.join(given)} apply to .c3d trials only (a toolbox folder holds its own "
                         "segment frames and loads): leave them out for this trial")

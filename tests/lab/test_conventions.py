@@ -278,6 +278,23 @@ def test_plug_in_gait_matches_the_labs_stored_moments(tmp_path, capsys):
                 assert ok.sum() >= 60 and r >= 0.98 and 0.9 <= slope <= 1.1, (side, j, plane, r, slope)
 
 
+
+@needs_walk
+def test_left_leg_matches_the_lab_over_all_frames():
+    """walk.c3d's left leg, over ALL frames where both ours (plug-in-gait) and the lab's stored
+    moments are finite: plate 1's contact runs to the last frame, the lab applied no plate
+    there (its LGroundReactionForce absent) and neither does gidsym by default (a contact cut
+    by the recording: NaN). Measured sagittal r: knee 0.9888, hip 0.9811 (0.768, 0.764 before,
+    with the cut contact applied: seen failing). Bound: the issue's r ≥ 0.98."""
+    res = gidsym.process(gidsym.read_c3d(WALK, side="left"))
+    jm = res.joint_moments(convention="plug-in-gait")
+    lab, _ = stored_moments(WALK, "left")
+    for j in ("knee", "hip"):
+        ours, theirs = jm.M[:, jm.joints.index(j), 0], lab[j][:, 0]
+        ok = np.isfinite(ours) & np.isfinite(theirs)
+        r = np.corrcoef(ours[ok], theirs[ok])[0, 1]
+        assert ok.sum() >= 140 and r >= 0.98, (j, r)
+
 def _curvature_peaks(res):
     """Peak |second difference| (N·m/kg per frame²) of the axes-convention sagittal knee and hip
     moments within −1..5 % of the plotted gait cycle (foot strike) and within 10..50 % (mid
