@@ -15,7 +15,8 @@ What is read, and how (docs/method.md §6):
   away from it and two feet on one plate are NaN, a foot in stance off the plates gets a NaN
   load ``unmeasured`` (:func:`gidsym.lab.forceplate.assign_feet`); the other leg unbuilt: its
   foot from its HEE/TOE markers, else its stance over a loaded plate makes that plate NaN
-  (:func:`_other_foot_doubt`);
+  (:func:`_other_foot_doubt`); a contact cut by the start or the end of the recording is not
+  used (NaN on a foot over it, noted; :func:`cut_contacts`, ``edge_contacts=``);
 * events ``EVENT:CONTEXTS`` + ``LABELS`` (``"Right Foot Strike"``) at ``EVENT:TIMES``
   (minutes × 60 + seconds; dimensions ``[2, N]`` or ``[2N]``, pairs one after the other),
   put on the frames' clock when they are not on it (relative to the first frame, or an offset
@@ -585,11 +586,14 @@ EDGE_CONTACTS = ("drop", "keep")
 def cut_contacts(contact: np.ndarray) -> np.ndarray:
     """(T,) the frames of the contact runs of ``contact`` (T,) that touch the first or the last
     frame: contacts whose start or end the recording does not see (incomplete), which motion
-    capture software does not assign to a foot (Vicon Nexus's force-plate auto-assignment)."""
+    capture software does not assign to a foot (Vicon Nexus's force-plate auto-assignment).
+    A plate loaded over the whole recording is not cut: it never unloads, so its contacts
+    cannot be told apart (an offset above the threshold, as in c3d.org's sample01, or a foot
+    on it throughout), and it is left to the frame-by-frame assignment."""
     c = np.asarray(contact, bool)
     out = np.zeros(len(c), bool)
     for a, b in finite_runs(c):
-        if a == 0 or b == len(c):
+        if (a == 0) != (b == len(c)):
             out[a:b] = True
     return out
 
@@ -760,15 +764,18 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
                                  "recording: incomplete, not used (no foot gets its load; a foot over the plate "
                                  "there: NaN); --edge-contacts keep to use it"))
             d = replace(d, contact=d.contact & ~cut)
+        over_it = _over_plate(d.plate, feet[side], up, f.rate, events_stance)
         if chosen is not None:
             a = _chosen_plate(d, chosen, list(feet) + [side])
+            cut &= chosen.get(d.plate.index) == side  # a cut contact is NaN on the foot the user named only
         else:
             a = assign_feet(d, feet, up, f.rate, contact_radius)
+            cut &= over_it
         notes += a.notes
         mine = a.frames.get(side, np.zeros(f.T, bool))
-        # frames where the plate's wrench is missing (NaN analog samples) or not used (a cut
-        # contact) and this foot is over it
-        lost = (~np.all(np.isfinite(d.F), axis=1) | cut) & _over_plate(d.plate, feet[side], up, f.rate, events_stance)
+        # frames where the plate's wrench is missing (NaN analog samples) and this foot is over
+        # it, or of a contact cut by the recording on this foot: NaN
+        lost = (~np.all(np.isfinite(d.F), axis=1) & over_it) | cut
         if not (mine.any() or lost.any()):
             continue
         covered |= mine | lost

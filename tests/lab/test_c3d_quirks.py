@@ -262,7 +262,7 @@ def test_default_cycle_is_one_with_a_plate_under_its_stance():
     import gidsym
     from gidsym.lab.outputs import cycle_window, plate_cycles, result_cycle
 
-    t = gidsym.read_c3d(WALK, side="right")
+    t = gidsym.read_c3d(WALK, side="right", edge_contacts="keep")  # plate 1 under the second stance (cut by the end)
     ev = dict(t.events)
     ev["Right Foot Strike"] = [1.6605, 2.74, 3.72]
     loads = {k: v for k, v in t.loads.items() if k != "plate4"}  # the first stance (1.66–2.36 s) off the plates
@@ -361,8 +361,11 @@ def test_plates_override_puts_each_plate_on_the_named_foot():
     assert np.all(np.isfinite(d.grf)) and np.count_nonzero(np.any(d.grf != 0, axis=1)) == 70
     assert any("plate4: on the right foot" in n.text and "plates= given" in n.text for n in t.notes)
     assert any("plate1: on no foot" in n.text for n in t.notes)
-    left = read_c3d(WALK, side="left", plates={1: "left", 2: "left"})
+    left = read_c3d(WALK, side="left", plates={1: "left", 2: "left"}, edge_contacts="keep")
     assert np.count_nonzero(np.any(np.nan_to_num(left.loads["plate1"].grf) != 0, axis=1)) == 98
+    # by default plate 1's contact (123–220, cut by the end of the recording) is not used: NaN on the named foot
+    left = read_c3d(WALK, side="left", plates={1: "left", 2: "left"})
+    assert np.all(np.isnan(left.loads["plate1"].grf[123:221])) and not np.any(left.loads["plate1"].grf[:123])
     with pytest.raises(DataError, match="item 5=right: expected PLATE=SIDE with PLATE 1–4"):
         read_c3d(WALK, side="right", plates="5=right")
 

@@ -197,7 +197,8 @@ def test_walk_reader(walk):
     assert np.allclose(r.events["Right Foot Strike"], [1.6605, 2.74], atol=1e-6)
     assert sorted(r.loads) == ["plate1", "plate4"] and sorted(walk["left"].loads) == ["plate1", "plate2", "unmeasured"]
     assert any("plate3: never loaded" in n.text for n in r.notes)
-    assert any("right and left both on the plate" in n.text for n in r.notes)
+    # plate 1 is loaded to the last frame: a contact cut by the recording, not used (the lab's GRF absent there)
+    assert any(n.text.startswith("plate1 contact frames 123–220: contact cut by the end") for n in r.notes)
     assert any("left foot in stance" in n.text for n in walk["left"].notes)
     # ISB axes: Z to the right, Y up, X in the walking direction (+Y of the lab) for both legs
     for t in walk.values():
@@ -411,7 +412,10 @@ def test_stance_frames_off_the_plates_are_nan(walk):
     assert stance[:29].all() and not stance[29:70].any()
     res = gidsym.process(left, **TOOLBOX)
     assert np.all(np.isnan(res.M[:29])), np.flatnonzero(np.isfinite(res.M[:29]).all(axis=(1, 2)))
-    assert np.all(np.isfinite(res.M[31:180]))  # swing, then plate2
+    assert np.all(np.isfinite(res.M[31:179]))  # swing, then plate2
+    # from Left Foot Strike (frame 181, stance widened by 2 frames) on plate 1, whose contact the end of the
+    # recording cuts (not used, as the lab did): unknown, NaN
+    assert np.all(np.isnan(res.M[179:]))
 
 
 @needs_walk

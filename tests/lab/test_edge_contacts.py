@@ -19,7 +19,7 @@ def test_cut_contacts_are_the_runs_touching_the_first_or_last_frame():
     c = np.array([1, 1, 0, 0, 1, 1, 1, 0, 1, 1], bool)
     assert cut_contacts(c).tolist() == [1, 1, 0, 0, 0, 0, 0, 0, 1, 1]
     assert not cut_contacts(np.array([0, 1, 1, 0], bool)).any()
-    assert cut_contacts(np.ones(4, bool)).all()
+    assert not cut_contacts(np.ones(4, bool)).any()  # never unloaded (an offset): no contact to tell apart
 
 
 def _loaded_from_the_start(tmp_path):

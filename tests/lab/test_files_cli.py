@@ -496,15 +496,16 @@ def test_run_reports_nan_frames_and_writes_notes(tmp_path, capsys):
     rc = cli.main(["run", "--preset", "lower_limb", str(src), "-o", str(tmp_path / "out"), "--no-plots"])
     cap = capsys.readouterr()
     assert rc == 0, cap.err
-    # plate1 carries both feet at 181–198 (NaN on every joint); RFEO 50–52; PELA 100–139 (hip only)
-    assert "joint 'ankle' (jcs): NaN at 21 of 221 frame(s) (50–52, 181–198)" in cap.out
-    assert "joint 'hip' (jcs): NaN at 61 of 221 frame(s) (50–52, 100–139, 181–198)" in cap.out
+    # plate1's contact 123–220 is cut by the end of the recording: not used, NaN over the right stance on it
+    # (123–200: stance to Right Foot Off at frame 198, widened by 2; NaN on every joint); RFEO 50–52; PELA 100–139
+    assert "joint 'ankle' (jcs): NaN at 81 of 221 frame(s) (50–52, 123–200)" in cap.out
+    assert "joint 'hip' (jcs): NaN at 104 of 221 frame(s) (50–52, 100–200)" in cap.out
     assert "R_above missing at 40 frame(s) (100–139)" in cap.out
     assert "'shank': pose missing at 3 frame(s) (50–52)" in cap.out
     notes = (tmp_path / "out" / "gaps_right_notes.txt").read_text()
-    for line in ("joint 'hip' (jcs): NaN at 61", "R_above missing at 40", "plate3: never loaded"):
+    for line in ("joint 'hip' (jcs): NaN at 104", "R_above missing at 40", "plate3: never loaded"):
         assert line in notes
     labels, data = export.read_csv(tmp_path / "out" / "gaps_right.csv")
     hip = [k for k, lab in enumerate(labels) if lab.startswith("hip_")]
     assert np.flatnonzero(np.isnan(data[:, hip]).any(axis=1)).tolist() == (
-        list(range(50, 53)) + list(range(100, 140)) + list(range(181, 199)))
+        list(range(50, 53)) + list(range(100, 201)))

@@ -157,10 +157,10 @@ def test_the_c3d_parse_is_kept_for_the_same_bytes_only(tmp_path):
     # the trial holds its own arrays: changing it leaves the next reading alone
     trial = gidsym.read_c3d(p)
     trial.p_above[:] = 0.0
-    trial.loads["plate1"].grf[:] = 0.0
+    trial.loads["plate4"].grf[:] = 0.0
     fresh = gidsym.read_c3d(p)
     assert np.isfinite(fresh.p_above).any() and not np.allclose(fresh.p_above, 0.0)
-    assert np.nanmax(np.abs(fresh.loads["plate1"].grf)) > 100.0
+    assert np.nanmax(np.abs(fresh.loads["plate4"].grf)) > 100.0
     # the same size, one stored value changed (the first frame's first point coordinate): parsed again
     raw = bytearray(p.read_bytes())
     data_start = (int.from_bytes(raw[16:18], "little") - 1) * 512
