@@ -31,17 +31,21 @@ def _chain(args: argparse.Namespace) -> Chain:
 
 
 def _peaks_per_kg(result: Result) -> List[str]:
-    """Lines of peak JCS moments (N·m/kg) and powers (W/kg) over the first gait cycle."""
+    """Lines of peak JCS moments (N·m/kg) and powers (W/kg) over the first gait cycle, by plane
+    as the CSV columns name them (``sagittal(e1)``: the plane and the JCS axis behind it)."""
     from .lab import outputs
+    from .lab.conventions import joint_moments
 
     m = outputs.body_mass(result) or 1.0
     unit = "/kg" if outputs.body_mass(result) else ""
     sel = outputs.cycle_frames(result)
-    M = outputs.normalise(outputs.joint_wrench(result, "jcs", "non-orthogonal")["M"], m)[sel]
+    jm = joint_moments(result, "axes", "jcs", "non-orthogonal")
+    M = outputs.normalise(jm.M, m)[sel]
     P = outputs.normalise(outputs.joint_power(result), m)[sel]
     lines = []
-    for i, j in enumerate(outputs.joint_names(result)):
-        comps = "  ".join(f"e{k + 1} {np.nanmin(M[:, i, k]):6.3f} .. {np.nanmax(M[:, i, k]):6.3f}" for k in range(3))
+    for i, j in enumerate(jm.joints):
+        comps = "  ".join(f"{c}({jm.axes[i][k]}) {np.nanmin(M[:, i, k]):6.3f} .. {np.nanmax(M[:, i, k]):6.3f}"
+                          for k, c in enumerate(jm.components))
         lines.append(f"  {j:6s} moment (N·m{unit}) {comps}   power (W{unit}) "
                      f"{np.nanmin(P[:, i]):6.2f} .. {np.nanmax(P[:, i]):6.2f}")
     return lines

@@ -193,7 +193,7 @@ def test_demo_end_to_end(tmp_path, capsys):
     res = gidsym.process(gait(margin_s=0.5))
     np.testing.assert_allclose(data[:, labels.index("knee_M_sagittal")], res.joint_wrench()["M"][:, 1, 0], rtol=1e-9)
     # the printed peak ankle e1 moment per kg is the one in the file, over the gait cycle
-    m = re.search(r"ankle\s+moment \(N·m/kg\) e1\s+(-?\d+\.\d+) \.\.\s+(-?\d+\.\d+)", out)
+    m = re.search(r"ankle\s+moment \(N·m/kg\) sagittal\(e1\)\s+(-?\d+\.\d+) \.\.\s+(-?\d+\.\d+)", out)
     assert m, out
     cyc = (data[:, 0] >= -1e-9) & (data[:, 0] <= 1 + 1e-9)
     col = data[cyc, labels.index("ankle_M_sagittal")] / 75.0
