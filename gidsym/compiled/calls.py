@@ -25,13 +25,17 @@ quaternion check and the NaN semantics of the plain call. Its contract:
   each must be a C-contiguous aligned float64 ``numpy.ndarray`` (else :meth:`Solver.bind
   <gidsym.compiled.solver.Solver.bind>` raises :class:`~gidsym.errors.InputError`: a copy would
   not see the updates);
-* their shapes and dtypes must not change: a changed shape (``a.shape = ...``, ``resize``) is
-  detected at the next call (:class:`~gidsym.errors.InputError`); the arrays are kept alive by the
-  call (numpy refuses to ``resize`` an array with other references);
+* their shapes, strides, dtypes and memory must not change: a change made in place
+  (``a.shape = ...``, ``a.dtype = ...``, ``a.strides = ...``, ``a.resize(..., refcheck=False)``)
+  is detected at the next call (:class:`~gidsym.errors.InputError`, nothing is read); the arrays
+  are kept alive by the call (deleting them is harmless; numpy refuses a plain ``resize`` of an
+  array with other references);
 * ``gravity`` and the BSPs (``mass``, ``com``, ``inertia``) are taken at ``bind`` time (copied):
   to change them, bind again;
 * the outputs ``call.out["F"]``, ``call.out["M"]`` (and ``"F_scs"``, ``"M_scs"`` with
   ``scs=True``) are allocated once and overwritten by every call (copy them to keep them);
+  ``call.out`` is a read-only mapping and the call keeps the arrays (the C code writes into
+  them: they cannot be removed, replaced or resized);
 * a call is not re-entrant: one thread at a time per bound call (``threads=k`` splits the frames
   of one call in C as the plain call does).
 
@@ -45,6 +49,7 @@ from __future__ import annotations
 import array
 import ctypes
 import operator
+from types import MappingProxyType
 from typing import TYPE_CHECKING, Dict, List, Mapping, Optional, Tuple
 
 import numpy as np
@@ -63,7 +68,8 @@ if TYPE_CHECKING:  # pragma: no cover
 STREAM_FRAMES: Optional[int] = None
 
 _F8 = np.dtype(np.float64)
-_shape = operator.attrgetter("shape")
+_layout = operator.attrgetter("shape", "strides", "dtype")
+_value = operator.attrgetter("value")
 _VOID_P = ctypes.c_void_p
 
 
@@ -263,27 +269,55 @@ class BoundCall:
                        if spec.frame_inputs.get(nm, spec.frame_inputs.get(spec.aliases.get(nm, ""), (-1,)))[0]
                        == spec.q_index)
         names = ("F", "M", "F_scs", "M_scs") if scs else ("F", "M")
-        #: the outputs, (T, n, 3) each, overwritten by every call
-        self.out: Dict[str, np.ndarray] = {k: np.empty((self.T, n, 3)) for k in names}
+        outs = {k: np.empty((self.T, n, 3)) for k in names}
+        #: the outputs, (T, n, 3) each, overwritten by every call (a read-only mapping: the C
+        #: code writes into these very arrays, which the call keeps)
+        self.out: Mapping[str, np.ndarray] = MappingProxyType(outs)
         self._keep = keep
         lib = solver.library
         self._block = lib.packed_args(spec.fn_scs if scs else spec.fn, self.T, ptrs,
-                                      [data_pointer(o) for o in self.out.values()], self.threads, False,
+                                      [data_pointer(o) for o in outs.values()], self.threads, False,
                                       data_pointer(self._q), 4 * n)
         self._address = self._block.buffer_info()[0]
         self._c = lib._run_packed  # NAME_run_packed itself: the call's one foreign call
         self._lib = lib
-        self._shapes = tuple(s for _, _, s in self._bound)
-        self._arrays = tuple(a for _, a, _ in self._bound)
+        # every array the C code reads or writes (kept alive here: numpy then refuses to resize
+        # them), with what must not change: shape, strides, dtype and the data address
+        self._named = tuple((f"input {nm!r}", a) for nm, a, _ in self._bound) + \
+            tuple((f"output {k!r}", o) for k, o in outs.items())
+        self._arrays = tuple(a for _, a in self._named)
+        # an output changed in place is still the same memory (numpy keeps the byte size): only
+        # the inputs' layouts matter to the numbers
+        self._inputs = self._arrays[:len(self._bound)]
+        self._layouts = tuple(map(_layout, self._inputs))
+        self._views = (tuple(_from_address(id(a) + _OFFSET) for a in self._arrays) if _OFFSET is not None
+                       else None)  # live views of each array object's data pointer field
+        self._pointers = self._addresses()
 
-    def __call__(self) -> Dict[str, np.ndarray]:
+    def _addresses(self) -> Tuple[int, ...]:
+        """The bound arrays' current data addresses."""
+        if self._views is not None:
+            return tuple(map(_value, self._views))
+        return tuple(int(a.ctypes.data) for a in self._arrays)  # pragma: no cover - another array layout
+
+    def _changed(self) -> None:
+        for (what, _a), p, q in zip(self._named, self._pointers, self._addresses()):
+            if p != q:
+                raise InputError(f"bound call: {what} changed memory (resized or reallocated) since bind(); "
+                                 "bind the arrays again")
+        for (what, a), (shape, strides, dtype) in zip(self._named, self._layouts):
+            if a.shape != shape:
+                raise InputError(f"bound call: {what} changed shape from {shape} to {a.shape} since bind(); "
+                                 "bind the arrays again")
+            if a.dtype != dtype or a.strides != strides:
+                change = f"dtype from {dtype} to {a.dtype}" if a.dtype != dtype else f"strides from {strides} to {a.strides}"
+                raise InputError(f"bound call: {what} changed {change} since bind(); bind the arrays again")
+
+    def __call__(self) -> Mapping[str, np.ndarray]:
         """Evaluate on the bound arrays' current values: ``self.out``. A quaternion not of unit
         norm raises the plain call's :class:`~gidsym.errors.InputError`."""
-        if tuple(map(_shape, self._arrays)) != self._shapes:
-            for name, a, shape in self._bound:
-                if a.shape != shape:
-                    raise InputError(f"bound call: input {name!r} changed shape from {shape} to {a.shape} since "
-                                     "bind(); bind the arrays again")
+        if tuple(map(_layout, self._inputs)) != self._layouts or self._addresses() != self._pointers:
+            self._changed()
         status = self._c(self._address, QUAT_NORM_TOL)
         block = self._block
         if status:

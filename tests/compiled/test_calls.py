@@ -3,6 +3,8 @@ already what the C code reads skip the Python validation) and the bound call
 ``solver.bind(**arrays)``. Both give bitwise the validating path's results, the batch
 interface's errors, NaN in the NaN frames only."""
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -150,3 +152,52 @@ def test_bind_contract_errors(setup):
     arrays["p"].shape = (4, 9)  # the same memory, another shape: detected
     with pytest.raises(InputError, match=r"input 'p' changed shape from \(4, 3, 3\) to \(4, 9\)"):
         call()
+
+
+def _four(inp):
+    return {k: v if k == "gravity" else v[:4].copy() for k, v in inp.items()}
+
+
+@pytest.mark.parametrize("change", ["dtype int64", "dtype >f8", "strides", "resize without refcheck"])
+def test_bound_call_detects_arrays_changed_in_place(setup, change):
+    """Same shape, other memory or meaning: refused, never read (wrong numbers, freed memory)."""
+    chain, solver, inp = setup
+    arrays = _four(inp)
+    call = solver.bind(**arrays)
+    a = arrays["p"]
+    if change == "dtype int64":
+        a.dtype = np.int64
+    elif change == "dtype >f8":
+        a.dtype = ">f8"
+    elif change == "strides":
+        a = arrays["pddot"]
+        with warnings.catch_warnings():  # deprecated in numpy 2.4, still allowed
+            warnings.simplefilter("ignore", DeprecationWarning)
+            a.strides = (0,) + a.strides[1:]
+    else:
+        shape = a.shape
+        a.resize((4000,) + shape[1:], refcheck=False)  # a new buffer, then back to the old shape
+        a.resize(shape, refcheck=False)
+    with pytest.raises(InputError, match=r"bound call: input '(p|pddot)' changed .* since bind\(\); bind the arrays again"):
+        call()
+
+
+def test_bound_call_keeps_its_outputs(setup):
+    """The outputs are the call's own: not removable or replaceable, not resizable (the C code
+    writes into them at every call)."""
+    chain, solver, inp = setup
+    arrays = _four(inp)
+    ref = gidsym.evaluate(chain, "numpy", **arrays)
+    call = solver.bind(**arrays)
+    F = call.out["F"]
+    with pytest.raises(TypeError):
+        del call.out["F"]  # type: ignore[attr-defined]
+    with pytest.raises(TypeError):
+        call.out["M"] = np.empty((4, chain.n, 3))  # type: ignore[index]
+    with pytest.raises(ValueError):  # referenced by the call: numpy refuses
+        F.resize((1, 3, 3))
+    del F
+    with pytest.raises(ValueError):
+        call.out["F"].resize((1, 3, 3))
+    out = call()
+    assert rel_err(out["M"], ref["M"]) <= 1e-12 and rel_err(out["F"], ref["F"]) <= 1e-12
