@@ -221,7 +221,8 @@ def run(solver: "Solver", T: int, ptrs: List[int], q: np.ndarray, threads: int, 
         out_ptrs = [o.ctypes.data for o in outs]
         q_ptr = q.ctypes.data
     stream = STREAM_FRAMES is not None and T >= STREAM_FRAMES
-    block = array.array("q", [spec.fn_scs if scs else spec.fn, T, threads, stream, q_ptr, 4 * n,
+    # threads: an upper bound, more than T never run (a huge count fits the block)
+    block = array.array("q", [spec.fn_scs if scs else spec.fn, T, min(threads, T), stream, q_ptr, 4 * n,
                               spec.n_in, len(outs), -1, 0, 0, *ptrs, *out_ptrs])
     if solver.library.run_packed(block, block.buffer_info()[0]) >= 0:
         check_quaternions(solver.chain, q)  # raises the batch interface's message
@@ -240,7 +241,7 @@ class BoundCall:
             raise ValueError(f"threads {threads!r}: expected an integer >= 1")
         self.solver = solver
         self.T = batch.T
-        self.threads = int(threads)
+        self.threads = min(int(threads), batch.T)  # an upper bound: more than T never run
         n = solver.chain.n
         spec = solver._calls()
         ptrs: List[int] = [0] * spec.n_in

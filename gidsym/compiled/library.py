@@ -216,7 +216,9 @@ class CompiledLibrary:
             if q_size % 4 or quaternions.size != q_size * T or not quaternions.flags.c_contiguous:
                 raise ValueError("quaternions: expected a C-contiguous array of T groups of 4k values")
             q_ptr = quaternions.ctypes.data
-        status = self._run(f.index, T, in_ptr, out_ptr, int(threads), int(bool(stream)), q_ptr, q_size, _QUAT_NORM_TOL,
+        # an upper bound: more threads than frames never run (and a C int holds the count)
+        status = self._run(f.index, T, in_ptr, out_ptr, min(int(threads), max(T, 1)), int(bool(stream)), q_ptr, q_size,
+                           _QUAT_NORM_TOL,
                            ctypes.byref(bad), ctypes.byref(n_bad), ctypes.byref(used))
         self.last_threads = int(used.value)
         if status == 2:
@@ -269,7 +271,8 @@ class CompiledLibrary:
         ptr_in = (_c_ptrs * max(1, len(inputs)))(*[a.ctypes.data for a in inputs])
         ptr_out = (_c_ptrs * 4)(*([a.ctypes.data for a in outputs] + [None] * (4 - len(outputs))))
         used = ctypes.c_int(0)
-        status = self._run_blocked(int(scs), frames, ptr_in, ptr_out, int(threads), ctypes.byref(used))
+        status = self._run_blocked(int(scs), frames, ptr_in, ptr_out, min(int(threads), max(frames, 1)),
+                                   ctypes.byref(used))
         self.last_threads = int(used.value)
         if status == 2:
             raise MemoryError(f"{self.name}: out of memory for the work arrays")

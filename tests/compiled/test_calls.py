@@ -201,3 +201,14 @@ def test_bound_call_keeps_its_outputs(setup):
         call.out["F"].resize((1, 3, 3))
     out = call()
     assert rel_err(out["M"], ref["M"]) <= 1e-12 and rel_err(out["F"], ref["F"]) <= 1e-12
+
+
+def test_a_huge_thread_count_is_an_upper_bound_on_every_path(setup):
+    """``threads`` is an upper bound (one thread per 1024 frames at most): 2**63 or 10**30 runs as
+    the largest useful count on the fast path, the validating path and the bound call alike."""
+    chain, solver, inp = setup
+    ref = solver(**inp)
+    for th in (2**31, 2**63, 10**30):
+        out = {"F": np.empty_like(ref["F"])}
+        for res in (solver(threads=th, **inp), solver(threads=th, out=out, **inp), solver.bind(threads=th, **inp)()):
+            assert np.array_equal(res["F"], ref["F"]) and np.array_equal(res["M"], ref["M"]), th
