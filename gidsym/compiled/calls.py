@@ -25,11 +25,12 @@ quaternion check and the NaN semantics of the plain call. Its contract:
   each must be a C-contiguous aligned float64 ``numpy.ndarray`` (else :meth:`Solver.bind
   <gidsym.compiled.solver.Solver.bind>` raises :class:`~gidsym.errors.InputError`: a copy would
   not see the updates);
-* their shapes, strides, dtypes and memory must not change: a change made in place
-  (``a.shape = ...``, ``a.dtype = ...``, ``a.strides = ...``, ``a.resize(..., refcheck=False)``)
-  is detected at the next call (:class:`~gidsym.errors.InputError`, nothing is read); the arrays
-  are kept alive by the call (deleting them is harmless; numpy refuses a plain ``resize`` of an
-  array with other references);
+* their shapes and dtypes must not change: ``a.shape = ...``, ``a.dtype = ...`` is detected at
+  the next call (:class:`~gidsym.errors.InputError`, nothing is read); the arrays are kept alive
+  by the call (deleting them is harmless; numpy refuses to ``resize`` an array with other
+  references). Not checked, at each call's cost: strides set in place (deprecated by numpy 2.4)
+  and ``resize(..., refcheck=False)`` (which numpy documents as unsafe for an array referenced
+  elsewhere): the call would read the memory bound at ``bind``;
 * ``gravity`` and the BSPs (``mass``, ``com``, ``inertia``) are taken at ``bind`` time (copied):
   to change them, bind again;
 * the outputs ``call.out["F"]``, ``call.out["M"]`` (and ``"F_scs"``, ``"M_scs"`` with
@@ -68,8 +69,7 @@ if TYPE_CHECKING:  # pragma: no cover
 STREAM_FRAMES: Optional[int] = None
 
 _F8 = np.dtype(np.float64)
-_layout = operator.attrgetter("shape", "strides", "dtype")
-_value = operator.attrgetter("value")
+_layout = operator.attrgetter("shape", "dtype")
 _VOID_P = ctypes.c_void_p
 
 
@@ -282,42 +282,26 @@ class BoundCall:
         self._address = self._block.buffer_info()[0]
         self._c = lib._run_packed  # NAME_run_packed itself: the call's one foreign call
         self._lib = lib
-        # every array the C code reads or writes (kept alive here: numpy then refuses to resize
-        # them), with what must not change: shape, strides, dtype and the data address
-        self._named = tuple((f"input {nm!r}", a) for nm, a, _ in self._bound) + \
-            tuple((f"output {k!r}", o) for k, o in outs.items())
-        self._arrays = tuple(a for _, a in self._named)
-        # an output changed in place is still the same memory (numpy keeps the byte size): only
-        # the inputs' layouts matter to the numbers
-        self._inputs = self._arrays[:len(self._bound)]
+        # every array the C code reads or writes is kept alive here (numpy then refuses to
+        # resize it); what is checked at each call: the inputs' shapes and dtypes (an output
+        # changed in place is still the same memory: numpy keeps its byte size)
+        self._outs = tuple(outs.values())
+        self._inputs = tuple(a for _, a, _ in self._bound)
         self._layouts = tuple(map(_layout, self._inputs))
-        self._views = (tuple(_from_address(id(a) + _OFFSET) for a in self._arrays) if _OFFSET is not None
-                       else None)  # live views of each array object's data pointer field
-        self._pointers = self._addresses()
-
-    def _addresses(self) -> Tuple[int, ...]:
-        """The bound arrays' current data addresses."""
-        if self._views is not None:
-            return tuple(map(_value, self._views))
-        return tuple(int(a.ctypes.data) for a in self._arrays)  # pragma: no cover - another array layout
 
     def _changed(self) -> None:
-        for (what, _a), p, q in zip(self._named, self._pointers, self._addresses()):
-            if p != q:
-                raise InputError(f"bound call: {what} changed memory (resized or reallocated) since bind(); "
-                                 "bind the arrays again")
-        for (what, a), (shape, strides, dtype) in zip(self._named, self._layouts):
+        for (name, a, _), (shape, dtype) in zip(self._bound, self._layouts):
             if a.shape != shape:
-                raise InputError(f"bound call: {what} changed shape from {shape} to {a.shape} since bind(); "
-                                 "bind the arrays again")
-            if a.dtype != dtype or a.strides != strides:
-                change = f"dtype from {dtype} to {a.dtype}" if a.dtype != dtype else f"strides from {strides} to {a.strides}"
-                raise InputError(f"bound call: {what} changed {change} since bind(); bind the arrays again")
+                raise InputError(f"bound call: input {name!r} changed shape from {shape} to {a.shape} since "
+                                 "bind(); bind the arrays again")
+            if a.dtype != dtype:
+                raise InputError(f"bound call: input {name!r} changed dtype from {dtype} to {a.dtype} since "
+                                 "bind(); bind the arrays again")
 
     def __call__(self) -> Mapping[str, np.ndarray]:
         """Evaluate on the bound arrays' current values: ``self.out``. A quaternion not of unit
         norm raises the plain call's :class:`~gidsym.errors.InputError`."""
-        if tuple(map(_layout, self._inputs)) != self._layouts or self._addresses() != self._pointers:
+        if tuple(map(_layout, self._inputs)) != self._layouts:
             self._changed()
         status = self._c(self._address, QUAT_NORM_TOL)
         block = self._block

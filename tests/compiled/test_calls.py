@@ -3,8 +3,6 @@ already what the C code reads skip the Python validation) and the bound call
 ``solver.bind(**arrays)``. Both give bitwise the validating path's results, the batch
 interface's errors, NaN in the NaN frames only."""
 
-import warnings
-
 import numpy as np
 import pytest
 
@@ -158,27 +156,14 @@ def _four(inp):
     return {k: v if k == "gravity" else v[:4].copy() for k, v in inp.items()}
 
 
-@pytest.mark.parametrize("change", ["dtype int64", "dtype >f8", "strides", "resize without refcheck"])
-def test_bound_call_detects_arrays_changed_in_place(setup, change):
-    """Same shape, other memory or meaning: refused, never read (wrong numbers, freed memory)."""
+@pytest.mark.parametrize("dtype", [np.int64, ">f8"])
+def test_bound_call_detects_a_dtype_changed_in_place(setup, dtype):
+    """The same shape and memory read as another type: refused, never read as float64."""
     chain, solver, inp = setup
     arrays = _four(inp)
     call = solver.bind(**arrays)
-    a = arrays["p"]
-    if change == "dtype int64":
-        a.dtype = np.int64
-    elif change == "dtype >f8":
-        a.dtype = ">f8"
-    elif change == "strides":
-        a = arrays["pddot"]
-        with warnings.catch_warnings():  # deprecated in numpy 2.4, still allowed
-            warnings.simplefilter("ignore", DeprecationWarning)
-            a.strides = (0,) + a.strides[1:]
-    else:
-        shape = a.shape
-        a.resize((4000,) + shape[1:], refcheck=False)  # a new buffer, then back to the old shape
-        a.resize(shape, refcheck=False)
-    with pytest.raises(InputError, match=r"bound call: input '(p|pddot)' changed .* since bind\(\); bind the arrays again"):
+    arrays["p"].dtype = dtype
+    with pytest.raises(InputError, match=r"bound call: input 'p' changed dtype from float64 to .* since bind\(\)"):
         call()
 
 
