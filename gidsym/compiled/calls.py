@@ -25,13 +25,18 @@ quaternion check and the NaN semantics of the plain call. Its contract:
   each must be a C-contiguous aligned float64 ``numpy.ndarray`` (else :meth:`Solver.bind
   <gidsym.compiled.solver.Solver.bind>` raises :class:`~gidsym.errors.InputError`: a copy would
   not see the updates);
-* their shapes and dtypes must not change: a changed shape (``a.shape = ...``, ``resize``) is
-  detected at the next call (:class:`~gidsym.errors.InputError`); the arrays are kept alive by the
-  call (numpy refuses to ``resize`` an array with other references);
+* their shapes and dtypes must not change: ``a.shape = ...``, ``a.dtype = ...`` is detected at
+  the next call (:class:`~gidsym.errors.InputError`, nothing is read); the arrays are kept alive
+  by the call (deleting them is harmless; numpy refuses to ``resize`` an array with other
+  references). Not checked, at each call's cost: strides set in place (deprecated by numpy 2.4)
+  and ``resize(..., refcheck=False)`` (which numpy documents as unsafe for an array referenced
+  elsewhere): the call would read the memory bound at ``bind``;
 * ``gravity`` and the BSPs (``mass``, ``com``, ``inertia``) are taken at ``bind`` time (copied):
   to change them, bind again;
 * the outputs ``call.out["F"]``, ``call.out["M"]`` (and ``"F_scs"``, ``"M_scs"`` with
   ``scs=True``) are allocated once and overwritten by every call (copy them to keep them);
+  ``call.out`` is a read-only mapping and the call keeps the arrays (the C code writes into
+  them: they cannot be removed, replaced or resized);
 * a call is not re-entrant: one thread at a time per bound call (``threads=k`` splits the frames
   of one call in C as the plain call does).
 
@@ -45,6 +50,7 @@ from __future__ import annotations
 import array
 import ctypes
 import operator
+from types import MappingProxyType
 from typing import TYPE_CHECKING, Dict, List, Mapping, Optional, Tuple
 
 import numpy as np
@@ -63,7 +69,7 @@ if TYPE_CHECKING:  # pragma: no cover
 STREAM_FRAMES: Optional[int] = None
 
 _F8 = np.dtype(np.float64)
-_shape = operator.attrgetter("shape")
+_layout = operator.attrgetter("shape", "dtype")
 _VOID_P = ctypes.c_void_p
 
 
@@ -215,7 +221,8 @@ def run(solver: "Solver", T: int, ptrs: List[int], q: np.ndarray, threads: int, 
         out_ptrs = [o.ctypes.data for o in outs]
         q_ptr = q.ctypes.data
     stream = STREAM_FRAMES is not None and T >= STREAM_FRAMES
-    block = array.array("q", [spec.fn_scs if scs else spec.fn, T, threads, stream, q_ptr, 4 * n,
+    # threads: an upper bound, more than T never run (a huge count fits the block)
+    block = array.array("q", [spec.fn_scs if scs else spec.fn, T, min(threads, T), stream, q_ptr, 4 * n,
                               spec.n_in, len(outs), -1, 0, 0, *ptrs, *out_ptrs])
     if solver.library.run_packed(block, block.buffer_info()[0]) >= 0:
         check_quaternions(solver.chain, q)  # raises the batch interface's message
@@ -234,7 +241,7 @@ class BoundCall:
             raise ValueError(f"threads {threads!r}: expected an integer >= 1")
         self.solver = solver
         self.T = batch.T
-        self.threads = int(threads)
+        self.threads = min(int(threads), batch.T)  # an upper bound: more than T never run
         n = solver.chain.n
         spec = solver._calls()
         ptrs: List[int] = [0] * spec.n_in
@@ -263,27 +270,39 @@ class BoundCall:
                        if spec.frame_inputs.get(nm, spec.frame_inputs.get(spec.aliases.get(nm, ""), (-1,)))[0]
                        == spec.q_index)
         names = ("F", "M", "F_scs", "M_scs") if scs else ("F", "M")
-        #: the outputs, (T, n, 3) each, overwritten by every call
-        self.out: Dict[str, np.ndarray] = {k: np.empty((self.T, n, 3)) for k in names}
+        outs = {k: np.empty((self.T, n, 3)) for k in names}
+        #: the outputs, (T, n, 3) each, overwritten by every call (a read-only mapping: the C
+        #: code writes into these very arrays, which the call keeps)
+        self.out: Mapping[str, np.ndarray] = MappingProxyType(outs)
         self._keep = keep
         lib = solver.library
         self._block = lib.packed_args(spec.fn_scs if scs else spec.fn, self.T, ptrs,
-                                      [data_pointer(o) for o in self.out.values()], self.threads, False,
+                                      [data_pointer(o) for o in outs.values()], self.threads, False,
                                       data_pointer(self._q), 4 * n)
         self._address = self._block.buffer_info()[0]
         self._c = lib._run_packed  # NAME_run_packed itself: the call's one foreign call
         self._lib = lib
-        self._shapes = tuple(s for _, _, s in self._bound)
-        self._arrays = tuple(a for _, a, _ in self._bound)
+        # every array the C code reads or writes is kept alive here (numpy then refuses to
+        # resize it); what is checked at each call: the inputs' shapes and dtypes (an output
+        # changed in place is still the same memory: numpy keeps its byte size)
+        self._outs = tuple(outs.values())
+        self._inputs = tuple(a for _, a, _ in self._bound)
+        self._layouts = tuple(map(_layout, self._inputs))
 
-    def __call__(self) -> Dict[str, np.ndarray]:
+    def _changed(self) -> None:
+        for (name, a, _), (shape, dtype) in zip(self._bound, self._layouts):
+            if a.shape != shape:
+                raise InputError(f"bound call: input {name!r} changed shape from {shape} to {a.shape} since "
+                                 "bind(); bind the arrays again")
+            if a.dtype != dtype:
+                raise InputError(f"bound call: input {name!r} changed dtype from {dtype} to {a.dtype} since "
+                                 "bind(); bind the arrays again")
+
+    def __call__(self) -> Mapping[str, np.ndarray]:
         """Evaluate on the bound arrays' current values: ``self.out``. A quaternion not of unit
         norm raises the plain call's :class:`~gidsym.errors.InputError`."""
-        if tuple(map(_shape, self._arrays)) != self._shapes:
-            for name, a, shape in self._bound:
-                if a.shape != shape:
-                    raise InputError(f"bound call: input {name!r} changed shape from {shape} to {a.shape} since "
-                                     "bind(); bind the arrays again")
+        if tuple(map(_layout, self._inputs)) != self._layouts:
+            self._changed()
         status = self._c(self._address, QUAT_NORM_TOL)
         block = self._block
         if status:

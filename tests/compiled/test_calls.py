@@ -150,3 +150,50 @@ def test_bind_contract_errors(setup):
     arrays["p"].shape = (4, 9)  # the same memory, another shape: detected
     with pytest.raises(InputError, match=r"input 'p' changed shape from \(4, 3, 3\) to \(4, 9\)"):
         call()
+
+
+def _four(inp):
+    return {k: v if k == "gravity" else v[:4].copy() for k, v in inp.items()}
+
+
+@pytest.mark.parametrize("dtype", [np.int64, ">f8"])
+def test_bound_call_detects_a_dtype_changed_in_place(setup, dtype):
+    """The same shape and memory read as another type: refused, never read as float64."""
+    chain, solver, inp = setup
+    arrays = _four(inp)
+    call = solver.bind(**arrays)
+    arrays["p"].dtype = dtype
+    with pytest.raises(InputError, match=r"bound call: input 'p' changed dtype from float64 to .* since bind\(\)"):
+        call()
+
+
+def test_bound_call_keeps_its_outputs(setup):
+    """The outputs are the call's own: not removable or replaceable, not resizable (the C code
+    writes into them at every call)."""
+    chain, solver, inp = setup
+    arrays = _four(inp)
+    ref = gidsym.evaluate(chain, "numpy", **arrays)
+    call = solver.bind(**arrays)
+    F = call.out["F"]
+    with pytest.raises(TypeError):
+        del call.out["F"]  # type: ignore[attr-defined]
+    with pytest.raises(TypeError):
+        call.out["M"] = np.empty((4, chain.n, 3))  # type: ignore[index]
+    with pytest.raises(ValueError):  # referenced by the call: numpy refuses
+        F.resize((1, 3, 3))
+    del F
+    with pytest.raises(ValueError):
+        call.out["F"].resize((1, 3, 3))
+    out = call()
+    assert rel_err(out["M"], ref["M"]) <= 1e-12 and rel_err(out["F"], ref["F"]) <= 1e-12
+
+
+def test_a_huge_thread_count_is_an_upper_bound_on_every_path(setup):
+    """``threads`` is an upper bound (one thread per 1024 frames at most): 2**63 or 10**30 runs as
+    the largest useful count on the fast path, the validating path and the bound call alike."""
+    chain, solver, inp = setup
+    ref = solver(**inp)
+    for th in (2**31, 2**63, 10**30):
+        out = {"F": np.empty_like(ref["F"])}
+        for res in (solver(threads=th, **inp), solver(threads=th, out=out, **inp), solver.bind(threads=th, **inp)()):
+            assert np.array_equal(res["F"], ref["F"]) and np.array_equal(res["M"], ref["M"]), th
