@@ -144,12 +144,18 @@ def test_bind_contract_errors(setup):
         solver.bind(**dict(arrays, omega=arrays["p"]))
     call = solver.bind(**arrays)
     before = call()["M"].copy()
+    bound_gravity = arrays["gravity"]
     arrays["gravity"] = (0.0, -9.81, 0.0) if np.asarray(arrays["gravity"])[1] == 0 else (0.0, 0.0, -9.81)
     # constants are taken at bind time: not seen
     assert np.array_equal(call()["M"], before)
-    arrays["p"].shape = (4, 9)  # the same memory, another shape: detected
-    with pytest.raises(InputError, match=r"input 'p' changed shape from \(4, 3, 3\) to \(4, 9\)"):
-        call()
+    # a shape set in place keeps the bytes in C order: the call reads the same values, and sees
+    # values written through the new shape
+    p = arrays["p"]
+    p.shape = (4, 9)
+    assert np.array_equal(call()["M"], before)
+    p[2, 4] += 0.01
+    fresh = solver(**dict(arrays, p=p.reshape(4, 3, 3).copy(), gravity=bound_gravity))["M"]
+    assert not np.array_equal(fresh, before) and np.array_equal(call()["M"], fresh)
 
 
 def _four(inp):
