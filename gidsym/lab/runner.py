@@ -535,6 +535,14 @@ def _with_path(path: str, message: str) -> str:
     return f"{path}: {message}"
 
 
+def _report_label(r: TrialReport) -> str:
+    """What a run's lines about ``r`` start with: its stem, or the C3D file's name when both legs
+    were processed (each line then names its leg: ``walk.c3d: left: ...``, not ``walk_right: left: ...``)."""
+    if any(s.startswith(("right: ", "left: ")) for s in r.summary):
+        return Path(r.path).name
+    return r.stem
+
+
 def summarise(reports: List[TrialReport]) -> Tuple[List[str], List[str]]:
     """(stdout lines, stderr lines) of a run."""
     out, err = [], []
@@ -542,9 +550,10 @@ def summarise(reports: List[TrialReport]) -> Tuple[List[str], List[str]]:
         if r.error:
             err.append(f"gidsym: error: {_with_path(r.path, r.error)}")
         else:
-            out.append(f"{r.stem}: {'; '.join(r.summary)}; wrote {', '.join(Path(f).name for f in r.files)} "
+            label = _report_label(r)
+            out.append(f"{label}: {'; '.join(r.summary)}; wrote {', '.join(Path(f).name for f in r.files)} "
                        f"({r.seconds:.1f} s)")
-            out += [f"  {r.stem}: {w}" for w in r.warnings]
+            out += [f"  {label}: {w}" for w in r.warnings]
     ok = sum(r.error is None for r in reports)
     if len(reports) > 1:
         out.append(f"{ok} of {len(reports)} trials processed")

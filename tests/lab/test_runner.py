@@ -208,3 +208,17 @@ def test_uncertainty_names_given_twice_are_refused(tmp_path, capsys):
     assert rc == 2
     assert "--uncertainty: parameter 'mass' given twice (10% and 5%)" in capsys.readouterr().err
     assert runner.parse_uncertainty(["mass=10%,com=0.02"]) == (("mass", "10%"), ("com", "0.02"))
+
+
+def test_both_legs_are_reported_under_the_file_name():
+    """A C3D file run for both legs writes ``walk_right.*`` and ``walk_left.*``; its lines start
+    with the file's name (``walk.c3d: left: ...``), not the first leg's stem (``walk_right: left:``,
+    what was printed before: seen failing). One leg, or a toolbox folder: the stem."""
+    both = runner.TrialReport(path="data/walk.c3d", stem="walk_right", files=["o/walk_right.csv", "o/walk_left.csv"],
+                              summary=["right: 221 frames", "left: 221 frames"], warnings=["left: plate3: ignored"])
+    one = runner.TrialReport(path="data/walk.c3d", stem="walk_right", files=["o/walk_right.csv"],
+                             summary=["221 frames"], warnings=["plate3: ignored"])
+    out, _ = runner.summarise([both, one])
+    assert out[0].startswith("walk.c3d: right: 221 frames; left: 221 frames; wrote walk_right.csv, walk_left.csv")
+    assert out[1] == "  walk.c3d: left: plate3: ignored"
+    assert out[2].startswith("walk_right: 221 frames; wrote walk_right.csv") and out[3] == "  walk_right: plate3: ignored"
