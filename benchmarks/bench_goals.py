@@ -1,4 +1,4 @@
-"""Benchmark: the rows of issue 11's table, each with its floor or peer measured in the same run.
+"""Benchmark: the rows of the goals table (benchmarks/RESULTS.md), each with its floor or peer measured in the same run.
 
     python -m gidsym bench                 # the table below (a few minutes, ~5 GB for n = 15)
     python -m gidsym bench --quick         # a smoke test: small N, one repeat (figures meaningless)
@@ -178,7 +178,9 @@ def _dynamics_peer(T: int, repeat: int) -> str:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
-    ap = argparse.ArgumentParser(prog="gidsym bench", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="gidsym bench", description=__doc__.split("\n\n")[0],
+                                 epilog="gidsym bench --grid [--help]: ns per frame vs CasADi, numpy, Pinocchio "
+                                        "(benchmarks/bench_solver.py); figures and goals: benchmarks/RESULTS.md")
     ap.add_argument("--quick", action="store_true", help="smoke test: 2e4 frames, one repeat (figures meaningless)")
     ap.add_argument("--data", type=Path, default=None, help="folder holding dumas_sample/ and walk.c3d "
                                                              "(default: ../shared/data beside the repository)")

@@ -393,6 +393,10 @@ def add_chain_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--preset", choices=sorted(PRESETS), help="a preset chain instead of a file")
 
 
+DESCRIPTION = ("3D inverse dynamics of body-segment chains (Dumas et al. 2004) compiled to CasADi and C: "
+               "process trials (run, demo, report), inspect and export chains (info, generate), benchmark "
+               "(bench). Each command's options: gidsym COMMAND --help.")
+
 UNCERTAINTY_HELP = ("propagate input uncertainty to the joint forces and moments (first order, exact "
                     "derivatives): _std columns in the CSV/.sto, a ± 1 SD band on the moment plot; "
                     "names as gidsym.propagate takes them, e.g. --uncertainty mass=10%%,com=0.02,inertia=10%% "
@@ -400,7 +404,7 @@ UNCERTAINTY_HELP = ("propagate input uncertainty to the joint forces and moments
 
 
 def parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="gidsym", description=__doc__)
+    ap = argparse.ArgumentParser(prog="gidsym", description=DESCRIPTION)
     sub = ap.add_subparsers(dest="command", required=True)
     p = sub.add_parser("demo", help="run the whole path on a walking trial shipped in the package (lower-limb preset) "
                                     "and compare with the lab's own moments")
@@ -452,8 +456,10 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("generate", help="write the standalone C folder of a chain (sources, header, example, Makefile)")
     add_chain_args(p)
     p.add_argument("-o", "--output", required=True, help="output folder")
-    p.add_argument("--entry", choices=("quaternion", "motion"), default="quaternion")
-    p.add_argument("--form", choices=("lean", "paper"), default="lean")
+    p.add_argument("--entry", choices=("quaternion", "motion"), default="quaternion",
+                   help="inputs: quaternion (p, pddot, q, qdot, qddot; default) or motion (omega, alpha, acom)")
+    p.add_argument("--form", choices=("lean", "paper"), default="lean",
+                   help="lean (default) or the paper's Eqs. 18-25 written literally (equal to rounding)")
     p.add_argument("--name", default=None, help="C symbol prefix and file names (default: the chain name)")
     p.add_argument("--jacobians", metavar="GROUP[,...]",
                    help="add NAME_jacobian_GROUP for these groups (bsp, kinematics, loads, gravity) and make check")
@@ -465,7 +471,7 @@ def parser() -> argparse.ArgumentParser:
                    help="add NAME_simd.c/.h: SIMD over frames when built with -DGIDSYM_SIMD (plain C99 without)")
     p.add_argument("--mex", action="store_true", help="add MATLAB / GNU Octave gateways NAME_mex.c and build_mex.m")
     p.set_defaults(func=cmd_generate)
-    p = sub.add_parser("bench", help="benchmark: issue 11's table, each row with its floor or peer measured in the "
+    p = sub.add_parser("bench", help="benchmark: the goals table of benchmarks/RESULTS.md, each row with its floor or peer measured in the "
                                      "same run (--quick: a smoke test; --grid: ns per frame vs CasADi, numpy, "
                                      "Pinocchio)", add_help=False)
     p.set_defaults(func=cmd_bench)  # its options are benchmarks/bench_goals.py's / bench_solver.py's (gidsym bench --help)
