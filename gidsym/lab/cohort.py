@@ -539,7 +539,9 @@ def run_cohort(trials: Union[str, Path, Sequence[Union[str, Path]]], chain: Unio
     (:class:`gidsym.lab.runner.RunOptions`: ``convention``, ``frame``, ``projection``, ``derivatives``,
     ``cutoff_hz``, ``backend``, ``side``, ``plots``, ``uncertainty``, ``body_mass``...).
     ``progress``: a progress bar on stderr. A trial that fails is in the reports with its
-    error; the others go on."""
+    error; the others go on. A script calling it with a local cluster (``jobs``) must do so under
+    ``if __name__ == "__main__":``: Dask starts the workers by spawn, which imports the script
+    (without the guard: ``RuntimeError: Nanny failed to start``)."""
     if not str(out):
         raise GidsymError("run_cohort: give the output folder, out=")
     opts = _options(out, chain, process_options)
