@@ -300,7 +300,8 @@ def run_trial(path: str, opts: RunOptions, stem: Optional[str] = None,
             errors[sd] = err
     if len(errors) == len(sides):  # the trial failed: one error (the file's) or one per leg
         msgs = list(errors.values())
-        rep.error = msgs[0] if len(set(msgs)) == 1 else "; ".join(f"{sd} leg: {e}" for sd, e in errors.items())
+        rep.error = msgs[0] if len(set(msgs)) == 1 else "; ".join(
+            f"{sd} leg: {_without_path(path, e)}" for sd, e in errors.items())
     else:
         rep.warnings += [f"{sd} leg not processed: {e}" for sd, e in errors.items()]
     rep.seconds = time.perf_counter() - t0
@@ -524,6 +525,15 @@ class _Worker:
             self.proc.kill()
             self.proc.join()
         self.conn.close()
+
+
+def _without_path(path: str, message: str) -> str:
+    """``message`` without its leading ``path: `` (each leg's error of a trial whose legs all
+    failed: the report leads with the path once, not again after ``right leg:``)."""
+    for p in (str(Path(path)), path):
+        if message.startswith(p + ": "):
+            return message[len(p) + 2:]
+    return message
 
 
 def _with_path(path: str, message: str) -> str:

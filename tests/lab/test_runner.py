@@ -222,3 +222,15 @@ def test_both_legs_are_reported_under_the_file_name():
     assert out[0].startswith("walk.c3d: right: 221 frames; left: 221 frames; wrote walk_right.csv, walk_left.csv")
     assert out[1] == "  walk.c3d: left: plate3: ignored"
     assert out[2].startswith("walk_right: 221 frames; wrote walk_right.csv") and out[3] == "  walk_right: plate3: ignored"
+
+
+@pytest.mark.skipif(not WALK.is_file(), reason=f"{WALK} not found (the project's data folder)")
+def test_both_legs_failing_name_the_file_once(tmp_path):
+    """walk.c3d has no medial knee and ankle markers, so ``--frames isb`` fails on both legs, with
+    different messages (RKNM / LKNM): the error names the file once, then each leg's reason (it
+    was ``walk.c3d: right leg: walk.c3d: the marker set ...``: seen failing)."""
+    rc = cli.main(["run", "--preset", "lower_limb", str(WALK), "-o", str(tmp_path / "o"), "--frames", "isb"])
+    assert rc != 0
+    rep = runner.run_trial(str(WALK), runner.RunOptions(out=str(tmp_path / "o"), preset="lower_limb", frames="isb"))
+    assert rep.error and rep.error.startswith("right leg: the marker set 'isb'") and "; left leg: the marker set" in rep.error
+    assert str(WALK) not in rep.error
