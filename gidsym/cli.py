@@ -327,10 +327,11 @@ def _run_cohort(args: argparse.Namespace, paths: List[Path], opts: Any) -> int:
     done = cohort.run(paths, opts, scheduler=args.scheduler, jobs=1 if args.jobs is None else args.jobs, resume=args.resume,
                       progress=runner.Progress(len(paths)))
     out, err = runner.summarise(done.reports)
+    resumed = {runner.report_label(r) for r in done.reports if r.stem in done.resumed}  # the lines' labels
     for line in out:
         stem = line.split(": ", 1)[0]
         print(f"{stem}: unchanged since the run that wrote its outputs (same input content and settings), not "
-              "processed again" if stem in done.resumed else line)
+              "processed again" if stem in resumed else line)
     print(f"cohort table: {done.table} ({done.rows} rows, {sum(r.error is None for r in done.reports)} trials"
           + (f", {len(done.resumed)} of them unchanged (--resume)" if done.resumed else "") + ")")
     for line in err:
@@ -471,9 +472,9 @@ def parser() -> argparse.ArgumentParser:
                    help="add NAME_simd.c/.h: SIMD over frames when built with -DGIDSYM_SIMD (plain C99 without)")
     p.add_argument("--mex", action="store_true", help="add MATLAB / GNU Octave gateways NAME_mex.c and build_mex.m")
     p.set_defaults(func=cmd_generate)
-    p = sub.add_parser("bench", help="benchmark: the goals table of benchmarks/RESULTS.md, each row with its floor or peer measured in the "
-                                     "same run (--quick: a smoke test; --grid: ns per frame vs CasADi, numpy, "
-                                     "Pinocchio)", add_help=False)
+    p = sub.add_parser("bench", help="benchmark: the goals table of benchmarks/RESULTS.md, each row with its floor "
+                                     "or peer measured in the same run (--quick: a smoke test; --grid: ns per frame "
+                                     "vs CasADi, numpy, Pinocchio)", add_help=False)
     p.set_defaults(func=cmd_bench)  # its options are benchmarks/bench_goals.py's / bench_solver.py's (gidsym bench --help)
     return ap
 

@@ -545,7 +545,7 @@ def _with_path(path: str, message: str) -> str:
     return f"{path}: {message}"
 
 
-def _report_label(r: TrialReport) -> str:
+def report_label(r: TrialReport) -> str:
     """What a run's lines about ``r`` start with: its stem, or the C3D file's name when both legs
     were processed (each line then names its leg: ``walk.c3d: left: ...``, not ``walk_right: left: ...``)."""
     if any(s.startswith(("right: ", "left: ")) for s in r.summary):
@@ -560,7 +560,7 @@ def summarise(reports: List[TrialReport]) -> Tuple[List[str], List[str]]:
         if r.error:
             err.append(f"gidsym: error: {_with_path(r.path, r.error)}")
         else:
-            label = _report_label(r)
+            label = report_label(r)
             out.append(f"{label}: {'; '.join(r.summary)}; wrote {', '.join(Path(f).name for f in r.files)} "
                        f"({r.seconds:.1f} s)")
             out += [f"  {label}: {w}" for w in r.warnings]
