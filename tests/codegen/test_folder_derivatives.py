@@ -70,7 +70,8 @@ def test_make_check_with_and_without_the_simd_macro(folders):
     drivers run (2 frames per vector with the default SSE2) and equal the scalar ones bitwise."""
     chain, folder, _ = folders["dense"]
     plain = _check_ok(folder)
-    assert "0 per vector" in plain
+    assert re.search(r"lower_limb_batch_lanes: 37 frames, scalar build \(-DGIDSYM_SIMD for vectors\): bitwise equal",
+                     plain), plain  # was "0 per vector in this build"
     simd = _check_ok(folder, STRICT + " -DGIDSYM_SIMD")
     assert re.search(r"lower_limb_batch_lanes: 37 frames, [248] per vector in this build: bitwise equal", simd), simd
     assert re.search(r"lower_limb_scs_batch_lanes: 37 frames, [248] per vector", simd)
