@@ -76,7 +76,8 @@ def parse_jacobians(text: Optional[str]) -> List[str]:
     groups = [g.strip() for g in text.split(",") if g.strip()]
     bad = [g for g in groups if g not in JACOBIAN_GROUPS]
     if bad or not groups:
-        raise InputError(f"--jacobians {text!r}: expected a comma-separated list of {', '.join(JACOBIAN_GROUPS)}")
+        what = f"unknown group(s) {', '.join(map(repr, bad))}: " if bad else ""
+        raise InputError(f"--jacobians {text!r}: {what}expected a comma-separated list of {', '.join(JACOBIAN_GROUPS)}")
     if len(set(groups)) != len(groups):
         raise InputError(f"--jacobians {text!r}: a group is named twice")
     return groups

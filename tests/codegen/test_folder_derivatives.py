@@ -265,8 +265,8 @@ def test_derivative_options_are_checked():
     chain = gidsym.lower_limb()
     with pytest.raises(InputError, match="regressor needs entry 'quaternion'"):
         folder_derivatives.derivative_specs(chain, entry="motion", regressor=True)
-    with pytest.raises(InputError, match="expected a comma-separated list"):
-        folder_derivatives.parse_jacobians("bsp,legs")
+    with pytest.raises(InputError, match="unknown group\\(s\\) 'legs': expected a comma-separated list"):
+        folder_derivatives.parse_jacobians("bsp,legs")  # names the bad group (it did not: seen failing)
     with pytest.raises(InputError, match="jacobian-layout"):
         folder_derivatives.check_layout("csr")
     with pytest.raises(InputError, match="expected a comma-separated list"):
