@@ -327,10 +327,11 @@ def _run_cohort(args: argparse.Namespace, paths: List[Path], opts: Any) -> int:
     done = cohort.run(paths, opts, scheduler=args.scheduler, jobs=1 if args.jobs is None else args.jobs, resume=args.resume,
                       progress=runner.Progress(len(paths)))
     out, err = runner.summarise(done.reports)
+    resumed = {runner.report_label(r) for r in done.reports if r.stem in done.resumed}  # the lines' labels
     for line in out:
         stem = line.split(": ", 1)[0]
         print(f"{stem}: unchanged since the run that wrote its outputs (same input content and settings), not "
-              "processed again" if stem in done.resumed else line)
+              "processed again" if stem in resumed else line)
     print(f"cohort table: {done.table} ({done.rows} rows, {sum(r.error is None for r in done.reports)} trials"
           + (f", {len(done.resumed)} of them unchanged (--resume)" if done.resumed else "") + ")")
     for line in err:
@@ -393,6 +394,10 @@ def add_chain_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--preset", choices=sorted(PRESETS), help="a preset chain instead of a file")
 
 
+DESCRIPTION = ("3D inverse dynamics of body-segment chains (Dumas et al. 2004) compiled to CasADi and C: "
+               "process trials (run, demo, report), inspect and export chains (info, generate), benchmark "
+               "(bench). Each command's options: gidsym COMMAND --help.")
+
 UNCERTAINTY_HELP = ("propagate input uncertainty to the joint forces and moments (first order, exact "
                     "derivatives): _std columns in the CSV/.sto, a ± 1 SD band on the moment plot; "
                     "names as gidsym.propagate takes them, e.g. --uncertainty mass=10%%,com=0.02,inertia=10%% "
@@ -400,7 +405,7 @@ UNCERTAINTY_HELP = ("propagate input uncertainty to the joint forces and moments
 
 
 def parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="gidsym", description=__doc__)
+    ap = argparse.ArgumentParser(prog="gidsym", description=DESCRIPTION)
     sub = ap.add_subparsers(dest="command", required=True)
     p = sub.add_parser("demo", help="run the whole path on a walking trial shipped in the package (lower-limb preset) "
                                     "and compare with the lab's own moments")
@@ -452,8 +457,10 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("generate", help="write the standalone C folder of a chain (sources, header, example, Makefile)")
     add_chain_args(p)
     p.add_argument("-o", "--output", required=True, help="output folder")
-    p.add_argument("--entry", choices=("quaternion", "motion"), default="quaternion")
-    p.add_argument("--form", choices=("lean", "paper"), default="lean")
+    p.add_argument("--entry", choices=("quaternion", "motion"), default="quaternion",
+                   help="inputs: quaternion (p, pddot, q, qdot, qddot; default) or motion (omega, alpha, acom)")
+    p.add_argument("--form", choices=("lean", "paper"), default="lean",
+                   help="lean (default) or the paper's Eqs. 18-25 written literally (equal to rounding)")
     p.add_argument("--name", default=None, help="C symbol prefix and file names (default: the chain name)")
     p.add_argument("--jacobians", metavar="GROUP[,...]",
                    help="add NAME_jacobian_GROUP for these groups (bsp, kinematics, loads, gravity) and make check")
@@ -465,9 +472,9 @@ def parser() -> argparse.ArgumentParser:
                    help="add NAME_simd.c/.h: SIMD over frames when built with -DGIDSYM_SIMD (plain C99 without)")
     p.add_argument("--mex", action="store_true", help="add MATLAB / GNU Octave gateways NAME_mex.c and build_mex.m")
     p.set_defaults(func=cmd_generate)
-    p = sub.add_parser("bench", help="benchmark: issue 11's table, each row with its floor or peer measured in the "
-                                     "same run (--quick: a smoke test; --grid: ns per frame vs CasADi, numpy, "
-                                     "Pinocchio)", add_help=False)
+    p = sub.add_parser("bench", help="benchmark: the goals table of benchmarks/RESULTS.md, each row with its floor "
+                                     "or peer measured in the same run (--quick: a smoke test; --grid: ns per frame "
+                                     "vs CasADi, numpy, Pinocchio)", add_help=False)
     p.set_defaults(func=cmd_bench)  # its options are benchmarks/bench_goals.py's / bench_solver.py's (gidsym bench --help)
     return ap
 

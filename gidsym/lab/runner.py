@@ -300,7 +300,8 @@ def run_trial(path: str, opts: RunOptions, stem: Optional[str] = None,
             errors[sd] = err
     if len(errors) == len(sides):  # the trial failed: one error (the file's) or one per leg
         msgs = list(errors.values())
-        rep.error = msgs[0] if len(set(msgs)) == 1 else "; ".join(f"{sd} leg: {e}" for sd, e in errors.items())
+        rep.error = msgs[0] if len(set(msgs)) == 1 else "; ".join(
+            f"{sd} leg: {_without_path(path, e)}" for sd, e in errors.items())
     else:
         rep.warnings += [f"{sd} leg not processed: {e}" for sd, e in errors.items()]
     rep.seconds = time.perf_counter() - t0
@@ -526,6 +527,15 @@ class _Worker:
         self.conn.close()
 
 
+def _without_path(path: str, message: str) -> str:
+    """``message`` without its leading ``path: `` (each leg's error of a trial whose legs all
+    failed: the report leads with the path once, not again after ``right leg:``)."""
+    for p in (str(Path(path)), path):
+        if message.startswith(p + ": "):
+            return message[len(p) + 2:]
+    return message
+
+
 def _with_path(path: str, message: str) -> str:
     """``message`` led by the trial's path, unless it already starts with it (the readers name
     the file they fail on: ``walk.c3d: not a C3D file``, ``trial/Segment.mat: ...``)."""
@@ -535,6 +545,14 @@ def _with_path(path: str, message: str) -> str:
     return f"{path}: {message}"
 
 
+def report_label(r: TrialReport) -> str:
+    """What a run's lines about ``r`` start with: its stem, or the C3D file's name when both legs
+    were processed (each line then names its leg: ``walk.c3d: left: ...``, not ``walk_right: left: ...``)."""
+    if any(s.startswith(("right: ", "left: ")) for s in r.summary):
+        return Path(r.path).name
+    return r.stem
+
+
 def summarise(reports: List[TrialReport]) -> Tuple[List[str], List[str]]:
     """(stdout lines, stderr lines) of a run."""
     out, err = [], []
@@ -542,9 +560,10 @@ def summarise(reports: List[TrialReport]) -> Tuple[List[str], List[str]]:
         if r.error:
             err.append(f"gidsym: error: {_with_path(r.path, r.error)}")
         else:
-            out.append(f"{r.stem}: {'; '.join(r.summary)}; wrote {', '.join(Path(f).name for f in r.files)} "
+            label = report_label(r)
+            out.append(f"{label}: {'; '.join(r.summary)}; wrote {', '.join(Path(f).name for f in r.files)} "
                        f"({r.seconds:.1f} s)")
-            out += [f"  {r.stem}: {w}" for w in r.warnings]
+            out += [f"  {label}: {w}" for w in r.warnings]
     ok = sum(r.error is None for r in reports)
     if len(reports) > 1:
         out.append(f"{ok} of {len(reports)} trials processed")
