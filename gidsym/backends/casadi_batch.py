@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Dict
+from typing import Dict, Mapping
 
 import casadi as ca
 import numpy as np
@@ -37,6 +37,17 @@ def evaluate(batch: Batch, form: str = "lean", scs: bool = False) -> Dict[str, n
     args = slot_args(batch)
     cols = {slot.name: slot.cols(n) for slot in sig.inputs if slot.per_frame}
     out = {name: np.empty((T, n, 3)) for name in f.name_out()}
+    run_in_chunks(f, args, cols, T, out)
+    return out
+
+
+def run_in_chunks(f: ca.Function, args: Mapping[str, np.ndarray], cols: Mapping[str, int], T: int,
+                  out: Mapping[str, np.ndarray]) -> None:
+    """Evaluate the per-frame function ``f`` on ``T`` frames, :data:`CHUNK_FRAMES` at a time
+    (``f.map(k)``: bitwise a single ``map(T)``, at a bounded memory). ``args``: its inputs,
+    a per-frame one (``name`` in ``cols``) as ``(size, T * cols[name])`` columns, frame after
+    frame (:func:`slot_args`), the others as they are; ``out[name]`` ``(T, ...)`` receives the
+    output ``name``, each frame's values reshaped to ``out[name].shape[1:]``."""
     maps: Dict[int, ca.Function] = {}
     step = max(1, int(CHUNK_FRAMES))
     for t0 in range(0, T, step):
@@ -45,5 +56,5 @@ def evaluate(batch: Batch, form: str = "lean", scs: bool = False) -> Dict[str, n
             maps[k] = f.map(k)
         chunk = {name: a[:, t0 * cols[name]:(t0 + k) * cols[name]] if name in cols else a for name, a in args.items()}
         for name, v in maps[k](**chunk).items():
-            out[name][t0:t0 + k] = np.asarray(v).T.reshape(k, n, 3)
-    return out
+            dst = out[name]
+            dst[t0:t0 + k] = np.asarray(v).T.reshape((k,) + dst.shape[1:])

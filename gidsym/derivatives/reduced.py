@@ -58,7 +58,7 @@ import casadi as ca
 import numpy as np
 
 from ..backends.batch import Batch, _as_float, prepare
-from ..backends.casadi_batch import CHUNK_FRAMES, slot_args
+from ..backends.casadi_batch import run_in_chunks, slot_args
 from ..backends.casadi_model import SymbolicModel
 from ..core.signature import Signature
 from ..errors import InputError
@@ -168,15 +168,7 @@ def _run(f: ca.Function, batch: Batch, seed: np.ndarray, backend: str, threads: 
     cols = {s.name: s.cols(n) for s in batch.signature.inputs if s.per_frame}
     cols[extra] = 1
     out = {name: np.empty((T, f.size1_out(name))) for name in f.name_out()}
-    maps: Dict[int, ca.Function] = {}
-    step = max(1, int(CHUNK_FRAMES))
-    for t0 in range(0, T, step):
-        k = min(step, T - t0)
-        if k not in maps:
-            maps[k] = f.map(k)
-        chunk = {nm: a[:, t0 * cols[nm]:(t0 + k) * cols[nm]] if nm in cols else a for nm, a in args.items()}
-        for nm, v in maps[k](**chunk).items():
-            out[nm][t0:t0 + k] = np.asarray(v).T
+    run_in_chunks(f, args, cols, T, out)
     return out
 
 

@@ -165,8 +165,7 @@ def test_kernel_functions_are_named_and_chunked(rng, monkeypatch):
     whole = gidsym.jvp(chain, "kinematics", v, **inp)["Jv"]
     from gidsym.backends import casadi_batch
 
-    monkeypatch.setattr(casadi_batch, "CHUNK_FRAMES", 3)
-    monkeypatch.setattr(rd, "CHUNK_FRAMES", 3)
+    monkeypatch.setattr(casadi_batch, "CHUNK_FRAMES", 3)  # the one chunk loop (casadi_batch.run_in_chunks)
     assert np.array_equal(gidsym.jvp(chain, "kinematics", v, **inp)["Jv"], whole)
 
 
