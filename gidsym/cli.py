@@ -332,7 +332,8 @@ def _run_cohort(args: argparse.Namespace, paths: List[Path], opts: Any) -> int:
         stem = line.split(": ", 1)[0]
         print(f"{stem}: unchanged since the run that wrote its outputs (same input content and settings), not "
               "processed again" if stem in resumed else line)
-    print(f"cohort table: {done.table} ({done.rows} rows, {sum(r.error is None for r in done.reports)} trials"
+    ok = sum(r.error is None for r in done.reports)
+    print(f"cohort table: {done.table} ({done.rows} rows, {ok} trial{'' if ok == 1 else 's'}"
           + (f", {len(done.resumed)} of them unchanged (--resume)" if done.resumed else "") + ")")
     for line in err:
         print(line, file=sys.stderr)

@@ -235,6 +235,9 @@ def read_cohort(out: Union[str, Path]) -> "pandas.DataFrame":
     ``cohort.parquet`` file itself) as a pandas DataFrame, columns :data:`COLUMNS`."""
     pa = _pa()
     path = Path(out)
+    if not path.exists():
+        raise GidsymError(f"{path}: no such folder or file (the output folder of gidsym run ... --jobs N, "
+                          "or its cohort.parquet)")
     if path.is_dir():
         path = path / TABLE
     if not path.is_file():

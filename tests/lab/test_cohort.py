@@ -510,6 +510,8 @@ def test_run_cohort_checks_its_options(tmp_path):
         gidsym.run_cohort(tmp_path, out=tmp_path / "o", cut_off=6.0)
     with pytest.raises(gidsym.GidsymError, match="no cohort table here"):
         gidsym.read_cohort(tmp_path)
+    with pytest.raises(gidsym.GidsymError, match=r"missing: no such folder or file"):
+        gidsym.read_cohort(tmp_path / "missing")  # a typo in the folder's name
 
 
 @needs_lower
