@@ -25,6 +25,7 @@ process's live write: it is left to :func:`recover`.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import secrets
@@ -338,3 +339,12 @@ def _unlink(path: Path) -> None:
         path.unlink()
     except OSError:
         pass
+
+
+def file_sha256(path: Union[str, Path]) -> str:
+    """The SHA-256 of a file's bytes (hex), read 1 MiB at a time."""
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()

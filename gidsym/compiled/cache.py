@@ -51,7 +51,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Dict, Iterator, List, Mapping, Optional, Sequence, Set, Tuple, Union
 
-from .._fs import write_atomic
+from .._fs import file_sha256, write_atomic
 from ..errors import CacheError, CompilerError
 from .toolchain import DEFAULT_OPTIONS, INSTALL_HINT, BuildOptions, Compiler, cpu_identity, find_compiler, run_compiler
 
@@ -300,15 +300,6 @@ _LIBRARY_MAGIC = (b"\x7fELF", b"\xfe\xed\xfa\xce", b"\xce\xfa\xed\xfe", b"\xfe\x
 def _manifest_digest(man: Mapping[str, object]) -> str:
     rest = {k: v for k, v in man.items() if k != _SELF}
     return hashlib.sha256(json.dumps(rest, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
-
-
-def file_sha256(path: Path) -> str:
-    """The SHA-256 of a file's bytes (hex)."""
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for block in iter(lambda: fh.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
 
 
 def check_entry(folder: Path, lib: Path, expected: Optional[Mapping[str, object]] = None,

@@ -77,7 +77,7 @@ from typing import TYPE_CHECKING, Any, Dict, Iterator, List, Mapping, Optional, 
 
 import numpy as np
 
-from .._fs import recover, write_atomic
+from .._fs import file_sha256, recover, write_atomic
 from ..errors import GidsymError
 from ..model.chain import Chain
 from . import runner
@@ -255,23 +255,15 @@ def read_cohort(out: Union[str, Path]) -> "pandas.DataFrame":
 
 
 # -- hashes ---------------------------------------------------------------------------------------
-def file_digest(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
-
-
 def input_digest(path: Path) -> str:
     """SHA-256 of a trial's content: a file's bytes; for a folder (Dumas's toolbox), every
     file in it (its relative path and its bytes' SHA-256, sorted by path)."""
     if path.is_file():
-        return file_digest(path)
+        return file_sha256(path)
     h = hashlib.sha256()
     folder = path.resolve()
     for p in sorted(q for q in folder.rglob("*") if q.is_file()):
-        h.update(f"{p.relative_to(folder).as_posix()}\0{file_digest(p)}\n".encode())
+        h.update(f"{p.relative_to(folder).as_posix()}\0{file_sha256(p)}\n".encode())
     return h.hexdigest()
 
 
@@ -294,7 +286,7 @@ def settings_digest(opts: runner.RunOptions) -> str:
     d["table_columns"] = list(COLUMNS)
     for key in ("chain_file", "static"):
         if d.get(key):
-            d[key] = "sha256:" + file_digest(Path(d[key]))
+            d[key] = "sha256:" + file_sha256(Path(d[key]))
     d["gidsym"] = _version()
     return hashlib.sha256(json.dumps(d, sort_keys=True, default=str).encode()).hexdigest()
 
