@@ -10,8 +10,11 @@ moment ON the distal segment about its ISB axes (X forward, Y up, Z to the right
 Hip flexion and ankle dorsiflexion are rotations about +Z, knee flexion about −Z; adduction is
 about +X on the right, −X on the left; internal rotation about +Y on the right, −Y on the left.
 So lab = −(our component about the angle's positive axis): :func:`lab_sign`, fixed from those
-conventions, not fitted. Frames compared: those where the lab applied a plate (it stores its
-ground reaction ``{R,L}GroundReactionForce`` there), i.e. the stance frames on a plate.
+conventions, not fitted (:func:`lab_moments` gives the lab's curves in gidsym's axes).
+:func:`compare_with_lab` compares in the lab's own convention instead: gidsym's moments in the
+``plug-in-gait`` convention (:mod:`gidsym.lab.conventions`, the same sign map) against the stored
+values. Frames compared: those where the lab applied a plate (it stores its ground reaction
+``{R,L}GroundReactionForce`` there), i.e. the stance frames on a plate.
 """
 
 from __future__ import annotations
@@ -47,6 +50,18 @@ def lab_moments(path: Union[str, Path], side: str = "right") -> Tuple[np.ndarray
     """``(M, on_plate)``: the lab's joint moments of ``side`` in ``path`` in gidsym's convention,
     (T, 3 joints ankle/knee/hip, 3 axes X/Y/Z of the distal segment) N·m/kg, and the (T,)
     frames where the lab applied a plate. :class:`DataError` when the file stores no moments."""
+    per_kg, on_plate = _stored(path, side)
+    M = np.full(per_kg["ankle"].shape[:1] + (3, 3), np.nan)
+    for i, j in enumerate(LAB_JOINTS):
+        for c, comp in enumerate(COMPONENTS):
+            M[:, i, OUR_AXIS[comp]] = lab_sign(comp, side, j) * per_kg[j.lower()][:, c]
+    return M, on_plate
+
+
+def _stored(path: Union[str, Path], side: str) -> Tuple[Dict[str, np.ndarray], np.ndarray]:
+    """The lab's moments of ``side`` as it stores them (Plug-in Gait's convention, N·m/kg,
+    :func:`gidsym.lab.stored_moments.stored_moments`) and the (T,) frames where it applied a
+    plate (its ``{S}GroundReactionForce`` point is finite there)."""
     from ..lab.c3d import C3DFile
     from ..lab.stored_moments import stored_moments
 
@@ -57,13 +72,7 @@ def lab_moments(path: Union[str, Path], side: str = "right") -> Tuple[np.ndarray
     if missing:
         raise DataError(f"{f.path}: no stored lab moments (points {', '.join(missing)} missing)")
     per_kg, _ = stored_moments(f, side)  # N·m/kg, from POINT:MOMENT_UNITS
-    M = np.full((f.T, 3, 3), np.nan)
-    for i, j in enumerate(LAB_JOINTS):
-        stored = per_kg[j.lower()]
-        for c, comp in enumerate(COMPONENTS):
-            M[:, i, OUR_AXIS[comp]] = lab_sign(comp, side, j) * stored[:, c]
-    on_plate = np.all(np.isfinite(f.points[f"{s}GroundReactionForce"]), axis=1)
-    return M, on_plate
+    return per_kg, np.all(np.isfinite(f.points[f"{s}GroundReactionForce"]), axis=1)
 
 
 @dataclass(frozen=True)
@@ -89,20 +98,18 @@ def agreement(ours: np.ndarray, lab: np.ndarray) -> Agreement:
 
 
 def compare_with_lab(result: Result, path: Union[str, Path], side: str = "right") -> Dict[Tuple[str, str], Agreement]:
-    """``(joint, component) → Agreement`` of ``result``'s joint moments (the distal segment's
-    frame, per kg) with the lab's stored in ``path`` (:func:`lab_moments`), over the frames
-    where the lab applied a plate; ``joint`` as gidsym names it (ankle, knee, hip)."""
-    lab, on_plate = lab_moments(path, side)
-    mass = result.trial.body_mass
-    if not mass:
+    """``(joint, component) → Agreement`` of ``result``'s joint moments in the ``plug-in-gait``
+    convention (:meth:`gidsym.lab.process.Result.joint_moments`: the distal segment's frame, per
+    kg, the lab's signs) with the lab's stored in ``path``, over the frames where the lab applied
+    a plate; ``joint`` as gidsym names it (ankle, knee, hip)."""
+    lab, on_plate = _stored(path, side)
+    if not result.trial.body_mass:
         raise DataError(f"trial {result.trial.name!r}: no body mass, the lab's moments are per kg")
-    if result.M.shape[0] != lab.shape[0]:
-        raise DataError(f"{path}: {lab.shape[0]} frames, the result {result.M.shape[0]}")
-    local = np.einsum("tnji,tnj->tni", result.R, result.M) / mass  # ON the distal segment, its own axes
+    if result.M.shape[0] != on_plate.shape[0]:
+        raise DataError(f"{path}: {on_plate.shape[0]} frames, the result {result.M.shape[0]}")
+    ours = result.joint_moments(convention="plug-in-gait")  # columns sagittal, frontal, transverse
     out: Dict[Tuple[str, str], Agreement] = {}
-    for i, joint in enumerate(("ankle", "knee", "hip")):
-        for comp in COMPONENTS:
-            k = OUR_AXIS[comp]
-            ours = np.where(on_plate, local[:, i, k], np.nan)
-            out[(joint, comp)] = agreement(ours, lab[:, i, k])
+    for i, joint in enumerate(ours.joints):
+        for c, comp in enumerate(ours.components):
+            out[(joint, comp)] = agreement(np.where(on_plate, ours.M[:, i, c], np.nan), lab[joint][:, c])
     return out
