@@ -183,7 +183,11 @@ def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str) ->
         origin=origin,
         name=name,
         n=n,
-        step_functions={k: lane_code(f, f"gidsym_{k}") for k, f in fns.items()},
+        # only the kernels this chain calls, and the vector zero only where a segment has no
+        # distal term: the emitted code has no unused function or variable (-Wall -Werror)
+        step_functions={k: lane_code(f, f"gidsym_{k}") for k, f in fns.items()
+                        if k not in ("child", "load") or any(t["kind"] == k for seg in segments for t in seg["terms"])},
+        zero_used=any(not seg["terms"] for seg in segments),
         kin=[{"name": s.name, "rows": s.rows, "index": slot_index[s.name], "offset": _offset(step_in, fns["step"], s.name)}
              for s in kin],
         const_offsets={k: _offset(step_in, fns["step"], k) for k in ("mass", "com", "inertia", "gravity", "Fd", "Md")},
