@@ -44,7 +44,7 @@ Text only: nothing here writes files or compiles.
 
 from __future__ import annotations
 
-from typing import Any, Dict, List, Sequence, Tuple
+from typing import Any, Dict, List, Sequence, Set, Tuple
 
 import casadi as ca
 
@@ -163,6 +163,8 @@ def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str) ->
     slot_index = {s.name: i for i, s in enumerate(sig.inputs)}
     kin = [s for s in sig.inputs if s.per_segment and s.per_frame]
     segments = []
+    used: Set[str] = set()  # the kinds of distal term the chain has ("child", "load")
+    zero_used = False  # a segment without distal term (its Fd, Md are zero)
     for i in chain.order:
         terms: List[Dict[str, object]] = []
         for j in chain.children[i]:
@@ -171,6 +173,8 @@ def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str) ->
             terms.append({"kind": "load", "cop": slot_index[f"cop_{ld}"], "grf": slot_index[f"grf_{ld}"],
                           "grm": slot_index[f"grm_{ld}"]})
         segments.append({"i": i, "name": chain.names[i], "terms": terms})
+        used.update(str(t["kind"]) for t in terms)
+        zero_used = zero_used or not terms
     step_in = [str(x) for x in fns["step"].name_in()]
     streams = [{"expr": f"in[{slot_index[s.name]}]", "size": s.size(n), "write": 0} for s in sig.inputs if s.per_frame]
     streams += [{"expr": f"out[{j}]", "size": 3 * n, "write": 1} for j in range(2)]
@@ -185,9 +189,8 @@ def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str) ->
         n=n,
         # only the kernels this chain calls, and the vector zero only where a segment has no
         # distal term: the emitted code has no unused function or variable (-Wall -Werror)
-        step_functions={k: lane_code(f, f"gidsym_{k}") for k, f in fns.items()
-                        if k not in ("child", "load") or any(t["kind"] == k for seg in segments for t in seg["terms"])},
-        zero_used=any(not seg["terms"] for seg in segments),
+        step_functions={k: lane_code(f, f"gidsym_{k}") for k, f in fns.items() if k not in ("child", "load") or k in used},
+        zero_used=zero_used,
         kin=[{"name": s.name, "rows": s.rows, "index": slot_index[s.name], "offset": _offset(step_in, fns["step"], s.name)}
              for s in kin],
         const_offsets={k: _offset(step_in, fns["step"], k) for k in ("mass", "com", "inertia", "gravity", "Fd", "Md")},
