@@ -5,7 +5,9 @@ gidsym loads from Python (``NAME_lanes.c``; not part of the standalone folder).
 Why: the whole-chain function (the reference, :mod:`gidsym.codegen.library`) evaluates one
 frame per call, one value per instruction. Here every instruction works on a vector of ``W``
 frames (GNU C vector extensions: ``W = 2`` with the SSE2 of every x86-64 or NEON, 4 with AVX,
-8 with AVX-512, the last two with an ``-march`` that enables them, e.g. ``march="native"``),
+8 with AVX-512 under an ``-march`` that enables them, e.g. ``march="native"``; the default
+build, without ``-march``, also carries an AVX2 variant chosen at run time on a CPU that has
+AVX2: :func:`lanes_sources`),
 and the model is cut into step functions generated once and called per segment, which keeps
 the code (and its compile time) flat in the number of segments (:func:`step_functions`):
 
@@ -153,10 +155,20 @@ def step_functions(entry: str, form: str) -> Dict[str, ca.Function]:
     return out
 
 
-def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str) -> str:
+#: The instruction sets of the runtime-dispatched variants (:func:`lanes_sources`): file suffix,
+#: GCC ``target`` pragma. One variant: AVX2 (4 frames per vector), which every x86-64 CPU since
+#: 2013-2015 has; AVX-512 builds stay with ``march="native"``.
+ISA_VARIANTS: Tuple[Tuple[str, str], ...] = (("_avx2", "avx2"),)
+
+
+def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str, dispatch: bool = False,
+                 isa_suffix: str = "") -> str:
     """``NAME_lanes.c``: the step functions over lanes and ``NAME_batch_lanes`` / ``NAME_scs_batch_lanes``
     (same arguments and layout as the batch drivers; ``..._lanes_nt``: outputs stored bypassing
-    the cache), compiled only where GNU vector extensions and AVX are available (``GIDSYM_LANES`` > 0)."""
+    the cache), compiled only where GNU vector extensions and AVX are available (``GIDSYM_LANES`` > 0).
+    ``dispatch``: the runtime-dispatched build of :func:`lanes_sources` (``isa_suffix`` ``""``:
+    the baseline, whose exported functions pick a variant; ``"_avx2"``: the AVX2 variant, every
+    exported name with that suffix)."""
     fns = step_functions(entry, form)
     sig = Signature(chain, entry=entry)
     n = chain.n
@@ -208,10 +220,27 @@ def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str) ->
                    "grf": slot_index[f"grf_{ld}"], "grm": slot_index[f"grm_{ld}"], "p": slot_index["p"]}
                   for ld, i in chain.loads.items()],
         transposes={w: transpose_code(w) for w in (2, 4, 8)},
+        dispatch=dispatch,
+        isa_suffix=isa_suffix,
         n_in=len(sig.inputs),
         casadi_real=CASADI_REAL,
         casadi_int=CASADI_INT,
     )
+
+
+def lanes_sources(chain: Chain, entry: str, form: str, name: str, origin: str, dispatch: bool) -> Dict[str, str]:
+    """The lanes translation units of the shared library: ``{file name: C}``. Without
+    ``dispatch`` (a build for one ``-march``) the one ``NAME_lanes.c``; with it (the default
+    build) also ``NAME_lanes_avx2.c``, the same kernels and drivers compiled for AVX2 by a GCC
+    target pragma, which ``NAME_lanes.c``'s exported functions call on a CPU that supports it
+    (``__builtin_cpu_supports``; environment ``GIDSYM_LANES_ISA=baseline`` keeps the baseline).
+    Same operations on the same operands in every variant: bitwise identical results."""
+    files = {f"{name}_lanes.c": lanes_source(chain, entry, form, name, origin, dispatch=dispatch)}
+    if dispatch:
+        for suffix, _ in ISA_VARIANTS:
+            files[f"{name}_lanes{suffix}.c"] = lanes_source(chain, entry, form, name, origin, dispatch=True,
+                                                            isa_suffix=suffix)
+    return files
 
 
 def _offset(names: Sequence[str], f: ca.Function, name: str) -> int:

@@ -117,6 +117,8 @@ class CompiledLibrary:
                                                 tuple(_port(p) for p in f["outputs"]), dict(f["sparsity_out"]))
         except (KeyError, TypeError, ValueError, AttributeError) as e:
             raise LibraryDamaged(f"{built.folder / 'manifest.json'}: not a manifest of this library ({e!r})") from None
+        if man.get("lanes"):
+            check_lanes_isa()
         self._lib = ctypes.CDLL(str(self.path))
         try:
             run = getattr(self._lib, f"{self.name}_run")
@@ -351,6 +353,21 @@ class CompiledLibrary:
             else:
                 result[p.name] = o
         return result
+
+
+#: Values of the environment variable ``GIDSYM_LANES_ISA`` read by the default build's lane
+#: drivers at their first call (gidsym.codegen.simd.lanes_sources): unset, empty or ``auto``
+#: (the widest variant the CPU supports: AVX2 where it has it) or ``baseline`` (SSE2 on x86-64).
+LANES_ISA_VALUES = ("", "auto", "baseline")
+
+
+def check_lanes_isa() -> None:
+    """:class:`~gidsym.errors.InputError` when ``GIDSYM_LANES_ISA`` has a value the C code would
+    not understand (it would take it as ``auto``: not silently)."""
+    value = os.environ.get("GIDSYM_LANES_ISA")
+    if value is not None and value not in LANES_ISA_VALUES:
+        raise InputError(f"environment variable GIDSYM_LANES_ISA={value!r}: expected 'auto' (or unset: AVX2 lanes "
+                         "where the CPU has them) or 'baseline' (SSE2 lanes on x86-64)")
 
 
 def _tol() -> float:

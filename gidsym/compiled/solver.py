@@ -12,8 +12,8 @@ The inputs are the batch interface of :func:`gidsym.evaluate` (validated by
 standalone folder (:func:`gidsym.codegen.library.model_library_sources`, as
 :func:`gidsym.codegen.folder.folder_sources` has them: ``NAME.c``, ``NAME_batch.c``: the
 whole-chain functions, the reference) plus the SIMD step functions of
-:mod:`gidsym.codegen.simd` (vectors of 2 frames with SSE2, 8 with AVX-512 under
-``march="native"``; bitwise identical to the whole-chain functions, ``simd=False`` leaves them
+:mod:`gidsym.codegen.simd` (vectors of 2 frames with SSE2, or 4 with the AVX2 variant the
+default build picks at run time where the CPU has it; 8 with AVX-512 under ``march="native"``; bitwise identical to the whole-chain functions, ``simd=False`` leaves them
 out) and the threaded runner, built by :mod:`gidsym.compiled.cache` (gcc, content-hash cache)
 and loaded by :mod:`gidsym.compiled.library`.
 
@@ -60,7 +60,7 @@ import numpy as np
 from ..backends.batch import Batch, check_quaternions, prepare
 from ..backends.casadi_model import CASADI_VERSION
 from ..codegen.library import c_name_field, chain_origin, check_c_name, library_units, model_library_sources
-from ..codegen.simd import lanes_source
+from ..codegen.simd import lanes_sources
 from ..codegen.templates import templates_dir
 from ..core.signature import Signature
 from ..errors import ChainError, InputError
@@ -340,7 +340,8 @@ def build_solver_library(
     functions, files = model_library_sources(chain, entry, form, name)
     origin = chain_origin(chain, entry, form)
     if simd:
-        files[f"{name}_lanes.c"] = lanes_source(chain, entry, form, name, origin)
+        # the default build (no -march) dispatches at run time to AVX2 lanes where the CPU has them
+        files.update(lanes_sources(chain, entry, form, name, origin, dispatch=options.march is None))
     files, units = library_units(functions, name, origin, files, lanes=simd)
     check_header_names(files, name, c_name_field(chain, None if name == chain.name else name), options, cc)
     built = build_library(files, name, units, functions_manifest(functions, lanes=simd), options, cache_dir, cc,
@@ -373,7 +374,9 @@ def compile(  # noqa: A001 - gidsym.compile, as the issue names it
     ``$GIDSYM_CACHE_DIR`` or the user cache; ``cc``: the compiler (default ``$CC`` or gcc);
     ``simd``: evaluate vectors of frames with the per-segment kernels of
     :mod:`gidsym.codegen.simd` where the compiler and CPU allow (2 frames per vector with
-    SSE2 or NEON, 4 with AVX, 8 with AVX-512 under ``march="native"``); ``False`` runs the
+    SSE2 or NEON; 4 with AVX2, which the default build picks at run time where the CPU has it
+    (environment ``GIDSYM_LANES_ISA=baseline``: SSE2); 4 with AVX, 8 with AVX-512 under
+    ``march="native"``); ``False`` runs the
     whole-chain functions of the standalone folder only. Both give bitwise identical results.
     Raises :class:`~gidsym.errors.CompilerError` when no compiler works.
     """

@@ -22,6 +22,12 @@ def _cpuinfo():
         return ""
 
 
+def _flags():
+    info = _cpuinfo()
+    found = re.findall(r"^flags\s*:(.*)$", info, re.M)
+    return set(found[0].split()) if found else set()
+
+
 @pytest.fixture(scope="module")
 def pairs():
     rng = np.random.default_rng(21)
@@ -34,9 +40,11 @@ def pairs():
 def test_lanes_bitwise_equal_to_whole_chain(key, pairs):
     chain, scalar, default, lanes = pairs[key]
     assert scalar.lanes == 1
-    if platform.machine() in ("x86_64", "AMD64"):  # SSE2 is the x86-64 baseline: 2 frames a vector
-        assert default.lanes == 2
-        flags = set(re.findall(r"^flags\s*:(.*)$", _cpuinfo(), re.M)[0].split()) if _cpuinfo() else set()
+    if platform.machine() in ("x86_64", "AMD64"):
+        flags = _flags()
+        # the default build: SSE2 (the x86-64 baseline, 2 frames a vector), dispatched at run
+        # time to its AVX2 variant (4) on a CPU that has AVX2
+        assert default.lanes == (4 if "avx2" in flags else 2) if flags else default.lanes in (2, 4)
         if flags:  # -march=native: the widest vectors this CPU has
             assert lanes.lanes == (8 if "avx512f" in flags else 4 if "avx" in flags else 2), flags & {"avx", "avx512f"}
     else:
@@ -190,3 +198,64 @@ def test_four_lane_build_bitwise_equal(pairs, monkeypatch):
             out = four(scs=True, threads=threads, **inp)
             for k in ref:
                 assert np.array_equal(out[k], ref[k], equal_nan=True), (k, threads, stream_frames)
+
+
+_BASELINE_RUN = """
+import sys, numpy as np, gidsym
+from gidsym.reference.cases import batch_inputs, random_chain, smooth_motion
+chain = random_chain(4, np.random.default_rng(21))
+s = gidsym.compile(chain)
+inp = batch_inputs(smooth_motion(chain, 1037, np.random.default_rng(24)))
+inp["q"][9, 1] = np.nan
+out = s(scs=True, threads=2, **inp)
+np.savez(sys.argv[1], lanes=s.lanes, **out)
+"""
+
+
+@pytest.mark.skipif(platform.machine() not in ("x86_64", "AMD64"), reason="runtime dispatch is an x86-64 feature")
+def test_dispatched_variants_are_bitwise_equal(pairs, tmp_path):
+    """The default build's baseline (SSE2) and AVX2 variants of the lanes, one library: the
+    AVX2 one in this process (on an AVX2 CPU), the baseline one in a process started with
+    GIDSYM_LANES_ISA=baseline; both bitwise equal to the whole-chain code, NaN frame included."""
+    import os
+    import subprocess
+    import sys
+
+    chain, scalar, default, _ = pairs["chain4"]
+    inp = batch_inputs(smooth_motion(chain, 1037, np.random.default_rng(24)))
+    inp["q"][9, 1] = np.nan
+    ref = scalar(scs=True, **inp)
+    here = default(scs=True, threads=2, **inp)
+    env = dict(os.environ, GIDSYM_LANES_ISA="baseline")
+    subprocess.run([sys.executable, "-c", _BASELINE_RUN, str(tmp_path / "base.npz")], env=env, check=True)
+    base = np.load(tmp_path / "base.npz")
+    assert int(base["lanes"]) == 2
+    for k in ref:
+        assert np.array_equal(here[k], ref[k], equal_nan=True), k
+        assert np.array_equal(base[k], ref[k], equal_nan=True), k
+    assert np.isnan(ref["M"][9, 1]).all() and np.isfinite(np.delete(ref["M"], 9, axis=0)).all()
+
+
+def test_dispatch_sources():
+    """The default build has the AVX2 variant beside the baseline; a -march build and the
+    standalone folder's SIMD source have no dispatch."""
+    chain = gidsym.lower_limb()
+    files = simd.lanes_sources(chain, "quaternion", "lean", "leg", "test", dispatch=True)
+    assert sorted(files) == ["leg_lanes.c", "leg_lanes_avx2.c"]
+    assert '#pragma GCC target("avx2")' in files["leg_lanes_avx2.c"]
+    assert "int leg_batch_lanes_avx2(" in files["leg_lanes_avx2.c"]
+    assert "gidsym_use_avx2()" in files["leg_lanes.c"] and "#pragma GCC target" not in files["leg_lanes.c"]
+    one = simd.lanes_sources(chain, "quaternion", "lean", "leg", "test", dispatch=False)
+    assert list(one) == ["leg_lanes.c"] and "avx2" not in one["leg_lanes.c"]
+
+
+def test_unknown_lanes_isa_is_refused(pairs, monkeypatch):
+    from gidsym.compiled.library import CompiledLibrary
+    from gidsym.errors import InputError
+
+    built = pairs["chain4"][2].library.built
+    monkeypatch.setenv("GIDSYM_LANES_ISA", "avx512")
+    with pytest.raises(InputError, match=r"GIDSYM_LANES_ISA='avx512'.*'baseline'"):
+        CompiledLibrary(built)
+    monkeypatch.setenv("GIDSYM_LANES_ISA", "baseline")
+    assert CompiledLibrary(built).lanes >= 1  # accepted (this process's variant is already chosen)
