@@ -16,6 +16,18 @@ shape, all with the same ``T >= 1`` frames), no BSP override is given (``mass``,
 rule and the quaternion check run in C as for every call, and a bad quaternion raises the batch
 interface's own message. Anything else takes the validating path (same errors as before).
 
+*C object path* (:meth:`CallSpec.call`, tried first): the same checks made in C. The per-frame
+arrays go to ``NAME_run_objects`` as one tuple of the numpy array objects themselves (and one
+tuple of gravity and the fresh outputs), and the C code reads each array's type, dtype
+descriptor, dimensions, flags and data pointer from the array object at byte offsets probed at
+import (:data:`LAYOUT`, :data:`TUPLE_LAYOUT`: checked against what numpy reports on arrays of
+several kinds, contiguous or not, aligned or not, other dtypes, a subclass; when anything does
+not read back, the path is off). It accepts only exact ``numpy.ndarray`` objects whose dtype
+is numpy's own float64 descriptor; for anything else it runs nothing and steps aside, and the
+Python fast path or the validating path takes the call. It makes the single-frame plain call
+about 3x cheaper than the Python fast path (one foreign call with five arguments instead of
+per-array checks in Python: benchmarks/RESULTS.md).
+
 *Bound call* (:class:`BoundCall`, ``solver.bind(**arrays)``): the arrays are validated by the
 batch interface once; the call then evaluates on the very same arrays (zero copy), with the
 quaternion check and the NaN semantics of the plain call. Its contract:
@@ -92,6 +104,69 @@ def _probe_offset() -> Optional[int]:
 _OFFSET = _probe_offset()
 _from_address = _VOID_P.from_address
 
+#: numpy's flags of a C-contiguous (NPY_ARRAY_C_CONTIGUOUS) and aligned (NPY_ARRAY_ALIGNED) array
+_C_CONTIGUOUS, _ALIGNED = 0x1, 0x100
+
+
+def _probe_layout() -> Optional[Tuple[int, int, int, int, int, int]]:
+    """Byte offsets of (type, data, nd, dimensions, descriptor, flags) in numpy's array object
+    (numpy's ``PyArrayObject_fields`` after the Python object header), checked on arrays of
+    several kinds (contiguous or not, aligned or not, another dtype, a subclass): None when any
+    field does not read back as numpy reports it (then the C object path is not used)."""
+    if _OFFSET is None:
+        return None
+    word = ctypes.sizeof(ctypes.c_void_p)
+    if word != 8 or ctypes.sizeof(ctypes.c_longlong) != np.dtype(np.intp).itemsize:
+        return None
+    data = _OFFSET
+    layout = (data - word, data, data + word, data + 2 * word, data + 5 * word, data + 6 * word)
+    off_type, off_data, off_nd, off_dims, off_descr, off_flags = layout
+    raw = np.zeros(8 * 9 + 1, dtype=np.uint8)
+    samples: List[np.ndarray] = [np.zeros((2, 3, 4)), np.zeros((5, 3))[:, :2], np.zeros((4, 3)).T, raw[1:].view(np.float64),
+               np.zeros((3, 2), dtype=np.float32), np.zeros(3).view(np.recarray), np.zeros(0)]
+    try:
+        for a in samples:
+            addr = id(a)
+            ok = (_VOID_P.from_address(addr + off_type).value == id(type(a))
+                  and (_VOID_P.from_address(addr + off_data).value or 0) == a.__array_interface__["data"][0]
+                  and ctypes.c_int.from_address(addr + off_nd).value == a.ndim
+                  and _VOID_P.from_address(addr + off_descr).value == id(a.dtype))
+            dims = _VOID_P.from_address(addr + off_dims).value
+            if a.ndim:
+                ok = ok and dims is not None and tuple(
+                    ctypes.c_longlong.from_address(dims + 8 * k).value for k in range(a.ndim)) == a.shape
+            flags = ctypes.c_int.from_address(addr + off_flags).value
+            ok = ok and bool(flags & _C_CONTIGUOUS) == a.flags.c_contiguous and bool(flags & _ALIGNED) == a.flags.aligned
+            if not ok:
+                return None
+    except (ValueError, OverflowError, TypeError):  # pragma: no cover - exotic builds
+        return None
+    return layout
+
+
+def _probe_tuple() -> Optional[Tuple[int, int]]:
+    """Byte offsets of (size, items) in a tuple object (CPython's ``PyTupleObject``), checked;
+    None when they do not read back."""
+    word = ctypes.sizeof(ctypes.c_void_p)
+    size_off, items_off = object.__basicsize__, tuple.__basicsize__
+    if tuple.__itemsize__ != word or items_off != size_off + word:
+        return None
+    try:
+        for t in ((1.0, "a", None), tuple(range(300, 309)), (np.zeros(2),)):
+            if ctypes.c_ssize_t.from_address(id(t) + size_off).value != len(t):
+                return None
+            if any(_VOID_P.from_address(id(t) + items_off + word * k).value != id(x) for k, x in enumerate(t)):
+                return None
+    except (ValueError, OverflowError):  # pragma: no cover - exotic builds
+        return None
+    return size_off, items_off
+
+
+#: the layouts of numpy's array object and of a tuple (:func:`_probe_layout`,
+#: :func:`_probe_tuple`); None: the C object path is off (the Python fast path remains)
+LAYOUT = _probe_layout()
+TUPLE_LAYOUT = _probe_tuple()
+
 
 def data_pointer(a: np.ndarray) -> int:
     """The address of ``a``'s first value (an exact ``numpy.ndarray``)."""
@@ -140,6 +215,90 @@ class CallSpec:
         self.n_frame = len(self.frame_inputs)
         self.fn = solver.library.function_index(solver.name)
         self.fn_scs = solver.library.function_index(solver.name + "_scs")
+        self._objects_setup(solver)
+
+    def _objects_setup(self, solver: "Solver") -> None:
+        """The C object path (:meth:`call`): the spec blocks ``NAME_run_objects`` reads (one
+        per ``scs``), the getter of the per-frame arrays in their order, the foreign function
+        (None: not available: a BSP is free, numpy's or the tuple's layout is not the probed
+        one, or an older library)."""
+        self._run_objects = None
+        lib = solver.library
+        c = getattr(lib._lib, f"{lib.name}_run_objects", None)
+        if c is None or LAYOUT is None or TUPLE_LAYOUT is None or self.template is None:
+            return
+        names = list(self.frame_inputs)  # the per-frame slots, in the signature's order
+        per: List[int] = []
+        for i, tail in (self.frame_inputs[k] for k in names):
+            per += [i, 1 + len(tail), tail[0], tail[1] if len(tail) > 1 else 0]
+        per += [0, self.n, 3]
+        self._specs = {}
+        for scs, fn, n_out in ((False, self.fn, 2), (True, self.fn_scs, 4)):
+            spec = array.array("q", [self.n_in, len(names), self.q_index, 4 * self.n, *LAYOUT, id(np.ndarray),
+                                     id(_F8), _C_CONTIGUOUS | _ALIGNED, self.gravity_index, fn, n_out, id(tuple),
+                                     *TUPLE_LAYOUT, *self.template, *per])
+            self._specs[scs] = (spec, spec.buffer_info()[0])  # read only from now on (concurrent calls share it)
+        self._get = operator.itemgetter(*names)
+        alias_of = {v: k for k, v in self.aliases.items()}  # cop_ground -> cop
+        self._get_alias = operator.itemgetter(*[alias_of.get(k, k) for k in names]) if alias_of else None
+        c.restype = ctypes.c_int
+        c.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_double, ctypes.py_object, ctypes.py_object]
+        self._lib = lib
+        self._address = {scs: a for scs, (_, a) in self._specs.items()}
+        self._run_objects = c
+
+    def call(self, arrays: Mapping[str, object], threads: int, scs: bool) -> Optional[Dict[str, np.ndarray]]:
+        """The plain call on ``arrays`` checked and evaluated in C (``NAME_run_objects``): the
+        results, or None when the arrays are not what the C code reads as they are (module
+        docstring; the caller then validates with the batch interface). Same results and
+        errors as the validating path."""
+        c = self._run_objects
+        if c is None or len(arrays) != self.n_frame + 1:
+            return None
+        try:
+            vals = self._get(arrays)
+            g = arrays["gravity"]
+        except KeyError:
+            if self._get_alias is None:
+                return None
+            try:
+                vals = self._get_alias(arrays)
+                g = arrays["gravity"]
+            except KeyError:
+                return None
+        q = arrays.get("q")
+        if type(q) is not np.ndarray or q.ndim != 3:
+            return None
+        if type(g) is not np.ndarray:
+            g = self._gravity_array(g)
+            if g is None:
+                return None
+        T = q.shape[0]
+        n = self.n
+        F, M = np.empty((T, n, 3)), np.empty((T, n, 3))
+        th = threads if threads < 1 << 16 else 1 << 16
+        if scs:
+            Fs, Ms = np.empty((T, n, 3)), np.empty((T, n, 3))
+            r = c(self._address[True], th, QUAT_NORM_TOL, vals, (g, F, M, Fs, Ms))
+        else:
+            r = c(self._address[False], th, QUAT_NORM_TOL, vals, (g, F, M))
+        if r == -1:
+            return None
+        if r <= -1000:  # a quaternion not of unit norm, after -1000 - r threads ran
+            self._lib.last_threads = -1000 - r
+            check_quaternions(self.solver.chain, q)  # raises the batch interface's message
+        elif r < 0:
+            self._lib._status_error(-100 - r, self.solver.name + ("_scs" if scs else ""))
+        else:
+            self._lib.last_threads = r
+        return {"F": F, "M": M, "F_scs": Fs, "M_scs": Ms} if scs else {"F": F, "M": M}
+
+    def _gravity_array(self, g: object) -> Optional[np.ndarray]:
+        """``g`` as the cached validated (3,) float64 array of :meth:`_gravity_pointer`, or None."""
+        if not self._gravity_pointer(g):
+            return None
+        key: object = g.tobytes() if isinstance(g, np.ndarray) else tuple(g)  # type: ignore[arg-type]
+        return self._gravity[key][0]
 
 
     def _gravity_pointer(self, g: object) -> int:

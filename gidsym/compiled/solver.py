@@ -13,9 +13,10 @@ standalone folder (:func:`gidsym.codegen.library.model_library_sources`, as
 :func:`gidsym.codegen.folder.folder_sources` has them: ``NAME.c``, ``NAME_batch.c``: the
 whole-chain functions, the reference) plus the SIMD step functions of
 :mod:`gidsym.codegen.simd` (vectors of 2 frames with SSE2, or 4 with the AVX2 variant the
-default build picks at run time where the CPU has it; 8 with AVX-512 under ``march="native"``; bitwise identical to the whole-chain functions, ``simd=False`` leaves them
-out) and the threaded runner, built by :mod:`gidsym.compiled.cache` (gcc, content-hash cache)
-and loaded by :mod:`gidsym.compiled.library`.
+default build picks at run time where the CPU has it; 8 with AVX-512 under ``march="native"``;
+bitwise identical to the whole-chain functions, ``simd=False`` leaves them out) and the
+threaded runner, built by :mod:`gidsym.compiled.cache` (gcc, content-hash cache) and loaded by
+:mod:`gidsym.compiled.library`.
 
 Zero copy: per-frame batch arrays ``(T, n, rows)`` that are C-contiguous float64 are exactly
 the ``T`` column-major ``rows × n`` blocks the C code reads; anything else (another dtype or
@@ -134,7 +135,11 @@ class Solver:
         code reads skip the Python validation (:mod:`gidsym.compiled.calls`: same results and
         errors, microseconds for one frame)."""
         if out is None and type(threads) is int and threads >= 1:
-            ready = self._calls().ready(arrays)
+            spec = self._calls()
+            done = spec.call(arrays, threads, scs)  # checked in C (gidsym.compiled.calls)
+            if done is not None:
+                return done
+            ready = spec.ready(arrays)
             if ready is not None:
                 return calls.run(self, ready[0], ready[1], ready[2], threads, scs)
         # the swing-phase cop rule and the quaternion check run in C, frame by frame
@@ -342,7 +347,8 @@ def build_solver_library(
     if simd:
         # the default build (no -march) dispatches at run time to AVX2 lanes where the CPU has them
         files.update(lanes_sources(chain, entry, form, name, origin, dispatch=options.march is None))
-    files, units = library_units(functions, name, origin, files, lanes=simd)
+    per_frame = sum(1 for s in Signature(chain, entry=entry, bsp="input").inputs if s.per_frame)
+    files, units = library_units(functions, name, origin, files, lanes=simd, objects=per_frame)
     check_header_names(files, name, c_name_field(chain, None if name == chain.name else name), options, cc)
     built = build_library(files, name, units, functions_manifest(functions, lanes=simd), options, cache_dir, cc,
                           force=force)

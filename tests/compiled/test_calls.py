@@ -32,16 +32,24 @@ def _slow(solver, inp, scs=False):
 def test_fast_path_is_taken_and_bitwise_the_validating_path(setup, T, monkeypatch):
     chain, solver, inp = setup
     sub = {k: v if k == "gravity" else v[:T] for k, v in inp.items()}
-    taken = []
-    real = calls.run
-    monkeypatch.setattr(calls, "run", lambda *a: taken.append(1) or real(*a))
+    taken = []  # calls that took a fast path: the C object path, else the Python one
+    real, real_call = calls.run, calls.CallSpec.call
+    monkeypatch.setattr(calls, "run", lambda *a: taken.append("python") or real(*a))
+
+    def spy(self, *a):
+        res = real_call(self, *a)
+        if res is not None:
+            taken.append("c")
+        return res
+
+    monkeypatch.setattr(calls.CallSpec, "call", spy)
     for scs in (False, True):
         fast = solver(scs=scs, **sub)
         ref = _slow(solver, sub, scs)
         assert sorted(fast) == sorted(ref)
         for k in ref:
             assert fast[k].shape == (T, chain.n, 3) and np.array_equal(fast[k], ref[k]), (T, scs, k)
-    assert len(taken) == 2
+    assert taken == ["c", "c"]
     num = gidsym.evaluate(chain, "numpy", **sub)
     assert rel_err(fast["M"], num["M"]) <= 1e-12
     # the aliases, gravity as a tuple of floats: fast; lists, integers, overrides: the validating path
@@ -49,14 +57,51 @@ def test_fast_path_is_taken_and_bitwise_the_validating_path(setup, T, monkeypatc
              for k, v in sub.items()}
     g = tuple(float(x) for x in np.asarray(sub["gravity"]))
     assert np.array_equal(solver(**dict(alias, gravity=g))["M"], fast["M"])
-    assert len(taken) == 3
+    assert taken == ["c"] * 3
     mis = np.frombuffer(b"\0" + sub["p"].tobytes(), dtype=np.float64, offset=1).reshape(sub["p"].shape)
     slow_variants = [dict(sub, p=mis), dict(sub, p=sub["p"].tolist()),
                      dict(sub, gravity=[int(x) if x == int(x) else x for x in g]),
                      dict(sub, mass=chain.bsp_arrays()["mass"]), dict(sub, q=np.asfortranarray(sub["q"]))]
     for v in slow_variants:
         assert np.array_equal(solver(**v)["M"], fast["M"])
-    assert len(taken) == 3
+    assert taken == ["c"] * 3
+    # what the C object path refuses (it returns -1 and runs nothing) goes through the Python
+    # fast path or the validating one, with the same results
+    sub_class = sub["p"].view(np.recarray)
+    big_endian = sub["q"].astype(">f8")
+    strided = np.concatenate([sub["qdot"], sub["qdot"]], axis=2)[..., :4]  # not C-contiguous
+    for v in (dict(sub, p=sub_class), dict(sub, q=big_endian), dict(sub, qdot=strided)):
+        assert np.array_equal(solver(**v)["M"], fast["M"])
+    assert taken == ["c"] * 3
+
+
+def test_the_c_object_path_is_available_and_checks_every_array(setup):
+    """On 64-bit CPython with numpy's usual layout the probes succeed and the plain call checks
+    its arrays in C (NAME_run_objects): each array not as the C code reads it makes it step aside
+    (None), whatever its position."""
+    import platform
+    import sys
+
+    chain, solver, inp = setup
+    if sys.implementation.name != "cpython" or platform.architecture()[0] != "64bit":
+        pytest.skip("the object layouts are probed on 64-bit CPython")
+    assert calls.LAYOUT is not None and calls.TUPLE_LAYOUT is not None
+    spec = solver._calls()
+    one = {k: v if k == "gravity" else v[1:2] for k, v in inp.items()}
+    got = spec.call(one, 1, False)
+    ref = _slow(solver, one)
+    assert got is not None and all(np.array_equal(got[k], ref[k]) for k in ref)
+    assert sorted(spec.call(one, 2, True)) == ["F", "F_scs", "M", "M_scs"]
+    for name in [k for k in one if k != "gravity"]:
+        a = one[name]
+        for bad in (a.astype(np.float32), np.asfortranarray(np.repeat(a, 2, axis=0))[:1], a.view(np.recarray),
+                    a[..., :-1], np.concatenate([a, a]), a[0]):
+            assert spec.call(dict(one, **{name: bad}), 1, False) is None, (name, bad.dtype, bad.shape)
+    for g in (np.array([0.0, np.nan, -9.81]), np.array([0.0, np.inf, -9.81]), np.zeros(4), np.zeros((1, 3)),
+              np.array([0.0, 0.0, -9.81], dtype=np.float32)):
+        assert spec.call(dict(one, gravity=g), 1, False) is None, g
+    assert spec.call({k: v for k, v in one.items() if k != "p"}, 1, False) is None
+    assert spec.call(dict(one, extra=one["p"]), 1, False) is None
 
 
 def test_fast_path_keeps_the_batch_interface_errors(setup):
