@@ -11,6 +11,8 @@ Rows (one thread; ratios are gidsym / floor or peer of the same run; best of ``-
   (2 frames per vector) and ``march="native"``; *floor*: numpy reading every input once
   (``a.sum()`` of each) and writing the two outputs (``np.empty`` + ``fill``: fresh memory too).
   Goal: <= 1.25x the floor.
+* ``same, default build, threads=k``: the default build on every core (``os.cpu_count()``),
+  for reference only (the goal is one thread against numpy's one thread).
 * ``T = 1 plain call``: ``solver(**arrays)`` on one frame (arrays ready: float64, C-contiguous);
   *peer*: Pinocchio's ``pin.rnea(model, data, q, v, a, fext)`` from Python on the same chain
   (states and external forces precomputed). Goal: <= 10 us.
@@ -69,7 +71,7 @@ def memory_floor(arrays: Dict[str, np.ndarray], n: int) -> Callable[[], None]:
     return run
 
 
-def plain_rows(n: int, N: int, repeat: int) -> List[Row]:
+def plain_rows(n: int, N: int, repeat: int, threads: int = 1) -> List[Row]:
     chain = chain_for(n)
     arrays = tiled(batch_inputs(smooth_motion(chain, min(N, 20000), np.random.default_rng(100 + n))), N)
     solvers = {"default build": gidsym.compile(chain), "march=native": gidsym.compile(chain, march="native")}
@@ -79,12 +81,20 @@ def plain_rows(n: int, N: int, repeat: int) -> List[Row]:
         times["floor"] = min(times.get("floor", np.inf), best(floor_fn, repeat, warmup=True))
         for k, s in solvers.items():
             times[k] = min(times.get(k, np.inf), best(lambda: s(**arrays), repeat, warmup=True))
+        if threads > 1:
+            s = solvers["default build"]
+            times["threads"] = min(times.get("threads", np.inf),
+                                   best(lambda: s(threads=threads, **arrays), repeat, warmup=True))
     unit = 1e9 / (N * n)
     rows = []
     for k, s in solvers.items():
         rows.append((f"plain call, {N:.0e} frames, n = {n}, {k} ({s.lanes} frames/vector)",
                      f"{times[k] * unit:.1f} ns/seg/frame", f"numpy floor {times['floor'] * unit:.1f}",
                      f"{times[k] / times['floor']:.2f}x", "<= 1.25x"))
+    if threads > 1:  # for reference: the goal is one thread (the floor is numpy's one thread)
+        rows.append((f"  same, default build, threads={threads} (reference, not the goal's condition)",
+                     f"{times['threads'] * unit:.1f} ns/seg/frame", f"numpy floor {times['floor'] * unit:.1f}",
+                     f"{times['threads'] / times['floor']:.2f}x", "-"))
     return rows
 
 
@@ -196,10 +206,10 @@ def main(argv: Optional[List[str]] = None) -> int:
     except OSError:  # pragma: no cover
         load = "load unknown"
     print(f"gidsym bench: CasADi {gidsym.CASADI_VERSION}, numpy {np.__version__}, {os.cpu_count()} cores, {load}, "
-          f"1 thread{' (QUICK: figures meaningless)' if args.quick else ''}")
+          f"1 thread (and one reference row on every core){' (QUICK: figures meaningless)' if args.quick else ''}")
     rows: List[Row] = []
     for n in args.segments:
-        rows += plain_rows(n, N, repeat)
+        rows += plain_rows(n, N, repeat, threads=os.cpu_count() or 1)
         print(f"  measured the plain call, n = {n}", file=sys.stderr)
     rows += single_rows(repeat, calls)
     rows += trial_rows(data, repeat)
