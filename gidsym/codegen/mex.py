@@ -5,13 +5,17 @@ For the model ``NAME`` and each derivative function ``F`` of the folder, ``F_mex
 of :func:`gidsym.evaluate` (``p``, ``pddot``, ``q``, ``qdot``, ``qddot`` or ``omega``, ``alpha``,
 ``acom``; ``cop_L``, ``grf_L``, ``grm_L`` per load, ``cop``/``grf``/``grm`` for a load named
 ``ground``; ``gravity``; optional ``mass``, ``com``, ``inertia``, required where the chain
-declares them free; the regressor's gateway accepts and does not use them, as
+declares them free; the regressor's gateway checks them and uses them for ``out.pi`` only, as
 :func:`gidsym.regressor`), arrays with the frame index last (``[3, n, T]``, ``[4, n, T]``, ``[3, T]``:
 MATLAB's column-major storage of these is the batch layout, so they go to C without a copy;
 ``inertia`` ``[3, 3, n]`` is the one input converted, to the six tensor elements). ``out.F``,
 ``out.M`` are ``[3, n, T]``; a Jacobian ``out.J`` is ``[6n, k, T]`` (dense layout) or
 ``[nnz, T]`` with ``out.J_row``, ``out.J_col`` (sparse layout, 1-based), with ``out.rows`` and
-``out.columns`` (cell arrays of names); the regressor gives ``out.Y``, ``out.W_loads`` likewise.
+``out.columns`` (cell arrays of names); the regressor gives ``out.Y``, ``out.W_loads`` likewise,
+and ``out.pi`` ``[10n, 1]``, the π of :func:`gidsym.regressor` (the chain's BSPs or ``in.mass``,
+``in.com``, ``in.inertia``; NaN for a segment with a free parameter not given), named as
+``out.columns``, so that
+``out.Y(:, :, t) * out.pi + out.W_loads(:, t)`` is the wrench of frame ``t``.
 
 Bad input raises a MATLAB error with an identifier ``gidsym:F:<what>`` (the template lists
 them) and a message naming the field, the expected size and what was found, the segment and
@@ -95,22 +99,29 @@ def _gateway(chain: Chain, fn: CFunction, header: str, origin: str, derivative: 
                  {"name": "columns", "names": spec.columns, "rows": _string_rows(spec.columns)}]
         extra += [f"out.rows {{{len(spec.rows)} x 1}}, out.columns {{{len(spec.columns)} x 1}}: the names of the "
                   "rows and columns (as gidsym.jacobian / gidsym.regressor give them)"]
+    pi = derivative is not None and derivative.spec.kind == "regressor"
+    if pi:
+        extra.append(f"out.pi [{10 * n}, 1]: the inertial parameters of the BSPs (the chain's, or in.mass, in.com, "
+                     "in.inertia), named as out.columns, NaN for a segment with a free parameter not given "
+                     "(gidsym.regressor's pi): out.Y(:, :, t) * out.pi + out.W_loads(:, t) is the wrench")
     ctx = chain_context(chain)
     bsp = None
-    if "mass" in names:
+    if "mass" in names or pi:
         bsp = {"mass": ctx["mass"], "com": [x for row in ctx["com"] for x in row],  # type: ignore[attr-defined]
                "inertia": [x for row in ctx["inertia"] for x in row]}  # type: ignore[attr-defined]
     per_frame = [s for s in inputs if s["per_frame"]]
-    # The regressor does not use the BSPs; it takes them (class-checked, not used) as gidsym.regressor
-    # does, so that one struct serves every gateway of the folder.
-    ignored = [] if "mass" in names else ["mass", "com", "inertia"]
+    # Y and W_loads do not depend on the BSPs; the regressor's gateway takes them (checked as the
+    # other gateways check them, so that one struct serves every gateway of the folder) for out.pi,
+    # as gidsym.regressor does.
+    bsp_fields = ["mass", "com", "inertia"] if pi else []
     return render(
         "mex.c.j2", origin=origin, fn=fn.name, header=header, n=n, chain_name=chain.name,
         segments=chain.names, inputs=inputs, aliases=aliases, outputs=outputs, cells=cells, indices=indices,
         extra=extra, bsp=bsp, quat_tol=repr(QUAT_NORM_TOL), inertia_rtol=repr(INERTIA_RTOL),
-        first_frame_slot=per_frame[0]["name"],
-        field_names=names + [str(a["alias"]) for a in aliases] + ignored, n_required=len(per_frame), ignored=ignored,
-        out_fields=[o["name"] for o in outputs] + [c["name"] for c in cells] + [c["name"] for c in indices],
+        first_frame_slot=per_frame[0]["name"], pi=pi,
+        field_names=names + [str(a["alias"]) for a in aliases] + bsp_fields, n_required=len(per_frame),
+        out_fields=([o["name"] for o in outputs] + (["pi"] if pi else []) + [c["name"] for c in cells]
+                    + [c["name"] for c in indices]),
     )
 
 

@@ -107,13 +107,18 @@ def _prepare_regressor(chain: Chain, arrays: Mapping[str, object]) -> Tuple[Batc
     batch and ``π`` ``(n, 10)`` of the BSPs known (chain values or overrides), NaN elsewhere."""
     arrays = dict(arrays)
     unknown = np.zeros(chain.n, dtype=bool)
-    placeholders = {"mass": lambda: np.ones(chain.n), "com": lambda: np.zeros((chain.n, 3)),
-                    "inertia": lambda: np.tile(np.eye(3), (chain.n, 1, 1))}
+    # A free field not given: the chain's values, a placeholder (any valid value: the regressor
+    # does not use them) in the free segments only, whose π is NaN.
+    placeholders = {"mass": 1.0, "com": np.zeros(3), "inertia": np.eye(3)}
+    defaults = chain.bsp_arrays()
     free = {f for _, f in chain.free_fields()}
     for f in BSP_NAMES:
         if f in free and f not in arrays:
-            arrays[f] = placeholders[f]()
-            unknown |= np.array([s.is_free(f) for s in chain.segments])
+            is_free = np.array([s.is_free(f) for s in chain.segments])
+            value = defaults[f].copy()
+            value[is_free] = placeholders[f]
+            arrays[f] = value
+            unknown |= is_free
     batch = prepare(chain, arrays)
     pi = bsp_to_pi(batch.mass, batch.com, matrix_from_sym6(batch.slot("inertia")))
     pi[unknown] = np.nan

@@ -232,3 +232,71 @@ def test_mex_usage_and_the_regressor_takes_the_same_struct(built):
     first, second = _octave(folder, script).splitlines()[:2]
     assert first.startswith("gidsym:lower_limb:usage | ") and "one output" in first, first
     assert second == "same 1", second
+
+
+def _unit(arrays):
+    """The arrays with exactly normalised quaternions: Y π + W_loads is the wrench for unit ones
+    (gidsym.derivatives.regressor); the example's are rounded."""
+    arrays = dict(arrays)
+    q = np.asarray(arrays["q"], dtype=float)
+    arrays["q"] = q / np.linalg.norm(q, axis=-1, keepdims=True)
+    return arrays
+
+
+def _wrench(r):
+    """gidsym.evaluate's F, M (T, n, 3) as the regressor's rows (T, 6n): per segment F x y z, M x y z."""
+    return np.concatenate([r["F"], r["M"]], axis=2).reshape(r["F"].shape[0], -1)
+
+
+def test_mex_regressor_gives_pi_so_that_y_pi_plus_w_loads_is_the_wrench(built):
+    """out.pi [10n, 1] is gidsym.regressor's pi exactly (the chain's BSPs, then in.mass, in.com,
+    in.inertia given), named as out.columns; Y(:, :, t) pi + W_loads(:, t) computed in Octave
+    equals gidsym.evaluate's wrench to 1e-12 relative (of the wrench's largest entry)."""
+    chain, folder = built
+    arrays = _unit(c_folder.example_inputs(chain, T=T))
+    n6, n10 = 6 * chain.n, 10 * chain.n
+    rng = np.random.default_rng(8)
+    bsp = {"mass": chain.bsp_arrays()["mass"] * 0.8,
+           "com": chain.bsp_arrays()["com"] + rng.uniform(-0.02, 0.02, (chain.n, 3)),
+           "inertia": chain.bsp_arrays()["inertia"] * 1.2}
+    script = _write_inputs(chain, folder, arrays)
+    check = ("W = zeros({n6}, {T});\nfor t = 1:{T}\n  W(:, t) = r.Y(:, :, t) * r.pi + r.W_loads(:, t);\nend\n"
+             "wr('W{k}.bin', W); wr('pi{k}.bin', r.pi); printf('%d %d\\n', size(r.pi)); "
+             "printf('%d\\n', isequal(r.columns, reshape(r.columns, [], 1)));\n")
+    script += "r = lower_limb_regressor_mex(in);\n" + check.format(n6=n6, T=T, k="0")
+    script += _write_inputs(chain, folder, bsp).replace("in = struct();\n", "")
+    script += "r = lower_limb_regressor_mex(in);\n" + check.format(n6=n6, T=T, k="1")
+    out = _octave(folder, script).split()
+    assert out == [str(n10), "1", "1"] * 2
+    for k, extra in (("0", {}), ("1", bsp)):
+        reg = gidsym.regressor(chain, **extra, **arrays)
+        pi = _read(folder, f"pi{k}", (n10,))
+        assert np.array_equal(pi, reg["pi"]), k
+        ref = _wrench(gidsym.evaluate(chain, **extra, **arrays))
+        assert rel_err(_read(folder, f"W{k}", (T, n6)), ref) <= 1e-12, k
+    assert not np.array_equal(_read(folder, "pi1", (n10,)), _read(folder, "pi0", (n10,)))  # the overrides were used
+
+
+def test_mex_regressor_pi_of_free_bsps_is_nan_and_bsps_are_checked(tmp_path):
+    """A chain with free BSPs: out.pi is NaN for the segments with a free parameter not given
+    (as gidsym.regressor's pi, NaN included), and the BSPs given to the regressor's gateway are
+    checked as in the model's (a negative mass is a badValue error)."""
+    chain = gidsym.Chain([gidsym.Segment("a", mass="free", com=(0, -0.1, 0), inertia=np.eye(3) * 0.01),
+                          gidsym.Segment("b", mass=2.0, com=(0.01, -0.2, 0.0), inertia=np.eye(3) * 0.02),
+                          gidsym.Segment("c", mass=1.0, com="free", inertia="free")], name="freereg")
+    c_folder.write_folder(chain, tmp_path, regressor=True, mex=True)
+    _octave(tmp_path, "build_mex();\n", "build.m")
+    arrays = _unit(c_folder.example_inputs(chain, T=3))
+    script = _write_inputs(chain, tmp_path, arrays)
+    script += ("r = freereg_regressor_mex(in); wr('pi0.bin', r.pi);\nin.mass = [1.5 2 1];\n"
+               "r = freereg_regressor_mex(in); wr('pi1.bin', r.pi);\nin.mass = [1.5 -2 1];\n"
+               "try\n  freereg_regressor_mex(in);\n  printf('no error\\n');\ncatch e\n"
+               "  printf('%s | %s\\n', e.identifier, e.message);\nend\n")
+    out = _octave(tmp_path, script)
+    assert out.startswith("gidsym:freereg_regressor:badValue | ") and "segment 'b': negative mass" in out, out
+    for k, extra in (("0", {}), ("1", {"mass": np.array([1.5, 2.0, 1.0])})):
+        pi = _read(tmp_path, f"pi{k}", (30,))
+        ref = gidsym.regressor(chain, **extra, **arrays)["pi"]
+        assert np.array_equal(pi, ref, equal_nan=True), k
+        assert np.isnan(pi[20:]).all() and np.isfinite(pi[10:20]).all()
+    assert np.isnan(_read(tmp_path, "pi0", (30,))[:10]).all() and np.isfinite(_read(tmp_path, "pi1", (30,))[:10]).all()

@@ -78,6 +78,31 @@ def test_regressor_with_free_bsps(rng):
     assert np.isnan(reg["pi"][10:20]).all() and not np.isnan(reg["pi"][:10]).any()
     ref = gidsym.regressor(base, **inp)
     assert np.array_equal(reg["Y"], ref["Y"])
+    # the segments without a free field keep the chain's π (not the placeholder of the free one)
+    keep = [0, 2]
+    b = base.bsp_arrays()
+    expected = rg.bsp_to_pi(b["mass"][keep], b["com"][keep], b["inertia"][keep])
+    assert np.array_equal(reg["pi"].reshape(3, 10)[keep], expected)
+
+
+def test_regressor_pi_of_a_free_inertia_keeps_the_other_segments(rng):
+    """A field free in one segment only: the other segments' π is the chain's, exactly; the
+    identity Y π + W_loads = W holds for the free segment's π given afterwards."""
+    base = random_chain(3, rng)
+    segs = [base.segments[0].__class__(s.name, mass=s.mass, com="free" if i == 0 else s.com,
+                                       inertia="free" if i == 0 else s.inertia)
+            for i, s in enumerate(base.segments)]
+    chain = gidsym.Chain(segs, name="freeinertia")
+    inp = batch_inputs(smooth_motion(chain, 2, rng))
+    reg = gidsym.regressor(chain, **inp)
+    pi = reg["pi"].reshape(3, 10)
+    assert np.isnan(pi[0]).all()
+    b = base.bsp_arrays()
+    assert np.array_equal(pi[1:], rg.bsp_to_pi(b["mass"][1:], b["com"][1:], b["inertia"][1:]))
+    full = gidsym.regressor(base, **inp)["pi"].reshape(3, 10)
+    pi[0] = full[0]
+    W = wrench_rows(gidsym.evaluate(base, **inp))
+    assert rel_err(reg["Y"] @ pi.ravel() + reg["W_loads"], W) < 1e-12
 
 
 # -- π ↔ BSPs ---------------------------------------------------------------------------------------
