@@ -182,9 +182,10 @@ def cmd_info(args: argparse.Namespace) -> int:
     from .backends.casadi_model import SymbolicModel
 
     chain = _chain(args)
-    model = SymbolicModel(chain)
+    model = SymbolicModel(chain, entry=args.entry)
     model.function()  # builds the CasADi function: a chain that cannot be built fails here
-    print(f"chain {chain.name!r}: {chain.n} segments, loads {dict((k, chain.names[v]) for k, v in chain.loads.items())}")
+    print(f"chain {chain.name!r}: {chain.n} segments, loads {dict((k, chain.names[v]) for k, v in chain.loads.items())}, "
+          f"entry {args.entry!r}")
     for i, nm in enumerate(chain.names):
         print(f"  {i:2d} {nm:12s} parent {chain.parent_name(i) or '(root)'}")
     print("inputs:")
@@ -197,25 +198,29 @@ def cmd_info(args: argparse.Namespace) -> int:
     ops = model.operation_count()
     print(f"operations: {ops} ({ops / chain.n:.0f} per segment); with BSPs folded in: "
           f"{model.operation_count(bsp='constant')}")
-    _print_generated_functions(chain)
+    _print_generated_functions(chain, args.entry)
     return 0
 
 
-def _print_generated_functions(chain: Chain) -> None:
-    """``gidsym info``'s list of the C functions ``gidsym generate`` writes: the model's and the
-    derivatives' (``--jacobians GROUP,... --regressor``), their slots, and the rows and columns
-    of the derivative matrices (names as :func:`gidsym.jacobian` gives them)."""
+def _print_generated_functions(chain: Chain, entry: str = "quaternion") -> None:
+    """``gidsym info``'s list of the C functions ``gidsym generate --entry ENTRY`` writes: the
+    model's and the derivatives' (``--jacobians GROUP,... --regressor``; the regressor with the
+    quaternion entry only), their slots, and the rows and columns of the derivative matrices
+    (names as :func:`gidsym.jacobian` gives them)."""
     from .codegen.folder_derivatives import JACOBIAN_GROUPS, derivative_specs, wrap_names
     from .core.signature import Signature
 
-    sig = Signature(chain, scs=True)
+    sig = Signature(chain, entry=entry, scs=True)
     ins = " ".join(s.name for s in sig.inputs)
-    print("generated functions (gidsym generate; each with NAME_batch, NAME_batch_work and the slot enums):")
+    regressor = entry == "quaternion"
+    print(f"generated functions (gidsym generate --entry {entry}; each with NAME_batch, NAME_batch_work and the "
+          "slot enums):")
     print(f"  {chain.name}: in {ins}; out F M (3x{chain.n} each)")
     print(f"  {chain.name}_scs: in {ins}; out F M F_scs M_scs (3x{chain.n} each)")
-    print("  derivatives (--jacobians " + ",".join(JACOBIAN_GROUPS) + " --regressor; per frame dense column-major, "
-          "or --jacobian-layout sparse):")
-    for d in derivative_specs(chain, jacobians=JACOBIAN_GROUPS, regressor=True):
+    print("  derivatives (--jacobians " + ",".join(JACOBIAN_GROUPS) + (" --regressor" if regressor else "")
+          + "; per frame dense column-major, or --jacobian-layout sparse"
+          + ("" if regressor else "; no regressor with this entry: the wrench is not linear in the BSPs") + "):")
+    for d in derivative_specs(chain, entry=entry, jacobians=JACOBIAN_GROUPS, regressor=regressor):
         outs = " ".join(f"{o} ({r}x{c})" for o, r, c in d.outputs)
         print(f"  {d.name}: in {' '.join(s.name for s in d.inputs)}; out {outs}")
         for line in wrap_names("    rows:", d.rows) + wrap_names("    columns:", d.columns):
@@ -245,6 +250,15 @@ def _measurements(items: list) -> dict | None:
         if sum(str(i).partition("=")[0].strip() == name.strip() for i in items) > 1:
             raise GidsymError(f"--measurement: {name.strip()} given twice: give each measurement once")
     return out or None
+
+
+def _add_entry_arg(p: argparse.ArgumentParser) -> None:
+    """``--entry``, the entry point of ``gidsym generate`` and ``gidsym info``
+    (:data:`gidsym.core.signature.ENTRIES`)."""
+    from .core.signature import ENTRIES
+
+    p.add_argument("--entry", choices=ENTRIES, default="quaternion",
+                   help="inputs: quaternion (p, pddot, q, qdot, qddot; default) or motion (omega, alpha, acom)")
 
 
 def _add_c3d_args(p: argparse.ArgumentParser) -> None:
@@ -419,6 +433,7 @@ def parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_demo)
     p = sub.add_parser("info", help="print a chain's signature and operation counts")
     add_chain_args(p)
+    _add_entry_arg(p)
     p.set_defaults(func=cmd_info)
     p = sub.add_parser("run", help="joint forces, moments and powers of a trial (.c3d file or Dumas folder, "
                                    "or a folder of trials): CSV, OpenSim .sto and PNG plots")
@@ -458,8 +473,7 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("generate", help="write the standalone C folder of a chain (sources, header, example, Makefile)")
     add_chain_args(p)
     p.add_argument("-o", "--output", required=True, help="output folder")
-    p.add_argument("--entry", choices=("quaternion", "motion"), default="quaternion",
-                   help="inputs: quaternion (p, pddot, q, qdot, qddot; default) or motion (omega, alpha, acom)")
+    _add_entry_arg(p)
     p.add_argument("--form", choices=("lean", "paper"), default="lean",
                    help="lean (default) or the paper's Eqs. 18-25 written literally (equal to rounding)")
     p.add_argument("--name", default=None, help="C symbol prefix and file names (default: the chain name)")

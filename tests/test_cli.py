@@ -1,5 +1,7 @@
 """CLI: gidsym generate writes the standalone folder; gidsym bench runs (tiny sizes)."""
 
+import pytest
+
 import gidsym
 from gidsym.codegen import folder as c_folder
 from gidsym.cli import main
@@ -122,6 +124,42 @@ def test_info_prints_the_signature(capsys):
         assert f"  {s.name:10s} {s.rows}x{s.cols(chain.n):<3d}" in out, s.name
     ops = gidsym.build(chain).operation_count()
     assert f"operations: {ops} ({ops / chain.n:.0f} per segment)" in out
+
+
+def test_info_entry_motion_lists_its_slots(capsys):
+    """gidsym info --entry motion: the motion entry's slots (omega, alpha, acom; no qdot, pddot,
+    qddot) in the signature and in the generated functions, and no regressor (not linear in π
+    with that entry); the default stays the quaternion entry."""
+    assert main(["info", "--preset", "lower_limb", "--entry", "motion"]) == 0
+    out = capsys.readouterr().out
+    chain = gidsym.lower_limb()
+    from gidsym.core.signature import Signature
+
+    sig = Signature(chain, entry="motion")
+    for s in sig.inputs:
+        assert f"  {s.name:10s} {s.rows}x{s.cols(chain.n):<3d}" in out, s.name
+    names = {s.name for s in sig.inputs}
+    assert {"omega", "alpha", "acom"} <= names and not {"qdot", "pddot", "qddot"} & names
+    for slot in ("qdot", "pddot", "qddot"):
+        assert f" {slot} " not in out and f"  {slot:10s}" not in out, slot
+    gen = out[out.index("generated functions"):]
+    assert "gidsym generate --entry motion" in gen
+    assert f"  lower_limb: in {' '.join(s.name for s in sig.inputs)}; out F M" in gen
+    assert "foot.omega.x" in gen and "lower_limb_regressor" not in gen
+    ops = gidsym.build(chain, entry="motion").operation_count()
+    assert f"operations: {ops} (" in out
+    assert main(["info", "--preset", "lower_limb"]) == 0
+    default = capsys.readouterr().out
+    assert "  qdot " in default and "lower_limb_regressor" in default and " omega " not in default
+
+
+def test_info_bad_entry_is_an_argparse_error(capsys):
+    with pytest.raises(SystemExit) as e:
+        main(["info", "--preset", "lower_limb", "--entry", "euler"])
+    assert e.value.code == 2
+    err = capsys.readouterr().err
+    assert "gidsym info: error: argument --entry: invalid choice: 'euler' (choose from " in err
+    assert "quaternion" in err and "motion" in err  # quoted or not, as the Python version's argparse writes them
 
 
 def test_generate_long_names_one_line_error(tmp_path, capsys):
