@@ -7,7 +7,7 @@ from typing import Any, Dict
 import numpy as np
 
 from .backends.casadi_model import SymbolicModel
-from .backends.batch import prepare
+from .backends.batch import check_threads, prepare
 from .core.dynamics import FORMS
 from .model.chain import Chain
 
@@ -26,6 +26,7 @@ def evaluate(
     entry: str = "quaternion",
     form: str = "lean",
     scs: bool = False,
+    threads: int = 1,
     **arrays: object,
 ) -> Dict[str, np.ndarray]:
     """Proximal wrenches of every segment over T frames (the batch interface).
@@ -36,17 +37,21 @@ def evaluate(
     ``inertia`` (n, 3, 3). Returns ``F``, ``M`` (T, n, 3): the wrench ON each segment AT its
     proximal point BY its proximal neighbour, ICS (``F_scs``, ``M_scs`` too when ``scs``).
     ``backend``: ``"numpy"`` (the reference), ``"casadi"`` (the virtual machine) or ``"c"``
-    (the compiled solver). NaN inputs give NaN in their frames only.
+    (the compiled solver). ``threads``: the C backend's threads over frames, an integer >= 1,
+    checked on every backend (:func:`gidsym.backends.batch.check_threads`: an
+    :class:`~gidsym.errors.InputError` otherwise); the numpy and CasADi backends run on one.
+    NaN inputs give NaN in their frames only.
     """
     if backend not in BACKENDS:
         raise ValueError(f"backend {backend!r}: expected one of {BACKENDS}")
     if form not in FORMS:
         raise ValueError(f"form {form!r}: expected one of {FORMS}")
+    check_threads(threads)
     if backend == "c":
         from .compiled.solver import compile as compile_solver
 
         named: Dict[str, Any] = dict(arrays)  # validated by the solver, whatever their type
-        return compile_solver(chain, entry=entry, form=form)(scs=scs, **named)
+        return compile_solver(chain, entry=entry, form=form)(scs=scs, threads=threads, **named)
     batch = prepare(chain, arrays, entry=entry)
     if backend == "numpy":
         from .backends import numpy_ref

@@ -66,6 +66,21 @@ class Batch:
         return arr.reshape(slot.cols(self.signature.chain.n), slot.rows)
 
 
+def check_threads(threads: object) -> int:
+    """``threads`` checked and returned as an ``int``: a Python or NumPy integer ``>= 1`` (not a
+    bool, a float or a text). The one check of every public entry point that takes ``threads``
+    (:func:`gidsym.evaluate`, :func:`gidsym.jacobian`, :func:`gidsym.regressor`, :func:`gidsym.jvp`,
+    :func:`gidsym.vjp`, :func:`gidsym.value_and_gradient`, :func:`gidsym.propagate`, the compiled
+    solver's calls), on every backend: the numpy and CasADi backends run on one thread and
+    ignore the value, but a call that is wrong on one backend is wrong on all. Raises
+    :class:`~gidsym.errors.InputError` (a ``ValueError``) naming the value."""
+    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)):
+        raise InputError(f"threads {threads!r}: expected an integer >= 1, got {type(threads).__name__}")
+    if threads < 1:
+        raise InputError(f"threads {threads!r}: expected an integer >= 1")
+    return int(threads)
+
+
 def _as_float(name: str, value: object) -> np.ndarray:
     """``value`` as a float64 array. Refused rather than converted with a changed meaning:
     masked arrays (their mask would be ignored), complex (numpy keeps the real part), boolean,

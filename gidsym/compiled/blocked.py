@@ -33,7 +33,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from ..backends.batch import Batch
+from ..backends.batch import Batch, check_threads
 from ..core.signature import Slot
 from ..errors import InputError
 from .library import CompiledLibrary
@@ -103,8 +103,7 @@ def run(library: CompiledLibrary, name: str, slots: Sequence[Slot], n: int, bloc
     ``out``'s arrays when given."""
     if not isinstance(blocked, Blocked):
         raise InputError(f"blocked: expected a Blocked from solver.pack(), got {type(blocked).__name__}")
-    if not isinstance(threads, (int, np.integer)) or isinstance(threads, bool) or threads < 1:
-        raise ValueError(f"threads {threads!r}: expected an integer >= 1")
+    check_threads(threads)
     W, T, B = library.lanes, blocked.T, blocked.blocks
     if blocked.lanes != W:
         raise InputError(f"blocked: packed for {blocked.lanes} frames per vector, this solver has {W}")

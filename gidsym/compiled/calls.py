@@ -58,7 +58,7 @@ from typing import TYPE_CHECKING, Dict, List, Mapping, Optional, Tuple
 
 import numpy as np
 
-from ..backends.batch import QUAT_NORM_TOL, Batch, check_quaternions
+from ..backends.batch import QUAT_NORM_TOL, Batch, check_quaternions, check_threads
 from ..errors import InputError
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -240,8 +240,7 @@ class BoundCall:
     ``call()`` returns ``call.out``; ``call.T`` frames, ``call.threads``."""
 
     def __init__(self, solver: "Solver", batch: Batch, given: Mapping[str, object], threads: int, scs: bool) -> None:
-        if not isinstance(threads, (int, np.integer)) or isinstance(threads, bool) or threads < 1:
-            raise ValueError(f"threads {threads!r}: expected an integer >= 1")
+        check_threads(threads)
         self.solver = solver
         self.T = batch.T
         self.threads = min(int(threads), batch.T)  # an upper bound: more than T never run

@@ -48,6 +48,7 @@ import casadi as ca
 import numpy as np
 
 from ..backends.batch import QUAT_NORM_TOL as _QUAT_NORM_TOL
+from ..backends.batch import check_threads
 from ..codegen.library import CFunction, Port
 from ..core.signature import Slot
 from ..errors import CompilerError, InputError
@@ -190,8 +191,7 @@ class CompiledLibrary:
         that bypass the cache where the library's lane drivers can. Returns ``(first bad frame
         or -1, number of bad quaternions)``."""
         f = self._fn(fname)
-        if not isinstance(threads, (int, np.integer)) or isinstance(threads, bool) or threads < 1:
-            raise ValueError(f"threads {threads!r}: expected an integer >= 1")
+        check_threads(threads)
         if len(inputs) != len(f.inputs) or len(outputs) != len(f.outputs):
             raise ValueError(f"function {fname!r}: expected {len(f.inputs)} inputs and {len(f.outputs)} outputs")
         ptrs_in, ptrs_out = [], []
@@ -264,8 +264,7 @@ class CompiledLibrary:
         C-contiguous float64 array, unchecked. Blocks are split over ``threads`` threads by the
         library's own runner, as :meth:`call_arrays` splits frames; :class:`RuntimeError` when
         this library has no blocked drivers."""
-        if not isinstance(threads, (int, np.integer)) or isinstance(threads, bool) or threads < 1:
-            raise ValueError(f"threads {threads!r}: expected an integer >= 1")
+        check_threads(threads)
         if self._run_blocked is None:
             raise RuntimeError(f"{self.name}: the blocked kernels are not in this build")
         ptr_in = (_c_ptrs * max(1, len(inputs)))(*[a.ctypes.data for a in inputs])

@@ -57,7 +57,7 @@ from typing import Dict, FrozenSet, List, Mapping, Optional, Tuple, Union
 
 import numpy as np
 
-from ..backends.batch import Batch, check_quaternions, prepare
+from ..backends.batch import Batch, check_quaternions, check_threads, prepare
 from ..backends.casadi_model import CASADI_VERSION
 from ..codegen.library import c_name_field, chain_origin, check_c_name, library_units, model_library_sources
 from ..codegen.simd import lanes_source
@@ -125,7 +125,9 @@ class Solver:
     ) -> Dict[str, np.ndarray]:
         """Wrenches ``F``, ``M`` (T, n, 3), ICS (and ``F_scs``, ``M_scs`` when ``scs``): the
         wrench ON each segment AT its proximal point BY its proximal neighbour. ``arrays``: the
-        batch interface (see :func:`gidsym.evaluate`). ``threads``: an integer >= 1. ``out``:
+        batch interface (see :func:`gidsym.evaluate`). ``threads``: an integer >= 1
+        (:func:`gidsym.backends.batch.check_threads`: an :class:`~gidsym.errors.InputError`
+        otherwise). ``out``:
         arrays to write the results into (C-contiguous float64 (T, n, 3), e.g. reused from the
         previous call of a stream of equal-length batches: it saves allocating and the
         operating system's zeroing of fresh memory); results not in ``out`` are allocated. An
@@ -137,6 +139,7 @@ class Solver:
             ready = self._calls().ready(arrays)
             if ready is not None:
                 return calls.run(self, ready[0], ready[1], ready[2], threads, scs)
+        check_threads(threads)
         # the swing-phase cop rule and the quaternion check run in C, frame by frame
         batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=False, place_unloaded_cops=False)
         if out:

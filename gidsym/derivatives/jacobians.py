@@ -47,7 +47,7 @@ from typing import Dict, List, Sequence, Tuple, Union
 import casadi as ca
 import numpy as np
 
-from ..backends.batch import Batch, prepare
+from ..backends.batch import Batch, check_threads, prepare
 from ..backends.casadi_batch import slot_args
 from ..backends.casadi_model import SymbolicModel
 from ..core.signature import GROUPS, Signature, Slot
@@ -301,13 +301,16 @@ def jacobian(
     (``"mass"``, ``"q"``, ``"cop_ground"`` or ``"cop"``), a load name, an input entry's name as
     in :func:`gidsym.propagate` (``"foot.mass"``, ``"foot.com"``, ``"com.y"``), or a list of them.
     ``arrays``: the batch inputs of :func:`gidsym.evaluate`. ``backend``: ``"casadi"`` (the
-    virtual machine) or ``"c"`` (compiled, ``threads`` threads).
+    virtual machine) or ``"c"`` (compiled, ``threads`` threads). ``threads``: an integer >= 1,
+    checked on every backend (:func:`gidsym.backends.batch.check_threads`: an
+    :class:`~gidsym.errors.InputError` otherwise); the CasADi backend runs on one.
 
     Returns ``J`` ``(T, 6n, k)`` (``layout="dense"``; ``values`` ``(T, nnz)``, ``row``, ``col``
     for ``"sparse"``), ``columns`` (k names), ``rows`` (6n names) and ``pattern`` ``(6n, k)``
     (structural non-zeros); layout in the module docstring. NaN inputs give NaN in their frames.
     """
     check_options(backend, layout)
+    check_threads(threads)
     cols = columns(chain, wrt, entry)
     f = jacobian_function(chain, wrt, entry, form)
     batch = prepare(chain, arrays, entry=entry)

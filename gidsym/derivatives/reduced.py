@@ -57,7 +57,7 @@ from typing import Dict, List, Mapping, Sequence, Tuple, Union
 import casadi as ca
 import numpy as np
 
-from ..backends.batch import Batch, _as_float, prepare
+from ..backends.batch import Batch, _as_float, check_threads, prepare
 from ..backends.casadi_batch import run_in_chunks, slot_args
 from ..backends.casadi_model import SymbolicModel
 from ..core.signature import Signature
@@ -206,8 +206,10 @@ def _measured_rows(chain: Chain, W_meas: object, T: int) -> np.ndarray:
 
 
 def _setup(chain: Chain, wrt: Union[str, Sequence[str]], kind: str, backend: str, entry: str, form: str,
-           arrays: Mapping[str, object], value: bool = False) -> Tuple[List[Column], ca.Function, Batch, List[str]]:
+           arrays: Mapping[str, object], threads: object, value: bool = False
+           ) -> Tuple[List[Column], ca.Function, Batch, List[str]]:
     check_options(backend, "dense")
+    check_threads(threads)
     if not isinstance(value, bool):
         raise InputError(f"value {value!r}: expected True (also return W) or False")
     cols = columns(chain, wrt, entry)
@@ -234,11 +236,12 @@ def jvp(
     columns. ``v``: the tangent, ``(T, k)`` (one per frame) or ``(k,)`` (the same in every
     frame), in the order of ``columns``. ``arrays``: the batch inputs of
     :func:`gidsym.evaluate`. ``backend``: ``"casadi"`` or ``"c"`` (compiled, ``threads``
-    threads). Returns ``Jv`` ``(T, 6n)`` (``= J[t] @ v[t]``), ``rows`` (6n names), ``columns``
+    threads: an integer >= 1, checked on every backend, an :class:`~gidsym.errors.InputError`
+    otherwise; the CasADi backend runs on one). Returns ``Jv`` ``(T, 6n)`` (``= J[t] @ v[t]``), ``rows`` (6n names), ``columns``
     (k names) and, when ``value``, ``W`` ``(T, 6n)``: the wrench rows from the same kernel
     (the nominal values shared with the derivative; benchmarks/RESULTS.md has both costs).
     """
-    cols, f, batch, desc = _setup(chain, wrt, "jvp", backend, entry, form, arrays, value)
+    cols, f, batch, desc = _setup(chain, wrt, "jvp", backend, entry, form, arrays, threads, value)
     seed = _per_frame("v", v, batch.T, len(cols), f"one tangent entry per column of wrt {wrt!r}")
     out = _run(f, batch, seed, backend, threads, desc, form)
     res: Dict[str, object] = {"Jv": out["Jv"], "rows": row_names(chain), "columns": [c.name for c in cols]}
@@ -266,7 +269,7 @@ def vjp(
     BSPs: sum over frames for the batch's total), ``rows``, ``columns`` (and ``W`` ``(T, 6n)``
     when ``value``). Other arguments as :func:`jvp`.
     """
-    cols, f, batch, desc = _setup(chain, wrt, "vjp", backend, entry, form, arrays, value)
+    cols, f, batch, desc = _setup(chain, wrt, "vjp", backend, entry, form, arrays, threads, value)
     seed = _per_frame("r", r, batch.T, 6 * chain.n, "one entry per wrench row, segment by segment F x y z then M x y z")
     out = _run(f, batch, seed, backend, threads, desc, form)
     res: Dict[str, object] = {"JTr": out["JTr"], "rows": row_names(chain), "columns": [c.name for c in cols]}
@@ -314,7 +317,7 @@ def value_and_gradient(
     per-frame gradient row is NaN; no frame left: value and gradient NaN, not a false optimum
     of 0); ``rows``, ``columns``. Other arguments as :func:`jvp`.
     """
-    cols, f, batch, desc = _setup(chain, wrt, "value_and_gradient", backend, entry, form, arrays)
+    cols, f, batch, desc = _setup(chain, wrt, "value_and_gradient", backend, entry, form, arrays, threads)
     constant = _kind_of_columns(chain, cols, wrt, entry)
     seed = _measured_rows(chain, W_meas, batch.T)
     out = _run(f, batch, seed, backend, threads, desc, form)

@@ -28,7 +28,7 @@ from typing import Dict, List, Mapping, Tuple
 import casadi as ca
 import numpy as np
 
-from ..backends.batch import BSP_NAMES, Batch, prepare
+from ..backends.batch import BSP_NAMES, Batch, check_threads, prepare
 from ..backends.casadi_model import SymbolicModel
 from ..core.spatial import Sym6, Vec3, matrix_from_sym6, parallel_axis, sym6_from_matrix
 from ..model.chain import Chain
@@ -142,9 +142,11 @@ def regressor(
     ``W_loads`` ``(T, 6n)`` (the external loads carried to each proximal point, ICS),
     ``columns`` (``foot.mass``, ``foot.mcom.x``, ``foot.inertia_P.xy``...), ``rows``, and
     ``pi`` ``(10n,)``: π of the chain's BSPs (or the ``mass``/``com``/``inertia`` given), NaN
-    for free ones not given, so that ``Y @ pi + W_loads`` is the wrench.
+    for free ones not given, so that ``Y @ pi + W_loads`` is the wrench. ``backend``, ``threads``:
+    as :func:`gidsym.jacobian` (``threads`` checked on every backend).
     """
     check_options(backend, "dense")
+    check_threads(threads)
     f = regressor_function(chain, form)
     batch, pi = _prepare_regressor(chain, arrays)
     out = run_over_frames(f, batch, backend, threads, regressor_description(chain, form), form)

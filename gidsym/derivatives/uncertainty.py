@@ -29,7 +29,7 @@ from typing import Dict, List, Mapping, Sequence, Tuple, Union
 
 import numpy as np
 
-from ..backends.batch import Batch, prepare
+from ..backends.batch import Batch, check_threads, prepare
 from ..core.signature import GROUPS
 from ..errors import InputError
 from ..model.chain import Chain
@@ -160,7 +160,8 @@ def propagate(
     ``std``: parameter name → standard deviation (module docstring: names, ``"10%"``);
     ``cov`` ``(k, k)`` with ``params`` (k full names): correlated inputs (per batch). Either or
     both (disjoint). ``arrays``: the batch inputs of :func:`gidsym.evaluate`; ``backend``: that
-    of the Jacobian (``"casadi"`` or ``"c"``).
+    of the Jacobian (``"casadi"`` or ``"c"``); ``threads``: as :func:`gidsym.jacobian` (an integer
+    >= 1, checked on every backend).
 
     ``derived``: inputs computed from a parameter, ``{param: {input: d}}`` (full names; ``d``
     a number or (T,) per frame: ``∂input/∂param``): the parameter's sensitivity is then its own
@@ -177,6 +178,7 @@ def propagate(
     JCS ones: :func:`gidsym.lab.outputs.joint_wrench_std`); ``params``: the names of the inputs
     taken as uncertain; ``segments``: the segment names (the second axis).
     """
+    check_threads(threads)
     if std is None and cov is None:
         raise InputError("propagate: give std= (standard deviations by name) or cov= with params=")
     if params is not None and cov is None:
