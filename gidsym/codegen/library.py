@@ -236,28 +236,34 @@ def library_sources(
     return files
 
 
-def threads_source(functions: Sequence[CFunction], name: str, origin: str, lanes: bool = False) -> str:
+def threads_source(functions: Sequence[CFunction], name: str, origin: str, lanes: bool = False,
+                   model: bool = True) -> str:
     """``NAME_threads.c``: ``NAME_run(fn, T, in, out, threads, stream, q, q_size, q_tol, &bad,
     &n_bad, &used)``, frames split over POSIX threads (``stream``: the lane drivers' ``_nt`` forms,
     outputs stored bypassing the cache). ``lanes``: run the ``F_batch_lanes`` drivers of
-    ``NAME_lanes.c`` (frames split at multiples of their vector width) and add
-    ``NAME_run_blocked(scs, T, in, out, threads, &used)``, the blocked layout split the same way."""
+    ``NAME_lanes.c`` (frames split at multiples of their vector width); with ``model`` (the
+    model's lanes, :mod:`gidsym.codegen.simd`) also their ``_nt`` forms and
+    ``NAME_run_blocked(scs, T, in, out, threads, &used)``, the blocked layout split the same way;
+    without (any function's lanes, :mod:`gidsym.codegen.function_lanes`) ``stream`` is ignored."""
     return render(
         "threads.c.j2", origin=origin, name=name,
         drivers=[{"name": fn.name, "batch": f"{fn.name}_batch_lanes" if lanes else f"{fn.name}_batch",
-                  "stream": f"{fn.name}_batch_lanes_nt" if lanes else f"{fn.name}_batch"} for fn in functions],
+                  "stream": f"{fn.name}_batch_lanes_nt" if lanes and model else
+                  f"{fn.name}_batch_lanes" if lanes else f"{fn.name}_batch"} for fn in functions],
         lanes_fn=f"{name}_lanes" if lanes else None,
+        blocked=lanes and model,
         casadi_real=CASADI_REAL,
         casadi_int=CASADI_INT,
     )
 
 
 def library_units(functions: Sequence[CFunction], name: str, origin: str, files: Mapping[str, str],
-                  lanes: bool = False) -> Tuple[Dict[str, str], List[str]]:
+                  lanes: bool = False, model: bool = True) -> Tuple[Dict[str, str], List[str]]:
     """``files`` plus ``NAME_threads.c``, and their translation units (the ``.c`` files, sorted).
-    ``lanes``: the sources include ``NAME_lanes.c`` (see :mod:`gidsym.codegen.simd`)."""
+    ``lanes``: the sources include ``NAME_lanes.c``, the model's (``model``, see
+    :mod:`gidsym.codegen.simd`) or any function's (:mod:`gidsym.codegen.function_lanes`)."""
     out = dict(files)
-    out[f"{name}_threads.c"] = threads_source(functions, name, origin, lanes=lanes)
+    out[f"{name}_threads.c"] = threads_source(functions, name, origin, lanes=lanes, model=model)
     return out, [f for f in sorted(out) if f.endswith(".c")]
 
 

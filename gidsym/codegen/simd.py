@@ -61,16 +61,18 @@ TILE_FRAMES = 8
 _BINARY = {ca.OP_ADD: "+", ca.OP_SUB: "-", ca.OP_MUL: "*", ca.OP_DIV: "/"}
 
 
-def lane_code(f: ca.Function, cname: str) -> str:
+def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v") -> str:
     """C of ``static void cname(const gidsym_v* restrict a, gidsym_v* restrict r)``: ``f``'s
     algorithm on vectors of frames. Input ``i`` nonzero ``k`` is ``a[offset_i + k]``, output
-    ``j`` nonzero ``k`` is ``r[offset_j + k]`` (offsets: cumulative nonzero counts)."""
+    ``j`` nonzero ``k`` is ``r[offset_j + k]`` (offsets: cumulative nonzero counts).
+    ``vector_type``: the type ``a`` and ``r`` point to (a ``gidsym_v`` of another alignment or
+    aliasing, e.g. one that may alias ``double`` buffers); the values are ``gidsym_v``."""
     if not f.is_a("SXFunction"):
         raise NotImplementedError(f"{f.name()}: only SX functions are printed over lanes")
     off_in = [sum(f.nnz_in(j) for j in range(i)) for i in range(f.n_in())]
     off_out = [sum(f.nnz_out(j) for j in range(i)) for i in range(f.n_out())]
     nw = f.sz_w()
-    lines = [f"static void {cname}(const gidsym_v* restrict a, gidsym_v* restrict r) {{"]
+    lines = [f"static void {cname}(const {vector_type}* restrict a, {vector_type}* restrict r) {{"]
     for first in range(0, nw, 12):
         lines.append("  gidsym_v " + ", ".join(f"w{j}" for j in range(first, min(nw, first + 12))) + ";")
     for k in range(f.n_instructions()):

@@ -131,10 +131,14 @@ def compiled(
     opt_level: Optional[int] = None,
     march: Optional[str] = None,
     cache_dir: Union[str, Path, None] = None,
+    simd: bool = True,
 ) -> CompiledFunction:
     """``f`` (a per-frame function on the chain's model slots) compiled, built once per
-    process and options (the disk cache of :mod:`gidsym.compiled.cache` spans processes)."""
-    key = (_hash(f), chain, tuple(description), form, opt_level, march, str(cache_root(cache_dir)))
+    process and options (the disk cache of :mod:`gidsym.compiled.cache` spans processes).
+    ``simd``: evaluate vectors of frames where the compiler and CPU allow
+    (:mod:`gidsym.codegen.function_lanes`: bitwise the scalar code; a function it cannot print
+    keeps the scalar code); False: the scalar code only, one frame per call."""
+    key = (_hash(f), chain, tuple(description), form, opt_level, march, str(cache_root(cache_dir)), simd)
     with _LOCK:
         if key in _CACHE:
             return _CACHE[key]
@@ -157,7 +161,7 @@ def compiled(
     origin = f"{chain_origin(chain, sig.entry, form)}, function {name}"
     library = build_functions([described], lib_name, origin, BuildOptions(level, march), cache_dir,
                               chain=chain_context(chain), title=f"{lib_name}: {name} over batches of frames",
-                              description=list(description))
+                              description=list(description), simd=simd)
     out = CompiledFunction(f, library, level, ops)
     with _LOCK:
         _CACHE[key] = out

@@ -34,6 +34,7 @@ from typing import Mapping, Optional, Sequence, Set, Union
 import casadi as ca
 
 from ..codegen.casadi_c import source_hash
+from ..codegen.function_lanes import function_lanes_source
 from ..codegen.library import CFunction, c_function, library_sources, library_units
 from ..codegen.names import check_identifier
 from .cache import build_library
@@ -51,13 +52,19 @@ def build_functions(
     chain: Optional[Mapping[str, object]] = None,
     title: str = "",
     description: Sequence[str] = (),
+    simd: bool = False,
 ) -> CompiledLibrary:
     """Emit ``functions`` as library ``name`` (``origin``, ``chain``, ``title``,
     ``description``: see :func:`gidsym.codegen.library.library_sources`), build it in the
-    cache and load it (a cached library that does not load is rebuilt once)."""
+    cache and load it (a cached library that does not load is rebuilt once). ``simd``: also
+    ``NAME_lanes.c`` (:mod:`gidsym.codegen.function_lanes`: each function over vectors of
+    frames where it can be printed so, bitwise the scalar drivers), which the threaded runner
+    then calls."""
     files = library_sources(functions, name, origin, chain=chain, title=title, description=description, split=True)
-    files, units = library_units(functions, name, origin, files)
-    manifest = functions_manifest(functions)
+    if simd:
+        files[f"{name}_lanes.c"] = function_lanes_source(functions, name, origin, chain=chain)
+    files, units = library_units(functions, name, origin, files, lanes=simd, model=False)
+    manifest = functions_manifest(functions, lanes=simd)
     return load_or_rebuild(lambda force: build_library(files, name, units, manifest, options, cache_dir, cc, force=force))
 
 
