@@ -1,0 +1,212 @@
+"""The compiled reduced kernels over SIMD lanes (gidsym.codegen.function_lanes, the default
+build of gidsym.compiled.derivatives.compiled): bitwise the scalar build (simd=False) for every
+kind, wrt group, frame count (tails that do not fill a vector), thread count, NaN frame and
+swing phase; the public functions (backend "c") equal the CasADi backend to 1e-12 relative."""
+
+import os
+import platform
+import re
+import subprocess
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+import pytest
+
+import gidsym
+from gidsym import CompilerError
+from gidsym.backends.batch import prepare
+from gidsym.codegen.function_lanes import function_lanes_source, lane_kernels
+from gidsym.codegen.library import c_function
+from gidsym.compiled import cache as c_cache
+from gidsym.compiled import derivatives as c_derivatives
+from gidsym.compiled.functions import build_functions
+from gidsym.compiled.toolchain import find_compiler
+from gidsym.derivatives.jacobians import columns
+from gidsym.derivatives.reduced import reduced_function
+from gidsym.reference.cases import batch_inputs, random_tree, smooth_motion
+
+try:
+    find_compiler()
+    HAVE_CC = True
+except CompilerError:  # pragma: no cover - CI has gcc
+    HAVE_CC = False
+
+pytestmark = pytest.mark.skipif(not HAVE_CC, reason="no C compiler (gcc or $CC) on this machine")
+
+X86 = platform.machine() in ("x86_64", "AMD64")
+
+
+@pytest.fixture(scope="module", autouse=True)
+def private_cache(tmp_path_factory):
+    """Build into a fresh cache: the test compiles, it does not reuse a user's libraries."""
+    old = os.environ.get(c_cache.ENV_CACHE_DIR)
+    os.environ[c_cache.ENV_CACHE_DIR] = str(tmp_path_factory.mktemp("gidsym-cache"))
+    yield
+    if old is None:
+        del os.environ[c_cache.ENV_CACHE_DIR]
+    else:
+        os.environ[c_cache.ENV_CACHE_DIR] = old
+
+
+def rel(a, b):
+    return np.max(np.abs(np.asarray(a) - np.asarray(b))) / np.max(np.abs(np.asarray(b)))
+
+
+CHAINS = {"lower_limb": gidsym.lower_limb, "tree7": lambda: random_tree(np.random.default_rng(7))}
+#: (kind, wrt, value): every kind on every group; jvp and vjp with and without W
+PLAN = [("jvp", "bsp", True), ("jvp", "kinematics", False), ("jvp", "loads", True), ("jvp", "gravity", False),
+        ("vjp", "bsp", False), ("vjp", "kinematics", True), ("vjp", "loads", False), ("vjp", "gravity", True),
+        ("value_and_gradient", "bsp", False), ("value_and_gradient", "kinematics", False),
+        ("value_and_gradient", "loads", False), ("value_and_gradient", "gravity", False)]
+
+
+def _swing(chain, inp, frames):
+    """Swing phase in ``frames`` for every load: cop NaN, grf = grm = 0 exactly."""
+    inp = {k: (np.array(v, dtype=float) if isinstance(v, np.ndarray) else v) for k, v in inp.items()}
+    for ld in chain.loads:
+        for k, val in (("cop", np.nan), ("grf", 0.0), ("grm", 0.0)):
+            inp[f"{k}_{ld}"][frames] = val
+    return inp
+
+
+@pytest.mark.parametrize("cname", list(CHAINS))
+def test_lanes_bitwise_equal_to_scalar(cname):
+    """Per kernel: the lanes build equals the scalar build bitwise (NaN positions included) for
+    T = 1, 3, 17, 1001 (T mod W frames in the scalar tail) with one thread and T = 2051 with two
+    (split at a multiple of the width); a NaN frame and a NaN seed reach only their own frame;
+    in swing-phase frames (cop NaN, grf = grm = 0, the cops NOT placed by Python) the lanes apply
+    the scalar drivers' rule (finite outputs, equal to the cops placed by prepare)."""
+    chain = CHAINS[cname]()
+    rng = np.random.default_rng(12)
+    cases = {}
+    for T in (1, 3, 17, 1001, 2051):
+        inp = batch_inputs(smooth_motion(chain, T, rng))
+        if T >= 17:
+            inp["p"][5, 1, 2] = np.nan  # frame 5, inside a vector of frames
+            inp = _swing(chain, inp, [8, 9, 13])
+        cases[T] = inp
+    for kind, wrt, value in PLAN:
+        f = reduced_function(chain, wrt, kind, value=value)
+        lanes = c_derivatives.compiled(f, chain)
+        scalar = c_derivatives.compiled(f, chain, simd=False)
+        assert scalar.library.lanes == 1
+        if X86:  # SSE2 is the x86-64 baseline: 2 frames a vector
+            assert lanes.library.lanes == 2
+        assert "gidsym_kernel_0(" in (lanes.folder / f"{f.name()}_c_lanes.c").read_text()
+        extra = f.name_in()[-1]
+        for T, inp in cases.items():
+            threads = 2 if T > 2048 else 1
+            seed = rng.normal(size=(T, f.size1_in(extra)))
+            if T >= 17:
+                seed[11, 0] = np.nan
+            batch = prepare(chain, inp, place_unloaded_cops=False)
+            a = lanes.run(batch, threads, extra={extra: seed})
+            assert lanes.library.last_threads == threads
+            b = scalar.run(batch, 1, extra={extra: seed})
+            assert set(a) == set(b) == set(f.name_out())
+            for k in a:
+                assert np.array_equal(a[k], b[k], equal_nan=True), (f.name(), T, k)
+            if T >= 17:  # NaN only in the frames of the NaN input (5) and the NaN seed (11)
+                rows = set().union(*[np.flatnonzero(np.isnan(a[k]).any(axis=1)) for k in a])
+                assert rows and rows <= {5, 11}, (f.name(), rows)
+                placed = lanes.run(prepare(chain, inp), 1, extra={extra: seed})  # cops placed in Python
+                for k in a:
+                    assert np.array_equal(a[k], placed[k], equal_nan=True), (f.name(), T, k)
+
+
+@pytest.mark.parametrize("cname", list(CHAINS))
+def test_public_functions_compiled_lanes_equal_casadi(cname):
+    """gidsym.jvp / vjp (with and without value) / value_and_gradient, backend "c" (the lanes
+    build) against backend "casadi" to 1e-12 relative, T = 17 (a tail of T mod W frames)."""
+    chain = CHAINS[cname]()
+    rng = np.random.default_rng(3)
+    T = 17
+    inp = batch_inputs(smooth_motion(chain, T, rng))
+    for kind, wrt, value in PLAN:
+        if kind == "value_and_gradient":
+            W_meas = rng.normal(size=(T, 6 * chain.n))
+            c = gidsym.value_and_gradient(chain, wrt, W_meas, backend="c", **inp)
+            ref = gidsym.value_and_gradient(chain, wrt, W_meas, **inp)
+            assert abs(c["value"] - ref["value"]) <= 1e-12 * abs(ref["value"])
+            assert rel(c["gradient"], ref["gradient"]) < 1e-12, wrt
+            continue
+        fn = gidsym.jvp if kind == "jvp" else gidsym.vjp
+        k = len(columns(chain, wrt, "quaternion")) if kind == "jvp" else 6 * chain.n
+        seed = rng.normal(size=(T, k))
+        c = fn(chain, wrt, seed, backend="c", value=value, **inp)
+        ref = fn(chain, wrt, seed, value=value, **inp)
+        out = "Jv" if kind == "jvp" else "JTr"
+        assert rel(c[out], ref[out]) < 1e-12, (kind, wrt)
+        assert ("W" in c) == value
+        if value:
+            assert rel(c["W"], ref["W"]) < 1e-12
+
+
+def test_march_native_lanes_equal_scalar():
+    """march="native" (4 frames a vector with AVX, 8 with AVX-512) equals the default scalar
+    build bitwise, on T = 1001 frames with a NaN frame."""
+    chain = gidsym.lower_limb()
+    rng = np.random.default_rng(5)
+    T = 1001
+    inp = batch_inputs(smooth_motion(chain, T, rng))
+    inp["q"][6, 0, 1] = np.nan
+    batch = prepare(chain, inp)
+    for kind, wrt in (("vjp", "kinematics"), ("value_and_gradient", "bsp")):
+        f = reduced_function(chain, wrt, kind, value=True)
+        native = c_derivatives.compiled(f, chain, march="native")
+        scalar = c_derivatives.compiled(f, chain, simd=False)
+        flags = re.findall(r"^flags\s*:(.*)$", Path("/proc/cpuinfo").read_text(), re.M) if X86 else []
+        if flags:
+            fl = set(flags[0].split())
+            assert native.library.lanes == (8 if "avx512f" in fl else 4 if "avx" in fl else 2)
+        extra = f.name_in()[-1]
+        seed = rng.normal(size=(T, f.size1_in(extra)))
+        a = native.run(batch, 1, extra={extra: seed})
+        b = scalar.run(batch, 1, extra={extra: seed})
+        for k in a:
+            assert np.array_equal(a[k], b[k], equal_nan=True), (f.name(), k)
+        assert np.isnan(a[f.name_out()[-1]][6]).any() and not np.isnan(np.delete(a[f.name_out()[-1]], 6, 0)).any()
+
+
+def test_unprintable_function_keeps_the_scalar_driver(rng):
+    """A function with an operation lane_code does not print (sin) keeps its scalar driver
+    (no kernel in NAME_lanes.c) and gives the scalar results; a printable one beside it in the
+    same library runs over lanes, bitwise its scalar build; a constant input is splatted."""
+    x, c = ca.SX.sym("x", 3), ca.SX.sym("c", 2)
+    g = ca.Function("g_sin", [x, c], [ca.sin(x) * c[0]], ["x", "c"], ["y"])
+    h = ca.Function("h_poly", [x, c], [ca.vertcat(x[0] * x[1] - c[1], x[2] / c[0] + x[0] ** 2)], ["x", "c"], ["y"])
+    fns = [c_function(g, {"x"}), c_function(h, {"x"})]
+    kernels = lane_kernels(fns)
+    assert kernels["g_sin"] is None and kernels["h_poly"] is not None
+    T = 13
+    X, C = rng.normal(size=(T, 3)), np.array([1.7, -0.3])
+    X[4, 1] = np.nan
+    libs = {simd: build_functions(fns, "lanesmix", "test", simd=simd) for simd in (True, False)}
+    src = (libs[True].built.folder / "lanesmix_lanes.c").read_text()
+    assert "gidsym_kernel_1(" in src and "gidsym_kernel_0(" not in src
+    for fname in ("g_sin", "h_poly"):
+        a = libs[True].call(fname, T, {"x": X, "c": C})["y"]
+        b = libs[False].call(fname, T, {"x": X, "c": C})["y"]
+        assert np.array_equal(a, b, equal_nan=True), fname
+        assert np.isnan(a[4]).any() and not np.isnan(np.delete(a, 4, 0)).any()
+    expect = np.stack([X[:, 0] * X[:, 1] - C[1], X[:, 2] / C[0] + X[:, 0] ** 2], axis=1)
+    assert rel(np.delete(libs[True].call("h_poly", T, {"x": X, "c": C})["y"], 4, 0), np.delete(expect, 4, 0)) < 1e-15
+
+
+def test_exported_names_carry_the_isa_suffix(tmp_path):
+    """Rendered with isa_suffix, the lanes source's only external definitions end with it (the
+    rest is static), and it compiles warning-free under -Wall -Wextra -Werror, with and without
+    AVX (-march=native)."""
+    chain = gidsym.lower_limb()
+    f = reduced_function(chain, "gravity", "jvp")
+    fn = c_function(f, [s for s in f.name_in() if s not in ("mass", "com", "inertia", "gravity")])
+    (tmp_path / "k_lanes.c").write_text(function_lanes_source([fn], "k", "test", isa_suffix="_avx2"))
+    cc = find_compiler()
+    for march in ([], ["-march=native"]):
+        obj = tmp_path / "k_lanes.o"
+        subprocess.run([*cc.command, "-std=c99", "-O1", "-Wall", "-Wextra", "-Werror", *march, "-c", "k_lanes.c",
+                        "-o", obj.name], cwd=tmp_path, check=True, capture_output=True, text=True)
+        nm = subprocess.run(["nm", "-g", "--defined-only", str(obj)], capture_output=True, text=True, check=True)
+        names = [line.split()[-1] for line in nm.stdout.splitlines() if line.strip()]
+        assert sorted(names) == sorted(["k_lanes_avx2", f"{f.name()}_batch_lanes_avx2"]), names
