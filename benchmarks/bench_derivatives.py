@@ -30,10 +30,14 @@ item 4, target ≤ 2× a plain evaluation per frame), per ``wrt`` group: ``jvp``
 kernel: ½‖W − W_meas‖² and Jᵀ (W − W_meas)), each as the compiled batch loop against the
 solver's plain kernel (as above, seeds preallocated per frame; the solver's default SIMD lanes
 of 2 frames a vector with SSE2, and the scalar whole-chain kernel, ``simd=False``, whose code
-generation the reduced kernels share) and as the CasADi virtual
+generation the reduced kernels share), both for the reduced kernels' default build (SIMD lanes,
+:mod:`gidsym.codegen.function_lanes`) and their scalar build (``simd=False``), with gcc's time
+of each build, and as the CasADi virtual
 machine against ``gidsym.backends.casadi_batch.evaluate`` (both from a validated batch, the
 VM's own chunked map; ``--vm-frames`` frames), each ratio from the two timed alternately
 (best of each: on a loaded machine both see the same load; the plain row gives the first pair).
+``--march native``: every build of ``--reduced`` with that ``-march`` (wider lanes: 4 frames a
+vector with AVX, 8 with AVX-512); ``--vm-frames 0`` skips the VM timing.
 """
 
 from __future__ import annotations
@@ -135,19 +139,23 @@ def best_interleaved(fns: Sequence[Callable[[], object]], rounds: int, min_secon
     return [min(t) for t in times]
 
 
-def run_reduced(n: int, T: int, T_vm: int, repeat: int, cache: str) -> List[Dict[str, object]]:
-    """Per group and kernel: compiled ns/frame with its ratios to the solver's plain kernel
-    (SIMD lanes, the default) and to the scalar plain kernel (``simd=False``: the code
-    generation of the reduced kernels), VM ns/frame with its ratio to the plain VM."""
+def run_reduced(n: int, T: int, T_vm: int, repeat: int, cache: str, march: Optional[str] = None
+                ) -> List[Dict[str, object]]:
+    """Per group and kernel: compiled ns/frame, over SIMD lanes (the default build,
+    :mod:`gidsym.codegen.function_lanes`) and scalar (``simd=False``), each with its ratios to
+    the solver's plain kernel (SIMD lanes, the default) and to the scalar plain kernel
+    (``simd=False``), all four timed alternately; gcc's time of both builds; VM ns/frame with
+    its ratio to the plain VM (``T_vm = 0``: not timed). ``march``: every build's ``-march``."""
     from gidsym.backends import casadi_batch
     from gidsym.derivatives import reduced as rd
 
     chain = chain_for(n)
     batch = tiled_batch(chain, T)
-    vm_batch = tiled_batch(chain, T_vm)
+    vm_batch = tiled_batch(chain, T_vm) if T_vm else None
     plain_runs = []
+    solver_lanes = gidsym.compile(chain, cache_dir=cache, march=march).lanes
     for simd in (True, False):
-        solver = gidsym.compile(chain, cache_dir=cache, simd=simd)
+        solver = gidsym.compile(chain, cache_dir=cache, simd=simd, march=march)
         names = [p.name for p in solver.library.ports(chain.name)[0]]
         plain_runs.append(kernel_runner(solver.library, chain.name, names, batch, T))
 
@@ -160,24 +168,33 @@ def run_reduced(n: int, T: int, T_vm: int, repeat: int, cache: str) -> List[Dict
         k = len(dv.columns(chain, group))
         for label, kind, value in REDUCED:
             f = rd.reduced_function(chain, group, kind, value=value)
-            comp = c_derivatives.compiled(f, chain, rd.reduced_description(chain, dv.columns(chain, group), kind,
-                                                                           "quaternion", "lean"), cache_dir=cache)
+            desc = rd.reduced_description(chain, dv.columns(chain, group), kind, "quaternion", "lean")
+            comps = [c_derivatives.compiled(f, chain, desc, cache_dir=cache, simd=simd, march=march)
+                     for simd in (True, False)]
             width = k if kind == "jvp" else 6 * n
             seed = np.ascontiguousarray(rng.normal(size=(T, width)))
             names = list(f.name_in())[:-1]
             ins = [np.ascontiguousarray(a[:T]) for a in slot_arrays(names, batch)] + [seed]
-            outs = [np.empty((T, p.nnz)) for p in comp.library.ports(comp.name)[1]]
-            ps, pn, kc = best_interleaved(plain_runs + [lambda: comp.library.call_arrays(comp.name, T, ins, outs, 1)],
-                                          repeat, 0.6)
-            vm_seed = np.ascontiguousarray(rng.normal(size=(T_vm, width)))
-            pv, kv = best_interleaved([plain_vm_run, lambda: rd._run(f, vm_batch, vm_seed, "casadi", 1, (), "lean")],
-                                      max(2, repeat // 2), 0.6)
+            runs = []
+            for comp in comps:
+                outs = [np.empty((T, p.nnz)) for p in comp.library.ports(comp.name)[1]]
+                runs.append(lambda comp=comp, outs=outs: comp.library.call_arrays(comp.name, T, ins, outs, 1))
+            ps, pn, ks, kn = best_interleaved(plain_runs + runs, repeat, 0.6)
+            pv = kv = float("nan")
+            if vm_batch is not None:
+                vm_seed = np.ascontiguousarray(rng.normal(size=(T_vm, width)))
+                pv, kv = best_interleaved([plain_vm_run, lambda: rd._run(f, vm_batch, vm_seed, "casadi", 1, (), "lean")],
+                                          max(2, repeat // 2), 0.6)
             if not rows:
-                rows.append({"n": n, "group": "-", "kernel": "plain (SIMD; scalar)",
-                             "ops": gidsym.build(chain).operation_count(),
-                             "c": (ps / T * 1e9, 1.0, pn / ps), "vm": (pv / T_vm * 1e9, 1.0)})
-            rows.append({"n": n, "group": group, "kernel": label, "ops": comp.operations,
-                         "c": (kc / T * 1e9, kc / ps, kc / pn), "vm": (kv / T_vm * 1e9, kv / pv)})
+                rows.append({"n": n, "group": "-", "kernel": f"plain (SIMD {solver_lanes}; scalar)",
+                             "ops": gidsym.build(chain).operation_count(), "build": (float("nan"), float("nan")),
+                             "simd": (ps / T * 1e9, 1.0, ps / pn), "c": (pn / T * 1e9, pn / ps, 1.0),
+                             "vm": (pv / T_vm * 1e9 if T_vm else pv, 1.0)})
+            rows.append({"n": n, "group": group, "kernel": label, "ops": comps[0].operations,
+                         "build": (comps[0].library.built.manifest.get("build_seconds", float("nan")),
+                                   comps[1].library.built.manifest.get("build_seconds", float("nan"))),
+                         "simd": (ks / T * 1e9, ks / ps, ks / pn), "c": (kn / T * 1e9, kn / ps, kn / pn),
+                         "vm": (kv / T_vm * 1e9 if T_vm else kv, kv / pv)})
     return rows
 
 
@@ -187,15 +204,18 @@ def main_reduced(args: argparse.Namespace) -> None:
     T = args.frames[0]
     print(f"# gidsym reduced kernels benchmark: CasADi {gidsym.CASADI_VERSION}, gcc, {platform.machine()}, "
           f"{os.cpu_count()} cores, 1 thread; ns per frame (× plain, same run); compiled T = {T}, "
-          f"VM T = {args.vm_frames}")
-    print("| n | wrt | kernel | operations | compiled ns (× SIMD plain, × scalar plain) | CasADi VM ns (× plain) |")
-    print("|---|---|---|---|---|---|")
+          f"VM T = {args.vm_frames}, march {args.march}; load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+    print("| n | wrt | kernel | operations | compiled SIMD ns (× SIMD plain, × scalar plain) | "
+          "compiled scalar ns (× SIMD plain, × scalar plain) | gcc s (SIMD, scalar) | CasADi VM ns (× plain) |")
+    print("|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory(prefix="gidsym-bench-") as cache:
         for n in args.segments:
-            for r in run_reduced(n, T, args.vm_frames, args.repeat, cache):
-                c, vm = r["c"], r["vm"]
-                print(f"| {r['n']} | {r['group']} | {r['kernel']} | {r['ops']} | "
-                      f"{c[0]:.0f} ({c[1]:.2f}×, {c[2]:.2f}×) | {vm[0]:.0f} ({vm[1]:.2f}×) |", flush=True)  # type: ignore[index]
+            for r in run_reduced(n, T, args.vm_frames, args.repeat, cache, args.march):
+                s, c, b, vm = r["simd"], r["c"], r["build"], r["vm"]
+                print(f"| {r['n']} | {r['group']} | {r['kernel']} | {r['ops']} | "  # type: ignore[index]
+                      f"{s[0]:.0f} ({s[1]:.2f}×, {s[2]:.2f}×) | {c[0]:.0f} ({c[1]:.2f}×, {c[2]:.2f}×) | "  # type: ignore[index]
+                      f"{b[0]:.1f}, {b[1]:.1f} | {vm[0]:.0f} ({vm[1]:.2f}×) |", flush=True)  # type: ignore[index]
+    print(f"# load average at the end {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
 
 def main(argv: Optional[List[str]] = None) -> None:
@@ -205,7 +225,8 @@ def main(argv: Optional[List[str]] = None) -> None:
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--max-output-mb", type=float, default=400.0)
     ap.add_argument("--reduced", action="store_true", help="the reduced kernels (jvp, vjp, value_and_gradient)")
-    ap.add_argument("--vm-frames", type=int, default=2000, help="--reduced: frames of the CasADi VM timing")
+    ap.add_argument("--vm-frames", type=int, default=2000, help="--reduced: frames of the CasADi VM timing (0: none)")
+    ap.add_argument("--march", default=None, help="--reduced: gcc -march of every build (e.g. native)")
     args = ap.parse_args(argv)
     if args.reduced:
         return main_reduced(args)
