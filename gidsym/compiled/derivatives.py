@@ -9,6 +9,13 @@ passed to :meth:`CompiledFunction.run` as ``extra``); every output is written as
 non-zeros per frame (CasADi's compressed-column order), the layout the generated header
 describes with the slot tables and the column names.
 
+SIMD (``simd=True``, the default): the library also holds ``NAME_lanes.c``
+(:mod:`gidsym.codegen.function_lanes`), the function printed over vectors of frames (2 with
+SSE2, 4 with AVX or 8 with AVX-512 under ``march="native"``), which the threaded runner calls;
+bitwise the scalar code (``simd=False``), and a function it cannot print keeps the scalar code.
+The lanes unit is built at the same ``-O`` level (its gcc time is about the scalar unit's, and
+the two compile in parallel: benchmarks/bench_derivatives.py ``--reduced`` prints both).
+
 Optimisation level by function size (:func:`opt_level_for`): gcc's time on one straight-line
 function grows faster than linearly with its length, while ``-O1`` code runs nearly as fast as
 ``-O3`` code (docs/codegen.md). Hence ``-O3`` up to 15,000 operations, ``-O2`` up to 30,000,

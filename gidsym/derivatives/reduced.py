@@ -40,7 +40,8 @@ no frame left, value and gradient are NaN).
 
 ``backend``: ``"casadi"`` (the virtual machine, frames in chunks of
 :data:`gidsym.backends.casadi_batch.CHUNK_FRAMES`) or ``"c"`` (the same function compiled by
-:mod:`gidsym.compiled.derivatives`, ``threads`` threads; scalar code, no SIMD lanes).
+:mod:`gidsym.compiled.derivatives`, ``threads`` threads; vectors of frames, SIMD lanes of 2
+frames with SSE2, :mod:`gidsym.codegen.function_lanes`, bitwise the scalar compiled code).
 
 Cost per frame (benchmarks/RESULTS.md, "Reduced kernels"): for BSPs, loads and gravity at most
 about 2× a plain evaluation (CasADi against CasADi, compiled against the scalar compiled
