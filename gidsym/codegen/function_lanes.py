@@ -15,9 +15,13 @@ SSE2 or NEON, 4 with AVX, 8 with AVX-512, see :mod:`gidsym.codegen.simd`) go thr
 ``NAME_lanes()``, so every frame is evaluated by the same code whatever the thread count.
 
 One vector of ``W`` frames at a time (a tile of one vector, in a buffer of one block of the
-blocked layout that stays in L1): each per-frame input is transposed into lanes (``W × W``
-register transposes, ``gidsym_to_lanes`` of ``_lanes_prelude.j2``) beside the constants,
-splatted once per call; the swing-phase rule of ``F_batch`` is applied lane by lane (a
+blocked layout that stays in L1): each per-frame input the kernel reads is transposed into
+lanes (``W × W`` register transposes, ``gidsym_to_lanes`` of ``_lanes_prelude.j2``; an input
+of which the kernel reads at most :data:`PICK_FRACTION` of the values: those values copied
+lane by lane) beside the constants it reads, splatted once per call (a kernel of the loads
+reads a few of the model's inputs, and of ``p`` the loaded segments' only: the rest is not
+copied); the inputs and outputs of the frames ``GIDSYM_AHEAD`` vectors ahead are prefetched
+while the kernel runs (the transposes read and write in bursts); the swing-phase rule of ``F_batch`` is applied lane by lane (a
 load's cop with a NaN and grf = grm = 0 exactly is the loaded segment's proximal point); the
 kernel reads that block and writes one block of outputs, transposed back into the frame-major
 arrays. Lanes are independent: a NaN in one frame reaches only that frame's outputs, and the
@@ -35,7 +39,10 @@ Text only: nothing here writes files or compiles.
 
 from __future__ import annotations
 
-from typing import Dict, List, Mapping, Optional, Sequence
+from dataclasses import dataclass
+from typing import Dict, FrozenSet, List, Mapping, Optional, Sequence, Set, Tuple
+
+import casadi as ca
 
 from .casadi_c import CASADI_INT, CASADI_REAL
 from .library import CFunction, _unloaded
@@ -43,18 +50,52 @@ from .simd import lane_code, transpose_code
 from .templates import render
 
 
-def lane_kernels(functions: Sequence[CFunction]) -> Dict[str, Optional[str]]:
-    """``{function name: C of its kernel over lanes, or None}`` (None: :func:`lane_code`
-    raised ``NotImplementedError``, the function keeps its scalar driver). Kernel ``k`` of the
-    list is ``static void gidsym_kernel_k(a, r)``, over ``gidsym_va`` (vectors that may alias the
+@dataclass(frozen=True)
+class LaneKernel:
+    """One function's kernel over lanes: its C (``static void gidsym_kernel_k(a, r)``) and the
+    inputs its algorithm reads (the driver transposes only those, and splats only those)."""
+
+    code: str
+    inputs_read: FrozenSet[int]
+    #: per input read, the indices of the values (nonzeros) its algorithm reads, sorted
+    values_read: Mapping[int, Tuple[int, ...]]
+
+
+def lane_kernels(functions: Sequence[CFunction]) -> Dict[str, Optional[LaneKernel]]:
+    """``{function name: its kernel over lanes, or None}`` (None: :func:`lane_code` raised
+    ``NotImplementedError``, the function keeps its scalar driver). Kernel ``k`` of the list is
+    ``static void gidsym_kernel_k(a, r)``, over ``gidsym_va`` (vectors that may alias the
     ``double`` buffers the driver transposes into)."""
-    out: Dict[str, Optional[str]] = {}
+    out: Dict[str, Optional[LaneKernel]] = {}
     for k, fn in enumerate(functions):
+        f = fn.function
         try:
-            out[fn.name] = lane_code(fn.function, f"gidsym_kernel_{k}", "gidsym_va")
+            code = lane_code(f, f"gidsym_kernel_{k}", "gidsym_va")
         except NotImplementedError:
             out[fn.name] = None
+            continue
+        values: Dict[int, Set[int]] = {}
+        for i in range(f.n_instructions()):
+            if f.instruction_id(i) == ca.OP_INPUT:
+                j, nz = f.instruction_input(i)[:2]
+                values.setdefault(j, set()).add(nz)
+        out[fn.name] = LaneKernel(code, frozenset(values), {j: tuple(sorted(v)) for j, v in values.items()})
     return out
+
+
+#: a per-frame input of which the kernel reads at most this fraction of the values has those
+#: values copied lane by lane (the others left unset); a larger fraction: the whole input
+#: transposed (W x W register transposes)
+PICK_FRACTION = 0.5
+
+
+def _pick(values: Optional[Set[int]], size: int) -> Optional[Tuple[int, ...]]:
+    """The ``values`` of an input of ``size`` values per frame that the driver copies one by
+    one (sorted), or None: the whole input transposed (more than :data:`PICK_FRACTION` of its
+    values read), or nothing (none read)."""
+    if not values or len(values) > PICK_FRACTION * size:
+        return None
+    return tuple(sorted(values))
 
 
 def _offsets(sizes: Sequence[int]) -> List[int]:
@@ -78,21 +119,32 @@ def function_lanes_source(
     for k, fn in enumerate(functions):
         in_sizes = [p.nnz for p in fn.inputs]
         out_sizes = [p.nnz for p in fn.outputs]
+        kernel = kernels[fn.name]
+        read = set(kernel.inputs_read) if kernel else set()
+        # the swing-phase rule of a load whose cop the kernel reads reads its grf, grm and p
+        unloaded = [u for u in _unloaded(fn, chain) if u["cop"] in read]
+        needed: Dict[int, Set[int]] = {i: set(v) for i, v in kernel.values_read.items()} if kernel else {}
+        for u in unloaded:  # the rule reads cop, grf, grm and the loaded segment's p
+            for key in ("cop", "grf", "grm"):
+                needed.setdefault(int(u[key]), set()).update(range(3))  # type: ignore[call-overload]
+            needed.setdefault(int(u["p"]), set()).update(3 * int(u["segment"]) + e for e in range(3))  # type: ignore[call-overload]
+        read = set(needed)
         fns.append({
             "name": fn.name,
-            "kernel": kernels[fn.name],
+            "kernel": kernel.code if kernel else None,
             "index": k,
             "n_in": len(fn.inputs),
             "n_out": len(fn.outputs),
             # one block of the blocked layout: every input's values, then (r) every output's,
             # value e of input i in lane l at buf[(off_in[i] + e) * W + l]
-            "inputs": [{"index": i, "name": p.name, "size": p.nnz, "offset": o, "per_frame": p.per_frame}
+            "inputs": [{"index": i, "name": p.name, "size": p.nnz, "offset": o, "per_frame": p.per_frame,
+                        "read": i in read, "pick": _pick(needed.get(i), p.nnz)}
                        for i, (p, o) in enumerate(zip(fn.inputs, _offsets(in_sizes)))],
             "outputs": [{"index": j, "name": p.name, "size": p.nnz, "offset": o}
                         for j, (p, o) in enumerate(zip(fn.outputs, _offsets(out_sizes)))],
             "in_size": max(1, sum(in_sizes)),
             "out_size": max(1, sum(out_sizes)),
-            "unloaded": _unloaded(fn, chain),
+            "unloaded": unloaded,
         })
     return render(
         "function_lanes.c.j2",

@@ -172,26 +172,32 @@ def test_march_native_lanes_equal_scalar():
 def test_unprintable_function_keeps_the_scalar_driver(rng):
     """A function with an operation lane_code does not print (sin) keeps its scalar driver
     (no kernel in NAME_lanes.c) and gives the scalar results; a printable one beside it in the
-    same library runs over lanes, bitwise its scalar build; a constant input is splatted."""
-    x, c = ca.SX.sym("x", 3), ca.SX.sym("c", 2)
+    same library runs over lanes, bitwise its scalar build and the numpy values to 1e-15: a
+    constant input splatted, an input of which it reads 1 value of 6 copied value by value (a
+    NaN in a value it does not read changes nothing, as in the scalar code)."""
+    x, c, z = ca.SX.sym("x", 3), ca.SX.sym("c", 2), ca.SX.sym("z", 6)
     g = ca.Function("g_sin", [x, c], [ca.sin(x) * c[0]], ["x", "c"], ["y"])
-    h = ca.Function("h_poly", [x, c], [ca.vertcat(x[0] * x[1] - c[1], x[2] / c[0] + x[0] ** 2)], ["x", "c"], ["y"])
-    fns = [c_function(g, {"x"}), c_function(h, {"x"})]
+    h = ca.Function("h_poly", [x, c, z], [ca.vertcat(x[0] * x[1] - c[1], x[2] / c[0] + x[0] ** 2 * z[4])],
+                    ["x", "c", "z"], ["y"])
+    fns = [c_function(g, {"x"}), c_function(h, {"x", "z"})]
     kernels = lane_kernels(fns)
     assert kernels["g_sin"] is None and kernels["h_poly"] is not None
+    assert kernels["h_poly"].values_read[2] == (4,)
     T = 13
-    X, C = rng.normal(size=(T, 3)), np.array([1.7, -0.3])
+    X, C, Z = rng.normal(size=(T, 3)), np.array([1.7, -0.3]), rng.normal(size=(T, 6))
     X[4, 1] = np.nan
+    Z[9, 0] = np.nan  # not read
     libs = {simd: build_functions(fns, "lanesmix", "test", simd=simd) for simd in (True, False)}
     src = (libs[True].built.folder / "lanesmix_lanes.c").read_text()
-    assert "gidsym_kernel_1(" in src and "gidsym_kernel_0(" not in src
+    assert "gidsym_kernel_1(" in src and "gidsym_kernel_0(" not in src and "gidsym_pick_1_2[1] = {4}" in src
+    args = {"g_sin": {"x": X, "c": C}, "h_poly": {"x": X, "c": C, "z": Z}}
     for fname in ("g_sin", "h_poly"):
-        a = libs[True].call(fname, T, {"x": X, "c": C})["y"]
-        b = libs[False].call(fname, T, {"x": X, "c": C})["y"]
+        a = libs[True].call(fname, T, args[fname])["y"]
+        b = libs[False].call(fname, T, args[fname])["y"]
         assert np.array_equal(a, b, equal_nan=True), fname
         assert np.isnan(a[4]).any() and not np.isnan(np.delete(a, 4, 0)).any()
-    expect = np.stack([X[:, 0] * X[:, 1] - C[1], X[:, 2] / C[0] + X[:, 0] ** 2], axis=1)
-    assert rel(np.delete(libs[True].call("h_poly", T, {"x": X, "c": C})["y"], 4, 0), np.delete(expect, 4, 0)) < 1e-15
+    expect = np.stack([X[:, 0] * X[:, 1] - C[1], X[:, 2] / C[0] + X[:, 0] ** 2 * Z[:, 4]], axis=1)
+    assert rel(np.delete(libs[True].call("h_poly", T, args["h_poly"])["y"], 4, 0), np.delete(expect, 4, 0)) < 1e-15
 
 
 def test_exported_names_carry_the_isa_suffix(tmp_path):
