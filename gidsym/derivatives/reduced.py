@@ -47,7 +47,9 @@ Cost per frame (benchmarks/RESULTS.md, "Reduced kernels"): for BSPs, loads and g
 about 2× a plain evaluation (CasADi against CasADi, compiled against the scalar compiled
 model; less than 1× for ``J v`` / ``Jᵀ r`` of loads and gravity, in which the wrench is
 linear); for kinematics about 2.4× the model's operations (the quaternion direction through
-``R(q)``, ω and α), measured 1.7-2.8× (CasADi) and 2.2-4× (compiled, scalar).
+``R(q)``, ω and α), measured 1.7-2.8× (CasADi) and 2.2-4× (compiled, scalar). Compiled over
+SIMD lanes (the default, 2 frames a vector with SSE2) against the solver's SIMD kernel:
+1.2-2× (BSPs), 2.4-3.1× (kinematics), 0.2-1.5× (loads, gravity), n = 3 and 15.
 """
 
 from __future__ import annotations
