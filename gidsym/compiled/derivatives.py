@@ -9,6 +9,13 @@ passed to :meth:`CompiledFunction.run` as ``extra``); every output is written as
 non-zeros per frame (CasADi's compressed-column order), the layout the generated header
 describes with the slot tables and the column names.
 
+SIMD (``simd=True``, the default): the library also holds ``NAME_lanes.c``
+(:mod:`gidsym.codegen.function_lanes`), the function printed over vectors of frames (2 with
+SSE2, 4 with AVX or 8 with AVX-512 under ``march="native"``), which the threaded runner calls;
+bitwise the scalar code (``simd=False``), and a function it cannot print keeps the scalar code.
+The lanes unit is built at the same ``-O`` level (its gcc time is about the scalar unit's, and
+the two compile in parallel: benchmarks/bench_derivatives.py ``--reduced`` prints both).
+
 Optimisation level by function size (:func:`opt_level_for`): gcc's time on one straight-line
 function grows faster than linearly with its length, while ``-O1`` code runs nearly as fast as
 ``-O3`` code (docs/codegen.md). Hence ``-O3`` up to 15,000 operations, ``-O2`` up to 30,000,
@@ -131,10 +138,14 @@ def compiled(
     opt_level: Optional[int] = None,
     march: Optional[str] = None,
     cache_dir: Union[str, Path, None] = None,
+    simd: bool = True,
 ) -> CompiledFunction:
     """``f`` (a per-frame function on the chain's model slots) compiled, built once per
-    process and options (the disk cache of :mod:`gidsym.compiled.cache` spans processes)."""
-    key = (_hash(f), chain, tuple(description), form, opt_level, march, str(cache_root(cache_dir)))
+    process and options (the disk cache of :mod:`gidsym.compiled.cache` spans processes).
+    ``simd``: evaluate vectors of frames where the compiler and CPU allow
+    (:mod:`gidsym.codegen.function_lanes`: bitwise the scalar code; a function it cannot print
+    keeps the scalar code); False: the scalar code only, one frame per call."""
+    key = (_hash(f), chain, tuple(description), form, opt_level, march, str(cache_root(cache_dir)), simd)
     with _LOCK:
         if key in _CACHE:
             return _CACHE[key]
@@ -157,7 +168,7 @@ def compiled(
     origin = f"{chain_origin(chain, sig.entry, form)}, function {name}"
     library = build_functions([described], lib_name, origin, BuildOptions(level, march), cache_dir,
                               chain=chain_context(chain), title=f"{lib_name}: {name} over batches of frames",
-                              description=list(description))
+                              description=list(description), simd=simd)
     out = CompiledFunction(f, library, level, ops)
     with _LOCK:
         _CACHE[key] = out

@@ -40,13 +40,16 @@ no frame left, value and gradient are NaN).
 
 ``backend``: ``"casadi"`` (the virtual machine, frames in chunks of
 :data:`gidsym.backends.casadi_batch.CHUNK_FRAMES`) or ``"c"`` (the same function compiled by
-:mod:`gidsym.compiled.derivatives`, ``threads`` threads; scalar code, no SIMD lanes).
+:mod:`gidsym.compiled.derivatives`, ``threads`` threads; vectors of frames, SIMD lanes of 2
+frames with SSE2, :mod:`gidsym.codegen.function_lanes`, bitwise the scalar compiled code).
 
 Cost per frame (benchmarks/RESULTS.md, "Reduced kernels"): for BSPs, loads and gravity at most
 about 2× a plain evaluation (CasADi against CasADi, compiled against the scalar compiled
 model; less than 1× for ``J v`` / ``Jᵀ r`` of loads and gravity, in which the wrench is
 linear); for kinematics about 2.4× the model's operations (the quaternion direction through
-``R(q)``, ω and α), measured 1.7-2.8× (CasADi) and 2.2-4× (compiled, scalar).
+``R(q)``, ω and α), measured 1.7-2.8× (CasADi) and 2.2-4× (compiled, scalar). Compiled over
+SIMD lanes (the default, 2 frames a vector with SSE2) against the solver's SIMD kernel:
+1.2-2× (BSPs), 2.4-3.1× (kinematics), 0.2-1.5× (loads, gravity), n = 3 and 15.
 """
 
 from __future__ import annotations
