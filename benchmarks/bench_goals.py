@@ -148,10 +148,12 @@ def single_rows(repeat: int, calls: int) -> List[Row]:
 
 
 def _first_and_warm(fn: Callable[[], object], repeat: int) -> Tuple[float, float]:
+    """The first call and the best warm one: of at least 20 (or ``repeat``) calls and 0.2 s (a
+    few milliseconds each: the best of 3 moved by 30 % between runs on the shared machine)."""
     t0 = time.perf_counter()
     fn()
     first = time.perf_counter() - t0
-    return first, best(fn, repeat)
+    return first, best(fn, max(repeat, 20), min_seconds=0.2)
 
 
 def trial_rows(data: Optional[Path], repeat: int) -> List[Row]:
