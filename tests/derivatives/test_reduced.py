@@ -156,7 +156,7 @@ def test_kernel_functions_are_named_and_chunked(rng, monkeypatch):
     the result of one call."""
     chain = gidsym.lower_limb()
     f = rd.reduced_function(chain, ["bsp", "gravity"], "vjp", value=True)
-    assert f.name() == "lower_limb_vjp_W_bsp_gravity" and f.name_out() == ["W", "JTr"]
+    assert f.name() == "lower_limb_vjp_W_bsp_gravity" and f.name_out() == ["JTr", "W"]  # the derivative first (fewer live values)
     assert f.name_in()[-1] == "r" and f.size_out("JTr") == (33, 1)
     g = rd.reduced_function(chain, "kinematics", "value_and_gradient")
     assert g.name() == "lower_limb_vgrad_kinematics" and g.name_out() == ["value", "gradient"]
