@@ -148,8 +148,10 @@ def _probe_tuple() -> Optional[Tuple[int, int]]:
     """Byte offsets of (size, items) in a tuple object (CPython's ``PyTupleObject``), checked;
     None when they do not read back."""
     word = ctypes.sizeof(ctypes.c_void_p)
+    # the items at tuple.__basicsize__, not necessarily right after the size (CPython 3.14
+    # caches the hash between them): checked by reading them back below
     size_off, items_off = object.__basicsize__, tuple.__basicsize__
-    if tuple.__itemsize__ != word or items_off != size_off + word:
+    if tuple.__itemsize__ != word or items_off < size_off + word:
         return None
     try:
         for t in ((1.0, "a", None), tuple(range(300, 309)), (np.zeros(2),)):
@@ -275,10 +277,14 @@ class CallSpec:
                 return None
         T = q.shape[0]
         n = self.n
-        F, M = np.empty((T, n, 3)), np.empty((T, n, 3))
         th = threads if threads < 1 << 16 else 1 << 16
+        try:  # q's T, not yet checked (a broadcast view may claim any number of frames)
+            F, M = np.empty((T, n, 3)), np.empty((T, n, 3))
+            if scs:
+                Fs, Ms = np.empty((T, n, 3)), np.empty((T, n, 3))
+        except MemoryError:
+            return None  # the validating path names the input (or runs out of memory itself)
         if scs:
-            Fs, Ms = np.empty((T, n, 3)), np.empty((T, n, 3))
             r = c(self._address[True], th, QUAT_NORM_TOL, vals, (g, F, M, Fs, Ms))
         else:
             r = c(self._address[False], th, QUAT_NORM_TOL, vals, (g, F, M))
@@ -373,7 +379,7 @@ def run(solver: "Solver", T: int, ptrs: List[int], q: np.ndarray, threads: int, 
     spec = solver._spec
     assert spec is not None
     n = spec.n
-    names = _NAMES[scs]
+    names = _NAMES[bool(scs)]
     outs = [np.empty((T, n, 3)) for _ in names]
     off = _OFFSET
     if off is not None:

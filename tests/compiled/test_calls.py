@@ -248,3 +248,50 @@ def test_a_huge_thread_count_is_an_upper_bound_on_every_path(setup):
         out = {"F": np.empty_like(ref["F"])}
         for res in (solver(threads=th, **inp), solver(threads=th, out=out, **inp), solver.bind(threads=th, **inp)()):
             assert np.array_equal(res["F"], ref["F"]) and np.array_equal(res["M"], ref["M"]), th
+
+
+def test_a_view_claiming_many_frames_gets_the_validating_error(setup):
+    """A broadcast view of one frame may claim 2**44 frames at no memory: the C object path
+    must not allocate outputs for that many frames before its checks (a MemoryError there
+    hid the batch interface's error naming the mismatched input)."""
+    chain, solver, inp = setup
+    one = {k: v if k == "gravity" else v[:1] for k, v in inp.items()}
+    huge = np.broadcast_to(one["q"], (2**44, chain.n, 4))  # outputs of this T: > the 64-bit address space
+    assert solver._calls().call(dict(one, q=huge), 1, False) is None
+    for scs in (False, True):
+        with pytest.raises(InputError, match=rf"input 'q' has {2**44} frames, 'p' has 1"):
+            solver(scs=scs, **dict(one, q=huge))
+
+
+def test_a_truthy_scs_on_the_python_fast_path(setup):
+    """``scs`` is taken for its truth value on every path: arrays of a float64 dtype that is
+    not numpy's own descriptor object (here with metadata) step aside from the C object path
+    to the Python fast path, which looked ``scs`` up as a dict key (KeyError for 2)."""
+    chain, solver, inp = setup
+    f8 = np.dtype(np.float64, metadata={"unit": "m"})
+    meta = {k: v if k == "gravity" else v.astype(f8) for k, v in inp.items()}
+    spec = solver._calls()
+    assert meta["p"].dtype is not np.dtype(np.float64)
+    assert spec.call(meta, 1, True) is None and spec.ready(meta) is not None
+    ref = solver(scs=True, **inp)
+    for scs in (2, np.True_, "yes"):
+        out = solver(scs=scs, **meta)
+        assert sorted(out) == sorted(ref) and all(np.array_equal(out[k], ref[k]) for k in ref), scs
+
+
+@pytest.mark.xfail(strict=True, reason="known: the C quaternion check compares |q|^2 with (1 +- tol)^2, "
+                   "numpy |(|q| - 1)| with tol; a quaternion at the boundary passes in C (notes/wt-review.md)")
+def test_a_quaternion_at_the_tolerance_boundary_is_refused_as_numpy_refuses_it(setup):
+    """q = (1 - tol, 0, 0, 0), e.g. 0.999999 written with 6 decimals: gidsym.evaluate(numpy)
+    refuses it (|0.999999 - 1| is 1.00000000003e-06 > 1e-06 in doubles); the compiled solver
+    must too (the C check is a filter, the message the batch interface's)."""
+    from gidsym.backends.batch import QUAT_NORM_TOL
+
+    chain, solver, inp = setup
+    one = {k: v if k == "gravity" else v[:1].copy() for k, v in inp.items()}
+    one["q"][0, 1] = (1.0 - QUAT_NORM_TOL, 0.0, 0.0, 0.0)
+    with pytest.raises(InputError) as np_err:
+        gidsym.evaluate(chain, "numpy", **one)
+    with pytest.raises(InputError) as c_err:
+        solver(**one)
+    assert str(c_err.value) == str(np_err.value)
