@@ -279,12 +279,11 @@ def test_a_truthy_scs_on_the_python_fast_path(setup):
         assert sorted(out) == sorted(ref) and all(np.array_equal(out[k], ref[k]) for k in ref), scs
 
 
-@pytest.mark.xfail(strict=True, reason="known: the C quaternion check compares |q|^2 with (1 +- tol)^2, "
-                   "numpy |(|q| - 1)| with tol; a quaternion at the boundary passes in C (notes/wt-review.md)")
 def test_a_quaternion_at_the_tolerance_boundary_is_refused_as_numpy_refuses_it(setup):
     """q = (1 - tol, 0, 0, 0), e.g. 0.999999 written with 6 decimals: gidsym.evaluate(numpy)
     refuses it (|0.999999 - 1| is 1.00000000003e-06 > 1e-06 in doubles); the compiled solver
-    must too (the C check is a filter, the message the batch interface's)."""
+    must too: the C check compared |q|^2 with (1 +- tol)^2, which let it pass, on every path of
+    the solver (plain call, bound call, validating path) and in ``library.call``."""
     from gidsym.backends.batch import QUAT_NORM_TOL
 
     chain, solver, inp = setup
@@ -295,3 +294,20 @@ def test_a_quaternion_at_the_tolerance_boundary_is_refused_as_numpy_refuses_it(s
     with pytest.raises(InputError) as c_err:
         solver(**one)
     assert str(c_err.value) == str(np_err.value)
+    with pytest.raises(InputError, match="frame 0: quaternion norm 0.999999"):
+        solver.bind(**one)()
+    with pytest.raises(InputError, match="frame 0: quaternion norm 0.999999"):
+        solver(**{k: v.tolist() if k == "p" else v for k, v in one.items()})  # the validating path
+    # library.call: the C test itself names the frame (no numpy check after it)
+    lib = solver.library
+    ins = {s.name: np.ascontiguousarray(b) for s, b in zip(solver.signature.inputs, _slots(solver, one))}
+    with pytest.raises(InputError, match=r"frame 0: a quaternion is not of unit norm .*; 1 such"):
+        lib.call(solver.name, 1, ins, unit_quaternions="q")
+    ins["q"] = ins["q"] / np.linalg.norm(ins["q"].reshape(-1, 4), axis=-1).repeat(4).reshape(ins["q"].shape)
+    lib.call(solver.name, 1, ins, unit_quaternions="q")  # unit norm: no error
+
+
+def _slots(solver, arrays):
+    """The function's inputs in slot order (CasADi's column-major values per frame)."""
+    batch = prepare(solver.chain, arrays, entry=solver.entry, check_quaternions=False)
+    return [batch.slot(s.name) for s in solver.signature.inputs]
