@@ -1,6 +1,5 @@
 """Compiled derivatives (backend "c") against CasADi's virtual machine, and their header."""
 
-import os
 
 import numpy as np
 import pytest
@@ -9,7 +8,6 @@ import gidsym
 from gidsym.reference.cases import batch_inputs, random_tree, smooth_motion
 from gidsym import CompilerError
 from gidsym.derivatives import jacobians as dv
-from gidsym.compiled import cache as c_cache
 from gidsym.compiled.toolchain import find_compiler
 from gidsym.compiled import derivatives as c_derivatives
 from gidsym.codegen import casadi_c
@@ -20,19 +18,8 @@ try:
 except CompilerError:  # pragma: no cover - CI has gcc
     HAVE_CC = False
 
-pytestmark = pytest.mark.skipif(not HAVE_CC, reason="no C compiler (gcc or $CC) on this machine")
-
-
-@pytest.fixture(scope="module", autouse=True)
-def private_cache(tmp_path_factory):
-    """Build into a fresh cache: the test compiles, it does not reuse a user's libraries."""
-    old = os.environ.get(c_cache.ENV_CACHE_DIR)
-    os.environ[c_cache.ENV_CACHE_DIR] = str(tmp_path_factory.mktemp("gidsym-cache"))
-    yield
-    if old is None:
-        del os.environ[c_cache.ENV_CACHE_DIR]
-    else:
-        os.environ[c_cache.ENV_CACHE_DIR] = old
+pytestmark = [pytest.mark.skipif(not HAVE_CC, reason="no C compiler (gcc or $CC) on this machine"),
+              pytest.mark.usefixtures("private_cache")]
 
 
 def _last_threads(fname):

@@ -1,13 +1,11 @@
 """Compiled reduced kernels (backend "c") against the full Jacobians and the CasADi path."""
 
-import os
 
 import numpy as np
 import pytest
 
 import gidsym
 from gidsym import CompilerError
-from gidsym.compiled import cache as c_cache
 from gidsym.compiled import derivatives as c_derivatives
 from gidsym.compiled.toolchain import find_compiler
 from gidsym.reference.cases import batch_inputs, random_tree, smooth_motion
@@ -19,19 +17,8 @@ try:
 except CompilerError:  # pragma: no cover - CI has gcc
     HAVE_CC = False
 
-pytestmark = pytest.mark.skipif(not HAVE_CC, reason="no C compiler (gcc or $CC) on this machine")
-
-
-@pytest.fixture(scope="module", autouse=True)
-def private_cache(tmp_path_factory):
-    """Build into a fresh cache: the test compiles, it does not reuse a user's libraries."""
-    old = os.environ.get(c_cache.ENV_CACHE_DIR)
-    os.environ[c_cache.ENV_CACHE_DIR] = str(tmp_path_factory.mktemp("gidsym-cache"))
-    yield
-    if old is None:
-        del os.environ[c_cache.ENV_CACHE_DIR]
-    else:
-        os.environ[c_cache.ENV_CACHE_DIR] = old
+pytestmark = [pytest.mark.skipif(not HAVE_CC, reason="no C compiler (gcc or $CC) on this machine"),
+              pytest.mark.usefixtures("private_cache")]
 
 
 def rel(a, b):

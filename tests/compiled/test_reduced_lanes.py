@@ -18,13 +18,12 @@ from gidsym import CompilerError
 from gidsym.backends.batch import prepare
 from gidsym.codegen.function_lanes import function_lanes_source, lane_kernels
 from gidsym.codegen.library import c_function
-from gidsym.compiled import cache as c_cache
 from gidsym.compiled import derivatives as c_derivatives
 from gidsym.compiled.functions import build_functions
 from gidsym.compiled.toolchain import find_compiler
 from gidsym.derivatives.jacobians import columns
 from gidsym.derivatives.reduced import reduced_function
-from gidsym.reference.cases import batch_inputs, random_tree, smooth_motion
+from gidsym.reference.cases import batch_inputs, random_tree, rel_err, smooth_motion
 
 try:
     find_compiler()
@@ -32,25 +31,10 @@ try:
 except CompilerError:  # pragma: no cover - CI has gcc
     HAVE_CC = False
 
-pytestmark = pytest.mark.skipif(not HAVE_CC, reason="no C compiler (gcc or $CC) on this machine")
+pytestmark = [pytest.mark.skipif(not HAVE_CC, reason="no C compiler (gcc or $CC) on this machine"),
+              pytest.mark.usefixtures("private_cache")]
 
 X86 = platform.machine() in ("x86_64", "AMD64")
-
-
-@pytest.fixture(scope="module", autouse=True)
-def private_cache(tmp_path_factory):
-    """Build into a fresh cache: the test compiles, it does not reuse a user's libraries."""
-    old = os.environ.get(c_cache.ENV_CACHE_DIR)
-    os.environ[c_cache.ENV_CACHE_DIR] = str(tmp_path_factory.mktemp("gidsym-cache"))
-    yield
-    if old is None:
-        del os.environ[c_cache.ENV_CACHE_DIR]
-    else:
-        os.environ[c_cache.ENV_CACHE_DIR] = old
-
-
-def rel(a, b):
-    return np.max(np.abs(np.asarray(a) - np.asarray(b))) / np.max(np.abs(np.asarray(b)))
 
 
 CHAINS = {"lower_limb": gidsym.lower_limb, "tree7": lambda: random_tree(np.random.default_rng(7))}
@@ -130,7 +114,7 @@ def test_public_functions_compiled_lanes_equal_casadi(cname):
             c = gidsym.value_and_gradient(chain, wrt, W_meas, backend="c", **inp)
             ref = gidsym.value_and_gradient(chain, wrt, W_meas, **inp)
             assert abs(c["value"] - ref["value"]) <= 1e-12 * abs(ref["value"])
-            assert rel(c["gradient"], ref["gradient"]) < 1e-12, wrt
+            assert rel_err(c["gradient"], ref["gradient"]) < 1e-12, wrt
             continue
         fn = gidsym.jvp if kind == "jvp" else gidsym.vjp
         k = len(columns(chain, wrt, "quaternion")) if kind == "jvp" else 6 * chain.n
@@ -138,10 +122,10 @@ def test_public_functions_compiled_lanes_equal_casadi(cname):
         c = fn(chain, wrt, seed, backend="c", value=value, **inp)
         ref = fn(chain, wrt, seed, value=value, **inp)
         out = "Jv" if kind == "jvp" else "JTr"
-        assert rel(c[out], ref[out]) < 1e-12, (kind, wrt)
+        assert rel_err(c[out], ref[out]) < 1e-12, (kind, wrt)
         assert ("W" in c) == value
         if value:
-            assert rel(c["W"], ref["W"]) < 1e-12
+            assert rel_err(c["W"], ref["W"]) < 1e-12
 
 
 def test_march_native_lanes_equal_scalar():
@@ -198,7 +182,7 @@ def test_unprintable_function_keeps_the_scalar_driver(rng):
         assert np.array_equal(a, b, equal_nan=True), fname
         assert np.isnan(a[4]).any() and not np.isnan(np.delete(a, 4, 0)).any()
     expect = np.stack([X[:, 0] * X[:, 1] - C[1], X[:, 2] / C[0] + X[:, 0] ** 2 * Z[:, 4]], axis=1)
-    assert rel(np.delete(libs[True].call("h_poly", T, args["h_poly"])["y"], 4, 0), np.delete(expect, 4, 0)) < 1e-15
+    assert rel_err(np.delete(libs[True].call("h_poly", T, args["h_poly"])["y"], 4, 0), np.delete(expect, 4, 0)) < 1e-15
 
 
 def test_exported_names_carry_the_isa_suffix(tmp_path):
