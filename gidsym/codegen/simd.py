@@ -26,13 +26,15 @@ whole-chain code, so the results are bitwise identical to it (the tests hold the
 Blocks of ``W`` frames start at multiples of ``W`` of the absolute frame index (the threaded
 runner splits at such multiples); the last ``T mod W`` frames go through the whole-chain code.
 
-Frame-major arrays (the batch interface) are read in *tiles* of :data:`TILE_FRAMES` frames
-(whole vectors): each per-frame input of the tile is transposed into the blocked layout in a
+Frame-major arrays (the batch interface) are read in *tiles* of 8 or 4 frames
+(:func:`tile_frames`; whole vectors): each per-frame input of the tile is transposed into the blocked layout in a
 buffer that stays in L1 (``W × W`` register transposes, :func:`transpose_code`; with ``W = 2``
 the two frames are read straight from the arrays, cheaper than a transposed copy), the driver
 runs on the buffer, and the outputs are transposed back into the frame-major arrays, with
 cache-bypassing (streaming) stores when the caller asks for them (see gidsym.compiled.calls.STREAM_FRAMES). No
-packing pass over the whole arrays. In a frame where a load's centre of pressure has a NaN and
+packing pass over the whole arrays. While a tile computes, the next tile's inputs are prefetched,
+one slice after each segment's step (the next tile's transposes would otherwise read every input
+in one burst that waits on memory: full body at 1e6 frames about 30 % faster, lower limb 5-10 %). In a frame where a load's centre of pressure has a NaN and
 its force and moment are exactly zero (a swing phase), the tile's copy of the centre of pressure
 is the loaded segment's proximal point (the rule of :func:`gidsym.backends.batch.prepare`, as
 the whole-chain driver applies it): the caller need not place it (the blocked driver takes its
@@ -56,9 +58,20 @@ from ..core.signature import Signature
 from .casadi_c import CASADI_INT, CASADI_REAL
 from .templates import render
 
-#: frames per tile of the frame-major driver: a multiple of every vector width (2, 4, 8), and
-#: a tile of outputs (``8 × 3 n`` doubles) is a whole number of 64-byte cache lines
+#: frames per tile of the frame-major driver (:func:`tile_frames`): at most this many...
 TILE_FRAMES = 8
+#: ... and fewer (4) when a tile's inputs would take more than this many bytes of L1: the driver
+#: keeps the tile's blocked copy and, prefetched while it computes, the next tile's inputs in L1
+#: (full body, 288 values per frame: 8 frames measured 14 % slower in cache, 4 frames 30 %
+#: faster at 1e6 frames than without prefetching; lower limb, 72 values: 8 frames best)
+TILE_L1_BYTES = 8192
+
+
+def tile_frames(values_per_frame: int) -> int:
+    """Frames per tile for ``values_per_frame`` per-frame input values (doubles): 8, or 4 when
+    8 frames take more than :data:`TILE_L1_BYTES`. The C rounds it up to the vector width (8
+    with AVX-512: a tile is whole vectors)."""
+    return TILE_FRAMES if 8 * TILE_FRAMES * values_per_frame <= TILE_L1_BYTES else TILE_FRAMES // 2
 
 _BINARY = {ca.OP_ADD: "+", ca.OP_SUB: "-", ca.OP_MUL: "*", ca.OP_DIV: "/"}
 
@@ -216,7 +229,7 @@ def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str, di
         frame_slots=frame_slots,
         tile_offsets=tile_offsets,
         tile_in_size=sum(int(f["size"]) for f in frame_slots),
-        tile_frames=TILE_FRAMES,
+        tile_frames=tile_frames(sum(int(f["size"]) for f in frame_slots)),
         load_slots=[slot_index[f"{k}_{ld}"] for ld in chain.loads for k in ("cop", "grf", "grm")],
         unloaded=[{"load": ld, "segment": i, "segment_name": chain.names[i], "cop": slot_index[f"cop_{ld}"],
                    "grf": slot_index[f"grf_{ld}"], "grm": slot_index[f"grm_{ld}"], "p": slot_index["p"]}

@@ -13,6 +13,7 @@ import pytest
 import gidsym
 from gidsym.reference.cases import batch_inputs, random_chain, random_tree, rel_err, smooth_motion
 from gidsym.codegen import simd
+from gidsym.core.signature import Signature
 
 
 def _cpuinfo():
@@ -155,6 +156,32 @@ def test_frame_major_tiles_swing_phase_and_streaming(key, pairs, monkeypatch):
                 out = solver(scs=True, threads=threads, **inp)
                 for k in ref:
                     assert np.array_equal(out[k], ref[k], equal_nan=True), (k, threads, solver.lanes, stream_frames)
+
+
+def test_small_tiles_of_a_long_chain_and_the_prefetch(monkeypatch):
+    """A chain whose 8-frame tile would not fit the L1 budget runs in tiles of 4 frames
+    (gidsym.codegen.simd.tile_frames) with the next tile prefetched during each tile: bitwise
+    the whole-chain code on every frame (whole tiles, the last one not prefetched, a partial
+    tile, the scalar tail), streaming or not, one and two threads, a NaN frame local."""
+    from gidsym.compiled import calls
+
+    chain = random_chain(9, np.random.default_rng(31))
+    per_frame = sum(s.size(chain.n) for s in Signature(chain, entry="quaternion").inputs if s.per_frame)
+    assert simd.tile_frames(per_frame) == 4 and simd.tile_frames(72) == 8  # the case this test is for
+    assert "GIDSYM_TILE (4 > GIDSYM_LANES" in simd.lanes_source(chain, "quaternion", "lean", "c9", "test")
+    scalar, default = gidsym.compile(chain, simd=False), gidsym.compile(chain)
+    for T in (2 * 1024 + 4 * 3 + 2 + 1, 8, 12, 13):
+        inp = batch_inputs(smooth_motion(chain, T, np.random.default_rng(32 + T)))
+        inp["qddot"][min(5, T - 1), 4] = np.nan
+        ref = scalar(scs=True, **inp)
+        for stream_frames in (None, 1):
+            monkeypatch.setattr(calls, "STREAM_FRAMES", stream_frames)
+            for threads in (1, 2):
+                out = default(scs=True, threads=threads, **inp)
+                for k in ref:
+                    assert np.array_equal(out[k], ref[k], equal_nan=True), (T, k, threads, stream_frames)
+        bad = min(5, T - 1)
+        assert np.all(np.isnan(out["M"][bad, 4])) and np.all(np.isfinite(np.delete(out["M"], bad, axis=0)))
 
 
 def test_tile_transposes_are_exact():
