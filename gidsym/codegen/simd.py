@@ -26,20 +26,21 @@ whole-chain code, so the results are bitwise identical to it (the tests hold the
 Blocks of ``W`` frames start at multiples of ``W`` of the absolute frame index (the threaded
 runner splits at such multiples); the last ``T mod W`` frames go through the whole-chain code.
 
-Frame-major arrays (the batch interface) are read in *tiles* of 8 or 4 frames
-(:func:`tile_frames`; whole vectors): each per-frame input of the tile is transposed into the blocked layout in a
-buffer that stays in L1 (``W × W`` register transposes, :func:`transpose_code`; with ``W = 2``
+Frame-major arrays (the batch interface) are read in *tiles* of 8 or 4 frames (whole vectors,
+:func:`tile_frames`): each per-frame input of the tile is transposed into the blocked layout in
+a buffer that stays in L1 (``W × W`` register transposes, :func:`transpose_code`; with ``W = 2``
 the two frames are read straight from the arrays, cheaper than a transposed copy), the driver
 runs on the buffer, and the outputs are transposed back into the frame-major arrays, with
-cache-bypassing (streaming) stores when the caller asks for them (see gidsym.compiled.calls.STREAM_FRAMES). No
-packing pass over the whole arrays. While a tile computes, the next tile's inputs are prefetched,
-one slice after each segment's step (the next tile's transposes would otherwise read every input
-in one burst that waits on memory: full body at 1e6 frames about 30 % faster, lower limb 5-10 %). In a frame where a load's centre of pressure has a NaN and
-its force and moment are exactly zero (a swing phase), the tile's copy of the centre of pressure
-is the loaded segment's proximal point (the rule of :func:`gidsym.backends.batch.prepare`, as
-the whole-chain driver applies it): the caller need not place it (the blocked driver takes its
-inputs as given). The same driver over the blocked layout
-(:mod:`gidsym.compiled.blocked`) is ``NAME_run_blocked_range``.
+cache-bypassing (streaming) stores when the caller asks for them (see
+gidsym.compiled.calls.STREAM_FRAMES). No packing pass over the whole arrays. While a tile
+computes, the next tile's inputs are prefetched, one slice after each segment's step (the next
+tile's transposes would otherwise read every input in one burst that waits on memory: full body
+at 1e6 frames about 30 % faster, lower limb 5-10 %). In a frame where a load's centre of
+pressure has a NaN and its force and moment are exactly zero (a swing phase), the tile's copy
+of the centre of pressure is the loaded segment's proximal point (the rule of
+:func:`gidsym.backends.batch.prepare`, as the whole-chain driver applies it): the caller need
+not place it (the blocked driver takes its inputs as given). The same driver over the blocked
+layout (:mod:`gidsym.compiled.blocked`) is ``NAME_run_blocked_range``.
 
 Only the operations the model uses are printed (``+ − × ÷``, negation, square, twice,
 constants); anything else raises ``NotImplementedError`` (the whole-chain path still works).
