@@ -8,9 +8,13 @@ Rows (one thread; ratios are gidsym / floor or peer of the same run; best of ``-
 
 * ``plain call, N frames, n = 3 | 15``: ``solver(**arrays)`` on frame-major C-contiguous
   float64 arrays (a smooth motion tiled to N = 1e6 frames), fresh outputs, the default build
-  (2 frames per vector) and ``march="native"``; *floor*: numpy reading every input once
+  (2 frames per vector with SSE2, 4 with the AVX2 variant it picks at run time) and
+  ``march="native"``; *floor*: numpy reading every input once
   (``a.sum()`` of each) and writing the two outputs (``np.empty`` + ``fill``: fresh memory too).
   Goal: <= 1.25x the floor.
+* ``same, default build, 2048 frames in cache``: the same call on the first 2048 frames, again
+  and again (inputs and outputs stay in cache), for reference: the compute's own time per
+  segment and frame; when it is near the floor, no overlap of compute and memory reaches 1.25x.
 * ``same, default build, threads=k``: the default build on every core (``os.cpu_count()``),
   for reference only (the goal is one thread against numpy's one thread).
 * ``T = 1 plain call``: ``solver(**arrays)`` on one frame (arrays ready: float64, C-contiguous);
@@ -76,6 +80,8 @@ def plain_rows(n: int, N: int, repeat: int, threads: int = 1) -> List[Row]:
     arrays = tiled(batch_inputs(smooth_motion(chain, min(N, 20000), np.random.default_rng(100 + n))), N)
     solvers = {"default build": gidsym.compile(chain), "march=native": gidsym.compile(chain, march="native")}
     floor_fn = memory_floor(arrays, n)
+    M = min(N, 2048)  # frames of the in-cache reference row: inputs and outputs stay in L2 / L3
+    small = {k: v if k == "gravity" else v[:M] for k, v in arrays.items()}
     times: Dict[str, float] = {}
     for _ in range(2):  # interleaved: the floor and the calls see the same machine
         times["floor"] = min(times.get("floor", np.inf), best(floor_fn, repeat, warmup=True))
@@ -85,12 +91,19 @@ def plain_rows(n: int, N: int, repeat: int, threads: int = 1) -> List[Row]:
             s = solvers["default build"]
             times["threads"] = min(times.get("threads", np.inf),
                                    best(lambda: s(threads=threads, **arrays), repeat, warmup=True))
+        s = solvers["default build"]
+        times["cache"] = min(times.get("cache", np.inf),
+                             best(lambda: s(**small), repeat, min_seconds=0.2, warmup=True) * N / M)
     unit = 1e9 / (N * n)
     rows = []
     for k, s in solvers.items():
         rows.append((f"plain call, {N:.0e} frames, n = {n}, {k} ({s.lanes} frames/vector)",
                      f"{times[k] * unit:.1f} ns/seg/frame", f"numpy floor {times['floor'] * unit:.1f}",
                      f"{times[k] / times['floor']:.2f}x", "<= 1.25x"))
+    # for reference: the compute alone, on frames that stay in cache (what memory adds is the rest)
+    rows.append((f"  same, default build, {M} frames in cache (reference: the compute's own time)",
+                 f"{times['cache'] * unit:.1f} ns/seg/frame", f"numpy floor {times['floor'] * unit:.1f}",
+                 f"{times['cache'] / times['floor']:.2f}x", "-"))
     if threads > 1:  # for reference: the goal is one thread (the floor is numpy's one thread)
         rows.append((f"  same, default build, threads={threads} (reference, not the goal's condition)",
                      f"{times['threads'] * unit:.1f} ns/seg/frame", f"numpy floor {times['floor'] * unit:.1f}",
