@@ -12,9 +12,10 @@ Rows (one thread; ratios are gidsym / floor or peer of the same run; best of ``-
   ``march="native"``; *floor*: numpy reading every input once
   (``a.sum()`` of each) and writing the two outputs (``np.empty`` + ``fill``: fresh memory too).
   Goal: <= 1.25x the floor.
-* ``same, default build, 2048 frames in cache``: the same call on the first 2048 frames, again
-  and again (inputs and outputs stay in cache), for reference: the compute's own time per
-  segment and frame; when it is near the floor, no overlap of compute and memory reaches 1.25x.
+* ``same, default build, M frames in cache, bound``: ``solver.bind`` on the first M frames
+  (inputs and outputs within 384 KB: they stay in L2), called again and again, for reference:
+  the compute's own time per segment and frame; when it is near the floor, no overlap of
+  compute and memory reaches 1.25x the floor.
 * ``same, default build, threads=k``: the default build on every core (``os.cpu_count()``),
   for reference only (the goal is one thread against numpy's one thread).
 * ``T = 1 plain call``: ``solver(**arrays)`` on one frame (arrays ready: float64, C-contiguous);
@@ -80,8 +81,10 @@ def plain_rows(n: int, N: int, repeat: int, threads: int = 1) -> List[Row]:
     arrays = tiled(batch_inputs(smooth_motion(chain, min(N, 20000), np.random.default_rng(100 + n))), N)
     solvers = {"default build": gidsym.compile(chain), "march=native": gidsym.compile(chain, march="native")}
     floor_fn = memory_floor(arrays, n)
-    M = min(N, 2048)  # frames of the in-cache reference row: inputs and outputs stay in L2 / L3
-    small = {k: v if k == "gravity" else v[:M] for k, v in arrays.items()}
+    # frames of the in-cache reference row: inputs and outputs within 384 KB (L2), whole tiles
+    per_frame = sum(v[0].size for k, v in arrays.items() if k != "gravity") + 6 * n
+    M = min(N, max(64, 384 * 1024 // (8 * per_frame) // 64 * 64))
+    cached = solvers["default build"].bind(**{k: v if k == "gravity" else v[:M] for k, v in arrays.items()})
     times: Dict[str, float] = {}
     for _ in range(2):  # interleaved: the floor and the calls see the same machine
         times["floor"] = min(times.get("floor", np.inf), best(floor_fn, repeat, warmup=True))
@@ -91,9 +94,7 @@ def plain_rows(n: int, N: int, repeat: int, threads: int = 1) -> List[Row]:
             s = solvers["default build"]
             times["threads"] = min(times.get("threads", np.inf),
                                    best(lambda: s(threads=threads, **arrays), repeat, warmup=True))
-        s = solvers["default build"]
-        times["cache"] = min(times.get("cache", np.inf),
-                             best(lambda: s(**small), repeat, min_seconds=0.2, warmup=True) * N / M)
+        times["cache"] = min(times.get("cache", np.inf), best(cached, repeat, min_seconds=0.2, warmup=True) * N / M)
     unit = 1e9 / (N * n)
     rows = []
     for k, s in solvers.items():
@@ -101,7 +102,7 @@ def plain_rows(n: int, N: int, repeat: int, threads: int = 1) -> List[Row]:
                      f"{times[k] * unit:.1f} ns/seg/frame", f"numpy floor {times['floor'] * unit:.1f}",
                      f"{times[k] / times['floor']:.2f}x", "<= 1.25x"))
     # for reference: the compute alone, on frames that stay in cache (what memory adds is the rest)
-    rows.append((f"  same, default build, {M} frames in cache (reference: the compute's own time)",
+    rows.append((f"  same, default build, {M} frames in cache, bound (reference: the compute alone)",
                  f"{times['cache'] * unit:.1f} ns/seg/frame", f"numpy floor {times['floor'] * unit:.1f}",
                  f"{times['cache'] / times['floor']:.2f}x", "-"))
     if threads > 1:  # for reference: the goal is one thread (the floor is numpy's one thread)
