@@ -40,16 +40,17 @@ no frame left, value and gradient are NaN).
 
 ``backend``: ``"casadi"`` (the virtual machine, frames in chunks of
 :data:`gidsym.backends.casadi_batch.CHUNK_FRAMES`) or ``"c"`` (the same function compiled by
-:mod:`gidsym.compiled.derivatives`, ``threads`` threads; vectors of frames, SIMD lanes of 2
-frames with SSE2, :mod:`gidsym.codegen.function_lanes`, bitwise the scalar compiled code).
+:mod:`gidsym.compiled.derivatives`, ``threads`` threads; over SIMD lanes,
+:mod:`gidsym.codegen.function_lanes`: 2 frames a vector with SSE2, 4 with the AVX2 variant the
+default build picks at run time; bitwise the scalar compiled code).
 
-Cost per frame (benchmarks/RESULTS.md, "Reduced kernels"): for BSPs, loads and gravity at most
-about 2× a plain evaluation (CasADi against CasADi, compiled against the scalar compiled
-model; less than 1× for ``J v`` / ``Jᵀ r`` of loads and gravity, in which the wrench is
-linear); for kinematics about 2.4× the model's operations (the quaternion direction through
-``R(q)``, ω and α), measured 1.7-2.8× (CasADi) and 2.2-4× (compiled, scalar). Compiled over
-SIMD lanes (the default, 2 frames a vector with SSE2) against the solver's SIMD kernel:
-1.2-2× (BSPs), 2.4-3.1× (kinematics), 0.2-1.5× (loads, gravity), n = 3 and 15.
+Cost per frame (benchmarks/RESULTS.md, "Reduced kernels"; ``python benchmarks/bench_derivatives.py
+--reduced``), compiled over SIMD lanes against the solver's own SIMD kernel, timed alternately,
+n = 3 and 15: derivative only (``J v``, ``Jᵀ r``) 1.0-1.1× for BSPs, 1.6-2.0× for kinematics,
+0.2-0.5× for loads and gravity (the wrench is linear in them); with the wrench (``value=True``)
+or the objective (``value_and_gradient``) 1.2-1.5× for BSPs, 0.8-1.2× for loads and gravity,
+and 1.9-2.4× for kinematics, whose kernels do 2.6-2.9× the model's operations (the primal
+wrench and the adjoint sweep through ``R(q)``, ω and α).
 """
 
 from __future__ import annotations
