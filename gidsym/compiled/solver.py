@@ -29,8 +29,8 @@ contiguous blocks (at multiples of the vector width): every frame is computed by
 code, so any number of threads gives bitwise identical results. A frame with a NaN input gives NaN in that frame's outputs only.
 
 The C code reads the frame-major arrays in tiles of 8 or 4 frames transposed into its vector
-lanes, the next tile prefetched while one computes (:mod:`gidsym.codegen.simd`; streaming stores for fresh outputs: ``gidsym.compiled.calls.STREAM_FRAMES``,
-off by default). Arrays already as
+lanes, the next tile prefetched while one computes (:mod:`gidsym.codegen.simd`; streaming
+stores for fresh outputs: ``gidsym.compiled.calls.STREAM_FRAMES``, off by default). Arrays already as
 the C code reads them skip the Python validation, and ``call = solver.bind(**arrays)``
 validates once then evaluates on the same arrays, updated in place (:mod:`gidsym.compiled.calls`:
 the fast path and the bound call's contract).
