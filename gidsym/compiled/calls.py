@@ -300,35 +300,38 @@ class CallSpec:
         return {"F": F, "M": M, "F_scs": Fs, "M_scs": Ms} if scs else {"F": F, "M": M}
 
     def _gravity_array(self, g: object) -> Optional[np.ndarray]:
-        """``g`` as the cached validated (3,) float64 array of :meth:`_gravity_pointer`, or None."""
-        if not self._gravity_pointer(g):
-            return None
-        key: object = g.tobytes() if isinstance(g, np.ndarray) else tuple(g)  # type: ignore[arg-type]
-        return self._gravity[key][0]
-
+        """``g`` as the cached validated (3,) float64 array of :meth:`_gravity_entry`, or None."""
+        hit = self._gravity_entry(g)
+        return None if hit is None else hit[0]
 
     def _gravity_pointer(self, g: object) -> int:
-        """The address of ``g`` as a validated (3,) float64 array when it is plainly 3 finite
-        floats (a float64 array or a tuple or list of Python floats), else 0."""
+        """The address of :meth:`_gravity_entry`'s array for ``g``, or 0."""
+        hit = self._gravity_entry(g)
+        return 0 if hit is None else hit[1]
+
+    def _gravity_entry(self, g: object) -> Optional[Tuple[np.ndarray, int]]:
+        """``(array, address)`` of ``g`` as a cached validated (3,) float64 array when it is
+        plainly 3 finite floats (a float64 array or a tuple or list of Python floats), else
+        None (the validating path decides)."""
         if type(g) is np.ndarray:
             if g.dtype != _F8 or g.shape != (3,):
-                return 0
+                return None
             key: object = g.tobytes()
         elif type(g) in (tuple, list) and len(g) == 3:  # type: ignore[arg-type]
             if not (type(g[0]) is float and type(g[1]) is float and type(g[2]) is float):  # type: ignore[index]
-                return 0  # integers, bools, strings...: the validating path decides
+                return None  # integers, bools, strings...: the validating path decides
             key = tuple(g)  # type: ignore[arg-type]
         else:
-            return 0
+            return None
         hit = self._gravity.get(key)
         if hit is None:
             # entries are never dropped (a pointer handed out stays valid while another thread
             # uses it); past 64 distinct gravities the validating path takes the new ones
             arr = np.array(g, dtype=np.float64)
             if not np.all(np.isfinite(arr)) or len(self._gravity) >= 64:
-                return 0
+                return None
             hit = self._gravity.setdefault(key, (arr, data_pointer(arr)))
-        return hit[1]
+        return hit
 
     def ready(self, arrays: Mapping[str, object]) -> Optional[Tuple[int, List[int], np.ndarray]]:
         """``(T, input pointers, q)`` when ``arrays`` can go to C as they are (module
