@@ -14,6 +14,7 @@ import gidsym
 from gidsym.reference.cases import batch_inputs, random_chain, random_tree, rel_err, smooth_motion
 from gidsym.codegen import simd
 from gidsym.core.signature import Signature
+from tests.helpers.isa import run_baseline
 
 
 def _cpuinfo():
@@ -244,18 +245,12 @@ def test_dispatched_variants_are_bitwise_equal(pairs, tmp_path):
     """The default build's baseline (SSE2) and AVX2 variants of the lanes, one library: the
     AVX2 one in this process (on an AVX2 CPU), the baseline one in a process started with
     GIDSYM_LANES_ISA=baseline; both bitwise equal to the whole-chain code, NaN frame included."""
-    import os
-    import subprocess
-    import sys
-
     chain, scalar, default, _ = pairs["chain4"]
     inp = batch_inputs(smooth_motion(chain, 1037, np.random.default_rng(24)))
     inp["q"][9, 1] = np.nan
     ref = scalar(scs=True, **inp)
     here = default(scs=True, threads=2, **inp)
-    env = dict(os.environ, GIDSYM_LANES_ISA="baseline")
-    subprocess.run([sys.executable, "-c", _BASELINE_RUN, str(tmp_path / "base.npz")], env=env, check=True)
-    base = np.load(tmp_path / "base.npz")
+    base = run_baseline(_BASELINE_RUN, tmp_path)
     assert int(base["lanes"]) == 2
     for k in ref:
         assert np.array_equal(here[k], ref[k], equal_nan=True), k

@@ -3,7 +3,6 @@ build of gidsym.compiled.derivatives.compiled): bitwise the scalar build (simd=F
 kind, wrt group, frame count (tails that do not fill a vector), thread count, NaN frame and
 swing phase; the public functions (backend "c") equal the CasADi backend to 1e-12 relative."""
 
-import os
 import platform
 import re
 import subprocess
@@ -24,6 +23,7 @@ from gidsym.compiled.toolchain import find_compiler
 from gidsym.derivatives.jacobians import columns
 from gidsym.derivatives.reduced import reduced_function
 from gidsym.reference.cases import batch_inputs, random_tree, rel_err, smooth_motion
+from tests.helpers.isa import run_baseline
 
 try:
     find_compiler()
@@ -250,17 +250,13 @@ def test_dispatched_variants_bitwise_equal_scalar(tmp_path):
     """One derivative library, both variants: the AVX2 one in this process (on an AVX2 CPU) and
     the SSE2 baseline in a process started with GIDSYM_LANES_ISA=baseline, each bitwise equal
     to the scalar build."""
-    import sys
-
     chain = gidsym.lower_limb()
     f = reduced_function(chain, "kinematics", "vjp", value=True)
     batch = prepare(chain, batch_inputs(smooth_motion(chain, 1003, np.random.default_rng(31))))
     r = np.random.default_rng(32).normal(size=(1003, f.size1_in("r")))
     here = c_derivatives.compiled(f, chain).run(batch, threads=1, extra={"r": r})
     ref = c_derivatives.compiled(f, chain, simd=False).run(batch, threads=1, extra={"r": r})
-    env = dict(os.environ, GIDSYM_LANES_ISA="baseline")
-    subprocess.run([sys.executable, "-c", _BASELINE_RUN, str(tmp_path / "b.npz")], env=env, check=True)
-    base = np.load(tmp_path / "b.npz")
+    base = run_baseline(_BASELINE_RUN, tmp_path)
     assert int(base["lanes"]) == 2
     for k in ref:
         assert np.array_equal(here[k], ref[k], equal_nan=True), k
