@@ -64,7 +64,7 @@ TILE_FRAMES = 8
 #: ... and fewer (4) when a tile's inputs would take more than this many bytes of L1: the driver
 #: keeps the tile's blocked copy and, prefetched while it computes, the next tile's inputs in L1
 #: (full body, 288 values per frame: 8 frames measured 14 % slower in cache, 4 frames 30 %
-#: faster at 1e6 frames than without prefetching; lower limb, 72 values: 8 frames best)
+#: faster at 1e6 frames than without prefetching; lower limb, 63 values: 8 frames best)
 TILE_L1_BYTES = 8192
 
 

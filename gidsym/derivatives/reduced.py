@@ -48,8 +48,8 @@ Cost per frame (benchmarks/RESULTS.md, "Reduced kernels"; ``python benchmarks/be
 --reduced``), compiled over SIMD lanes against the solver's own SIMD kernel, timed alternately,
 n = 3 and 15: derivative only (``J v``, ``Jᵀ r``) 1.0-1.1× for BSPs, 1.6-2.0× for kinematics,
 0.2-0.5× for loads and gravity (the wrench is linear in them); with the wrench (``value=True``)
-or the objective (``value_and_gradient``) 1.2-1.5× for BSPs, 0.8-1.2× for loads and gravity,
-and 1.9-2.4× for kinematics, whose kernels do 2.6-2.9× the model's operations (the primal
+or the objective (``value_and_gradient``) 1.2-1.8× for BSPs, 0.8-1.2× for loads and gravity,
+and 1.9-2.5× for kinematics, whose kernels do 2.6-2.9× the model's operations (the primal
 wrench and the adjoint sweep through ``R(q)``, ω and α).
 """
 
