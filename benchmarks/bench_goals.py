@@ -13,9 +13,11 @@ Rows (one thread; ratios are gidsym / floor or peer of the same run; best of ``-
   (``a.sum()`` of each) and writing the two outputs (``np.empty`` + ``fill``: fresh memory too).
   Goal: <= 1.25x the floor.
 * ``same, default build, M frames in cache, bound``: ``solver.bind`` on the first M frames
-  (inputs and outputs within 384 KB: they stay in L2), called again and again, for reference:
-  the compute's own time per segment and frame; when it is near the floor, no overlap of
-  compute and memory reaches 1.25x the floor.
+  (inputs and outputs within 384 KB: they stay in L2), called again and again, less the same
+  bound call on the first 8 frames (the call's fixed cost, about 1.5 us: 4-5 % of the M-frame
+  call, which the row would otherwise count as compute), per frame of the M - 8 others; for
+  reference: the compute's own time per segment and frame; when it is near the floor, no
+  overlap of compute and memory reaches 1.25x the floor.
 * ``same, default build, threads=k``: the default build on every core (``os.cpu_count()``),
   for reference only (the goal is one thread against numpy's one thread).
 * ``T = 1 plain call``: ``solver(**arrays)`` on one frame (arrays ready: float64, C-contiguous);
@@ -84,7 +86,9 @@ def plain_rows(n: int, N: int, repeat: int, threads: int = 1) -> List[Row]:
     # frames of the in-cache reference row: inputs and outputs within 384 KB (L2), whole tiles
     per_frame = sum(v[0].size for k, v in arrays.items() if k != "gravity") + 6 * n
     M = min(N, max(64, 384 * 1024 // (8 * per_frame) // 64 * 64))
-    cached = solvers["default build"].bind(**{k: v if k == "gravity" else v[:M] for k, v in arrays.items()})
+    F0 = 8 if M > 8 else 0  # frames of the fixed-cost call (its time subtracted from the M-frame call's)
+    cached, fixed = (solvers["default build"].bind(**{k: v if k == "gravity" else v[:m] for k, v in arrays.items()})
+                     if m else None for m in (M, F0))
     times: Dict[str, float] = {}
     for _ in range(2):  # interleaved: the floor and the calls see the same machine
         times["floor"] = min(times.get("floor", np.inf), best(floor_fn, repeat, warmup=True))
@@ -94,7 +98,9 @@ def plain_rows(n: int, N: int, repeat: int, threads: int = 1) -> List[Row]:
             s = solvers["default build"]
             times["threads"] = min(times.get("threads", np.inf),
                                    best(lambda: s(threads=threads, **arrays), repeat, warmup=True))
-        times["cache"] = min(times.get("cache", np.inf), best(cached, repeat, min_seconds=0.2, warmup=True) * N / M)
+        t_fixed = best(fixed, repeat, min_seconds=0.1, warmup=True) if fixed is not None else 0.0
+        times["cache"] = min(times.get("cache", np.inf),
+                             (best(cached, repeat, min_seconds=0.2, warmup=True) - t_fixed) * N / (M - F0))
     unit = 1e9 / (N * n)
     rows = []
     for k, s in solvers.items():
@@ -102,7 +108,7 @@ def plain_rows(n: int, N: int, repeat: int, threads: int = 1) -> List[Row]:
                      f"{times[k] * unit:.1f} ns/seg/frame", f"numpy floor {times['floor'] * unit:.1f}",
                      f"{times[k] / times['floor']:.2f}x", "<= 1.25x"))
     # for reference: the compute alone, on frames that stay in cache (what memory adds is the rest)
-    rows.append((f"  same, default build, {M} frames in cache, bound (reference: the compute alone)",
+    rows.append((f"  same, default build, {M} frames in cache, bound, less its fixed cost (reference: the compute alone)",
                  f"{times['cache'] * unit:.1f} ns/seg/frame", f"numpy floor {times['floor'] * unit:.1f}",
                  f"{times['cache'] / times['floor']:.2f}x", "-"))
     if threads > 1:  # for reference: the goal is one thread (the floor is numpy's one thread)

@@ -39,7 +39,9 @@ def test_bench_goals_quick_prints_every_row(capsys, tmp_path):
     out = capsys.readouterr().out
     for row in ("plain call, 2e+04 frames, n = 3, default build", "plain call, 2e+04 frames, n = 3, march=native",
                 "T = 1 plain call", "bound call (solver.bind)", "gidsym.process, toolbox gait sample",
-                "read_c3d + process, walk.c3d", "numpy floor", "pin.rnea", "QUICK"):
+                "read_c3d + process, walk.c3d", "numpy floor", "pin.rnea", "QUICK",
+                # the in-cache reference row: the bound call's fixed cost subtracted (the compute alone)
+                "frames in cache, bound, less its fixed cost (reference: the compute alone)"):
         assert row in out, row
     assert out.count("skipped: no ") == 2
 
