@@ -286,3 +286,161 @@ def test_unknown_lanes_isa_is_refused(pairs, monkeypatch):
         CompiledLibrary(built)
     monkeypatch.setenv("GIDSYM_LANES_ISA", "baseline")
     assert CompiledLibrary(built).lanes >= 1  # accepted (this process's variant is already chosen)
+
+
+# A C program driving the frame-major lanes drivers on exact-size heap arrays (AddressSanitizer
+# sees any access past them), the prefetches checked against the thread's range of every input.
+_PREFETCH_HARNESS_HEAD = r"""
+#if defined(__x86_64__)
+#include <xmmintrin.h> /* _mm_sfence */
+#endif
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+static const char* pf_lo[NIN];
+static const char* pf_hi[NIN];
+static long pf_count;
+static unsigned long long rng_state = 7;
+static double uniform(void) { /* in [-1, 1) */
+  rng_state = rng_state * 6364136223846793005ULL + 1442695040888963407ULL;
+  return (double)(rng_state >> 11) / 4503599627370496.0 - 1.0;
+}
+static void pf_check(const void* p) {
+  const char* c = (const char*)p;
+  int i;
+  ++pf_count;
+  for (i = 0; i < NIN; ++i)
+    if (pf_lo[i] && c >= pf_lo[i] && c < pf_hi[i]) return;
+  fprintf(stderr, "prefetch outside the frames of the range: %p\n", p);
+  abort();
+}
+#define __builtin_prefetch(p, rw, l) pf_check((const void*)(p))
+"""
+
+_PREFETCH_HARNESS_MAIN = r"""
+int main(void) {
+  static const casadi_int S[NIN] = {@SIZES@};
+  static const int PF[NIN] = {@PERFRAME@};
+  static const int LOADS[][3] = {@LOADS@};
+  static const casadi_int Ts[] = {@TS@};
+  int iT, scs, nt, k, c, j, i;
+  for (iT = 0; iT < (int)(sizeof Ts / sizeof Ts[0]); ++iT) {
+    casadi_int T = Ts[iT], f, len, cut[4];
+    casadi_real* in[NIN];
+    casadi_real* ref[4];
+    casadi_real* out[4];
+    for (i = 0; i < NIN; ++i) {
+      len = PF[i] ? T * S[i] : S[i];
+      in[i] = malloc(sizeof(casadi_real) * len);
+      for (f = 0; f < len; ++f) in[i][f] = uniform();
+    }
+    for (i = 0; i < (int)(sizeof LOADS / sizeof LOADS[0]); ++i) { /* a swing phase frame per load */
+      f = (3 * i + 5) % T;
+      for (j = 0; j < 3; ++j) {
+        in[LOADS[i][0]][f * 3 + j] = j == 1 ? strtod("nan", 0) : 0.5;
+        in[LOADS[i][1]][f * 3 + j] = in[LOADS[i][2]][f * 3 + j] = 0;
+      }
+    }
+    for (j = 0; j < 4; ++j) {
+      ref[j] = malloc(sizeof(casadi_real) * T * 3 * N);
+      out[j] = malloc(sizeof(casadi_real) * T * 3 * N);
+    }
+    for (scs = 0; scs < 2; ++scs) {
+      if ((scs ? NAME_scs_batch : NAME_batch)(0, T, (const casadi_real* const*)in, ref, 0, 0)) return 2;
+      for (nt = 0; nt < 2; ++nt)
+        for (k = 1; k <= 3; ++k) { /* k threads' ranges, split at multiples of the vector width */
+          for (j = 0; j < 4; ++j) memset(out[j], 0x5a, sizeof(casadi_real) * T * 3 * N);
+          cut[0] = 0;
+          cut[k] = T;
+          for (c = 1; c < k; ++c) cut[c] = T * c / k / GIDSYM_LANES * GIDSYM_LANES;
+          for (c = 0; c < k; ++c) {
+            casadi_int a0 = (cut[c] + GIDSYM_LANES - 1) / GIDSYM_LANES * GIDSYM_LANES;
+            casadi_int a1 = cut[c + 1] / GIDSYM_LANES * GIDSYM_LANES;
+            int (*fn)(casadi_int, casadi_int, const casadi_real* const*, casadi_real* const*, casadi_int*,
+                casadi_real*) = scs ? (nt ? NAME_scs_batch_lanes_nt : NAME_scs_batch_lanes)
+                                    : (nt ? NAME_batch_lanes_nt : NAME_batch_lanes);
+            for (i = 0; i < NIN; ++i) {
+              pf_lo[i] = PF[i] ? (const char*)(in[i] + a0 * S[i]) : 0;
+              pf_hi[i] = PF[i] ? (const char*)(in[i] + a1 * S[i]) : 0;
+            }
+            if (fn(cut[c], cut[c + 1], (const casadi_real* const*)in, out, 0, 0)) return 3;
+          }
+          for (j = 0; j < (scs ? 4 : 2); ++j)
+            if (memcmp(out[j], ref[j], sizeof(casadi_real) * T * 3 * N)) {
+              printf("differs: T=%ld scs=%d nt=%d ranges=%d output=%d\n", (long)T, scs, nt, k, j);
+              return 4;
+            }
+        }
+    }
+    for (i = 0; i < NIN; ++i) free(in[i]);
+    for (j = 0; j < 4; ++j) {
+      free(ref[j]);
+      free(out[j]);
+    }
+  }
+  printf("ok lanes=%d tile=%d prefetches=%ld\n", GIDSYM_LANES, (int)GIDSYM_TILE, pf_count);
+  return 0;
+}
+"""
+
+
+def _forced_width(src, W):
+    """The lanes source compiled for W frames per vector on any target (GNU C vectors; the
+    streaming stores as plain stores, which AddressSanitizer checks)."""
+    src, k = re.subn(r"#if defined\(__GNUC__\) && defined\(__AVX512F__\)\n#define GIDSYM_LANES 8\n.*?#endif\n",
+                     f"#define GIDSYM_LANES {W}\n", src, count=1, flags=re.S)
+    assert k == 1
+    for w in (8, 4, 2):
+        old = f"defined(__x86_64__) && GIDSYM_LANES == {w}\n#include"
+        assert src.count(old) == 1, old
+        src = src.replace(old, "0\n#include")
+    return src
+
+
+@pytest.mark.parametrize("n", [2, 9])
+def test_tile_prefetch_and_buffers_stay_in_bounds_for_every_width(n, tmp_path):
+    """The frame-major driver (tiles, the next tile's prefetch, partial tiles, the scalar tail)
+    compiled for 2, 4 and 8 frames per vector whatever this CPU has (GNU C vectors), with
+    AddressSanitizer and UBSan, on exact-size heap arrays: every prefetched address lies in the
+    frames of the calling range (one to three ranges split at multiples of the width, as the
+    threads split), no access past an array, and the outputs bitwise the whole-chain driver's
+    (streaming or not, scs or not, T = 1..100, a swing-phase frame per load). n = 2: tiles of 8
+    frames, fewer segments than lanes; n = 9: tiles of 4 (8 with 8 lanes). The check of the
+    prefetches fails on the unclamped slices (the last tile prefetching past its range)."""
+    import shutil
+    import subprocess
+
+    cc = shutil.which("gcc") or shutil.which("cc")
+    if cc is None:
+        pytest.fail("a C compiler (gcc) is needed")
+    chain = random_chain(n, np.random.default_rng(31))
+    sig = Signature(chain, entry="quaternion")
+    per_frame = sum(s.size(n) for s in sig.inputs if s.per_frame)
+    assert simd.tile_frames(per_frame) == (8 if n == 2 else 4)
+    folder = Path(gidsym.compile(chain, simd=False).library.path).parent
+    for p in folder.glob(f"{chain.name}*.[ch]"):
+        shutil.copy(p, tmp_path)
+    idx = {s.name: i for i, s in enumerate(sig.inputs)}
+    main = (_PREFETCH_HARNESS_MAIN.replace("NAME", chain.name)
+            .replace("@SIZES@", ", ".join(str(s.size(n)) for s in sig.inputs))
+            .replace("@PERFRAME@", ", ".join(str(int(s.per_frame)) for s in sig.inputs))
+            .replace("@LOADS@", ", ".join(f"{{{idx['cop_' + ld]}, {idx['grf_' + ld]}, {idx['grm_' + ld]}}}"
+                                         for ld in chain.loads))
+            .replace("@TS@", ", ".join(map(str, [1, 2, 3, 4, 7, 8, 9, 12, 16, 17, 24, 31, 32, 33, 40, 64, 65, 100]))))
+    lanes = simd.lanes_source(chain, "quaternion", "lean", chain.name, "test")
+    # ISO C as the library is built (no contraction into FMAs); -O0 to keep the build short
+    flags = ["-std=c99", "-O0", "-fsanitize=address,undefined", "-fno-sanitize-recover=all"]
+    res = subprocess.run([cc, *flags, "-c", f"{chain.name}.c", f"{chain.name}_batch.c"], cwd=tmp_path,
+                         capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr[-3000:]
+    for W in (2, 4, 8):
+        src = f"#define NIN {len(sig.inputs)}\n#define N {n}\n" + _PREFETCH_HARNESS_HEAD + _forced_width(lanes, W) + main
+        (tmp_path / f"h{W}.c").write_text(src)
+        res = subprocess.run([cc, *flags, "-I.", f"h{W}.c", f"{chain.name}.o", f"{chain.name}_batch.o", "-o", f"h{W}",
+                              "-lm"], cwd=tmp_path, capture_output=True, text=True)
+        assert res.returncode == 0, res.stderr[-3000:]
+        res = subprocess.run([f"./h{W}"], cwd=tmp_path, capture_output=True, text=True)
+        tile = 8 if n == 2 or W == 8 else 4
+        assert res.returncode == 0 and f"ok lanes={W} tile={tile} prefetches=" in res.stdout, (W, res.stdout,
+                                                                                               res.stderr[-3000:])
+        assert int(res.stdout.split("prefetches=")[1]) > 0, res.stdout
