@@ -162,7 +162,10 @@ def test_small_tiles_of_a_long_chain_and_the_prefetch(monkeypatch):
     """A chain whose 8-frame tile would not fit the L1 budget runs in tiles of 4 frames
     (gidsym.codegen.simd.tile_frames) with the next tile prefetched during each tile: bitwise
     the whole-chain code on every frame (whole tiles, the last one not prefetched, a partial
-    tile, the scalar tail), streaming or not, one and two threads, a NaN frame local."""
+    tile where the vectors are narrower than the tile, the scalar tail), streaming or not, one
+    and two threads, a NaN frame local. With 4 lanes (this build on an AVX2 CPU) a tile of 4
+    frames is one vector and never partial: every width is run by
+    test_tile_prefetch_and_buffers_stay_in_bounds_for_every_width."""
     from gidsym.compiled import calls
 
     chain = random_chain(9, np.random.default_rng(31))
