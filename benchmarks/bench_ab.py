@@ -3,9 +3,10 @@
     python benchmarks/bench_ab.py --segments 3 --frames 1000000 OLD_FOLDER NEW_FOLDER
 
 Each FOLDER is a library folder of the gidsym cache (``GIDSYM_CACHE_DIR/lib/<key>/``: the
-``.so`` and its ``manifest.json``), e.g. one built from another checkout of the templates
-(``python -c "import gidsym; print(gidsym.compile(gidsym.full_body()).library.path)"`` in each
-checkout, with its own ``GIDSYM_CACHE_DIR``). Every library is loaded into the same process and
+``.so`` and its ``manifest.json``; the ``.so`` itself is taken as its folder), e.g. one built
+from another checkout of the templates (``python -c "import gidsym;
+print(gidsym.compile(gidsym.full_body()).library.path)"`` in each checkout, with its own
+``GIDSYM_CACHE_DIR``, prints the ``.so``). Every library is loaded into the same process and
 called as users call it, ``solver(**arrays)`` on frame-major arrays with fresh outputs (the
 ``gidsym bench`` plain-call row), in rounds alternating with numpy's memory floor
 (:func:`bench_goals.memory_floor`): on a shared machine all see the same load, so compare the
@@ -40,8 +41,11 @@ from gidsym.reference.cases import batch_inputs, smooth_motion  # noqa: E402
 
 def load_solver(folder: Path, n: int) -> Solver:
     """The solver of the library in ``folder`` (a cache folder of :func:`gidsym.compile`'s
-    default entry and form) for the chain :func:`common.chain_for` gives for ``n``."""
+    default entry and form, or the ``.so`` in it) for the chain :func:`common.chain_for` gives
+    for ``n``."""
     chain = chain_for(n)
+    if folder.is_file():  # the library itself (what ``solver.library.path`` prints)
+        folder = folder.parent
     manifest = json.loads((folder / "manifest.json").read_text())
     so = folder / f"lib{chain.name}.so"
     if not so.is_file():

@@ -178,3 +178,36 @@ def test_generate_long_names_one_line_error(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "C name (name= / --name) 'nnnn" in err and "(300 characters): too long, at most 64" in err
     assert not (tmp_path / "x").exists() and not (tmp_path / "y").exists()
+
+
+def test_bench_ab_takes_the_library_path_its_docstring_prints(monkeypatch):
+    """benchmarks/bench_ab.py: its docstring has ``solver.library.path`` printed for each build,
+    which is the ``.so`` (read as a folder it failed: NotADirectoryError on manifest.json); the
+    ``.so`` or its folder give the same solver, bitwise the compiled one's results."""
+    import importlib.util
+    from pathlib import Path
+
+    import numpy as np
+
+    from gidsym.reference.cases import batch_inputs, smooth_motion
+
+    import sys
+
+    monkeypatch.setattr(sys, "path", list(sys.path))  # the script puts the checkout and benchmarks/ first
+    for mod in ("bench_goals", "common"):
+        monkeypatch.delitem(sys.modules, mod, raising=False)
+    spec = importlib.util.spec_from_file_location(
+        "bench_ab", Path(__file__).resolve().parents[1] / "benchmarks" / "bench_ab.py")
+    assert spec is not None and spec.loader is not None
+    bench_ab = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench_ab)
+    chain = gidsym.lower_limb()
+    solver = gidsym.compile(chain)
+    so = Path(solver.library.path)
+    assert so.is_file()
+    inp = batch_inputs(smooth_motion(chain, 37, np.random.default_rng(3)))
+    ref = solver(**inp)
+    for where in (so, so.parent):
+        out = bench_ab.load_solver(where, 3)(**inp)
+        for k in ("F", "M"):
+            assert np.array_equal(out[k], ref[k]), (where, k)
