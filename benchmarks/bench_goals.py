@@ -12,6 +12,10 @@ Rows (one thread; ratios are gidsym / floor or peer of the same run; best of ``-
   ``march="native"``; *floor*: numpy reading every input once
   (``a.sum()`` of each) and writing the two outputs (``np.empty`` + ``fill``: fresh memory too).
   Goal: <= 1.25x the floor.
+* ``same, default build, out=``: the same call writing into outputs allocated once (``out=``),
+  for reference: what the fresh pages cost (the operating system zeroes each new page at its
+  first touch, on the calling thread: it cannot overlap the compute). The floor keeps fresh
+  outputs.
 * ``same, default build, M frames in cache, bound``: ``solver.bind`` on the first M frames
   (inputs and outputs within 384 KB: they stay in L2), called again and again, less the same
   bound call on the first 8 frames (the call's fixed cost, about 1.5 us: 4-5 % of the M-frame
@@ -89,6 +93,7 @@ def plain_rows(n: int, N: int, repeat: int, threads: int = 1) -> List[Row]:
     F0 = 8 if M > 8 else 0  # frames of the fixed-cost call (its time subtracted from the M-frame call's)
     cached, fixed = (solvers["default build"].bind(**{k: v if k == "gravity" else v[:m] for k, v in arrays.items()})
                      if m else None for m in (M, F0))
+    reused = {k: np.empty((N, n, 3)) for k in ("F", "M")}  # the out= row's outputs, written again and again
     times: Dict[str, float] = {}
     for _ in range(2):  # interleaved: the floor and the calls see the same machine
         times["floor"] = min(times.get("floor", np.inf), best(floor_fn, repeat, warmup=True))
@@ -98,6 +103,8 @@ def plain_rows(n: int, N: int, repeat: int, threads: int = 1) -> List[Row]:
             s = solvers["default build"]
             times["threads"] = min(times.get("threads", np.inf),
                                    best(lambda: s(threads=threads, **arrays), repeat, warmup=True))
+        s = solvers["default build"]
+        times["out"] = min(times.get("out", np.inf), best(lambda: s(out=reused, **arrays), repeat, warmup=True))
         t_fixed = best(fixed, repeat, min_seconds=0.1, warmup=True) if fixed is not None else 0.0
         times["cache"] = min(times.get("cache", np.inf),
                              (best(cached, repeat, min_seconds=0.2, warmup=True) - t_fixed) * N / (M - F0))
@@ -107,7 +114,11 @@ def plain_rows(n: int, N: int, repeat: int, threads: int = 1) -> List[Row]:
         rows.append((f"plain call, {N:.0e} frames, n = {n}, {k} ({s.lanes} frames/vector)",
                      f"{times[k] * unit:.1f} ns/seg/frame", f"numpy floor {times['floor'] * unit:.1f}",
                      f"{times[k] / times['floor']:.2f}x", "<= 1.25x"))
-    # for reference: the compute alone, on frames that stay in cache (what memory adds is the rest)
+    # for reference: outputs reused (no fresh pages for the kernel to zero), then the compute alone,
+    # on frames that stay in cache (what memory adds is the rest)
+    rows.append(("  same, default build, out= (outputs reused: no fresh pages; reference)",
+                 f"{times['out'] * unit:.1f} ns/seg/frame", f"numpy floor {times['floor'] * unit:.1f}",
+                 f"{times['out'] / times['floor']:.2f}x", "-"))
     rows.append((f"  same, default build, {M} frames in cache, bound, less its fixed cost (reference: the compute alone)",
                  f"{times['cache'] * unit:.1f} ns/seg/frame", f"numpy floor {times['floor'] * unit:.1f}",
                  f"{times['cache'] / times['floor']:.2f}x", "-"))

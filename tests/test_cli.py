@@ -41,7 +41,9 @@ def test_bench_goals_quick_prints_every_row(capsys, tmp_path):
                 "T = 1 plain call", "bound call (solver.bind)", "gidsym.process, toolbox gait sample",
                 "read_c3d + process, walk.c3d", "numpy floor", "pin.rnea", "QUICK",
                 # the in-cache reference row: the bound call's fixed cost subtracted (the compute alone)
-                "frames in cache, bound, less its fixed cost (reference: the compute alone)"):
+                "frames in cache, bound, less its fixed cost (reference: the compute alone)",
+                # the fresh pages' reference row: the same call with out= reused outputs
+                "out= (outputs reused: no fresh pages; reference)"):
         assert row in out, row
     assert out.count("skipped: no ") == 2
 
