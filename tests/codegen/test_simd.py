@@ -30,6 +30,22 @@ def _flags():
     return set(found[0].split()) if found else set()
 
 
+def _assert_bitwise_every_way(solvers, ref, inp, monkeypatch, threads, what=()):
+    """Each of ``solvers`` on ``inp`` (scs=True), with and without streaming stores
+    (gidsym.compiled.calls.STREAM_FRAMES) and on each of ``threads``: bitwise ``ref`` on every
+    frame, NaN included. Returns the last outputs."""
+    from gidsym.compiled import calls
+
+    for stream_frames in (None, 1):
+        monkeypatch.setattr(calls, "STREAM_FRAMES", stream_frames)
+        for solver in solvers:
+            for th in threads:
+                out = solver(scs=True, threads=th, **inp)
+                for k in ref:
+                    assert np.array_equal(out[k], ref[k], equal_nan=True), (*what, k, th, solver.lanes, stream_frames)
+    return out
+
+
 @pytest.fixture(scope="module")
 def pairs():
     rng = np.random.default_rng(21)
@@ -132,7 +148,6 @@ def test_frame_major_tiles_swing_phase_and_streaming(key, pairs, monkeypatch):
     without streaming, 1-3 threads; a swing phase (cop NaN, grf = grm = 0) now placed by the C
     drivers themselves (Python's pass removed) gives the numpy reference's finite wrenches, a
     NaN cop under a load stays NaN in that frame only."""
-    from gidsym.compiled import calls
 
     chain, scalar, default, lanes = pairs[key]
     T = 3 * 1024 + 8 * 3 + 5  # tiles of 8 frames, a partial tile and a scalar tail
@@ -150,13 +165,7 @@ def test_frame_major_tiles_swing_phase_and_streaming(key, pairs, monkeypatch):
     good = np.setdiff1d(np.arange(T), [100])
     assert np.all(np.isfinite(ref["M"][good])) and np.any(np.isnan(ref["M"][100]))
     assert rel_err(ref["M"][good], num["M"][good]) <= 1e-12
-    for stream_frames in (None, 1):
-        monkeypatch.setattr(calls, "STREAM_FRAMES", stream_frames)
-        for solver in (default, lanes):
-            for threads in (1, 3):
-                out = solver(scs=True, threads=threads, **inp)
-                for k in ref:
-                    assert np.array_equal(out[k], ref[k], equal_nan=True), (k, threads, solver.lanes, stream_frames)
+    _assert_bitwise_every_way((default, lanes), ref, inp, monkeypatch, threads=(1, 3))
 
 
 def test_small_tiles_of_a_long_chain_and_the_prefetch(monkeypatch):
@@ -167,7 +176,6 @@ def test_small_tiles_of_a_long_chain_and_the_prefetch(monkeypatch):
     and two threads, a NaN frame local. With 4 lanes (this build on an AVX2 CPU) a tile of 4
     frames is one vector and never partial: every width is run by
     test_tile_prefetch_and_buffers_stay_in_bounds_for_every_width."""
-    from gidsym.compiled import calls
 
     chain = random_chain(9, np.random.default_rng(31))
     per_frame = sum(s.size(chain.n) for s in Signature(chain, entry="quaternion").inputs if s.per_frame)
@@ -176,15 +184,10 @@ def test_small_tiles_of_a_long_chain_and_the_prefetch(monkeypatch):
     scalar, default = gidsym.compile(chain, simd=False), gidsym.compile(chain)
     for T in (2 * 1024 + 4 * 3 + 2 + 1, 8, 12, 13):
         inp = batch_inputs(smooth_motion(chain, T, np.random.default_rng(32 + T)))
-        inp["qddot"][min(5, T - 1), 4] = np.nan
-        ref = scalar(scs=True, **inp)
-        for stream_frames in (None, 1):
-            monkeypatch.setattr(calls, "STREAM_FRAMES", stream_frames)
-            for threads in (1, 2):
-                out = default(scs=True, threads=threads, **inp)
-                for k in ref:
-                    assert np.array_equal(out[k], ref[k], equal_nan=True), (T, k, threads, stream_frames)
         bad = min(5, T - 1)
+        inp["qddot"][bad, 4] = np.nan
+        ref = scalar(scs=True, **inp)
+        out = _assert_bitwise_every_way((default,), ref, inp, monkeypatch, threads=(1, 2), what=(T,))
         assert np.all(np.isnan(out["M"][bad, 4])) and np.all(np.isfinite(np.delete(out["M"], bad, axis=0)))
 
 
@@ -211,10 +214,8 @@ def test_four_lane_build_bitwise_equal(pairs, monkeypatch):
     """The 4-frame vectors (AVX, here march="haswell") and their 4 x 4 tile transposes: bitwise
     the whole-chain code, tails, streaming and threads included (the 2- and 8-lane builds are
     the fixture's)."""
-    from gidsym.compiled import calls
 
-    flags = set(re.findall(r"^flags\s*:(.*)$", _cpuinfo(), re.M)[0].split()) if _cpuinfo() else set()
-    if platform.machine() not in ("x86_64", "AMD64") or "avx2" not in flags:
+    if platform.machine() not in ("x86_64", "AMD64") or "avx2" not in _flags():
         pytest.skip("needs an x86-64 CPU with AVX2 to run a march=haswell build")
     chain, scalar, _, _ = pairs["tree"]
     four = gidsym.compile(chain, march="haswell")
@@ -223,12 +224,7 @@ def test_four_lane_build_bitwise_equal(pairs, monkeypatch):
     inp = batch_inputs(smooth_motion(chain, T, np.random.default_rng(26)))
     inp["qdot"][9, 1] = np.nan
     ref = scalar(scs=True, **inp)
-    for stream_frames in (None, 1):
-        monkeypatch.setattr(calls, "STREAM_FRAMES", stream_frames)
-        for threads in (1, 2):
-            out = four(scs=True, threads=threads, **inp)
-            for k in ref:
-                assert np.array_equal(out[k], ref[k], equal_nan=True), (k, threads, stream_frames)
+    _assert_bitwise_every_way((four,), ref, inp, monkeypatch, threads=(1, 2))
 
 
 _BASELINE_RUN = """

@@ -6,20 +6,12 @@ import pytest
 
 import gidsym
 from gidsym.reference.cases import batch_inputs, random_tree, smooth_motion
-from gidsym import CompilerError
 from gidsym.derivatives import jacobians as dv
-from gidsym.compiled.toolchain import find_compiler
 from gidsym.compiled import derivatives as c_derivatives
 from gidsym.codegen import casadi_c
+from tests.helpers.cc import NEEDS_CC
 
-try:
-    find_compiler()
-    HAVE_CC = True
-except CompilerError:  # pragma: no cover - CI has gcc
-    HAVE_CC = False
-
-pytestmark = [pytest.mark.skipif(not HAVE_CC, reason="no C compiler (gcc or $CC) on this machine"),
-              pytest.mark.usefixtures("private_cache")]
+pytestmark = [NEEDS_CC, pytest.mark.usefixtures("private_cache")]
 
 
 def _last_threads(fname):

@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 
 import gidsym
-from gidsym import CompilerError
 from gidsym.backends.batch import prepare
 from gidsym.codegen.function_lanes import function_lanes_source, lane_kernels
 from gidsym.codegen.library import c_function
@@ -23,16 +22,10 @@ from gidsym.compiled.toolchain import find_compiler
 from gidsym.derivatives.jacobians import columns
 from gidsym.derivatives.reduced import reduced_function
 from gidsym.reference.cases import batch_inputs, random_tree, rel_err, smooth_motion
+from tests.helpers.cc import NEEDS_CC
 from tests.helpers.isa import run_baseline
 
-try:
-    find_compiler()
-    HAVE_CC = True
-except CompilerError:  # pragma: no cover - CI has gcc
-    HAVE_CC = False
-
-pytestmark = [pytest.mark.skipif(not HAVE_CC, reason="no C compiler (gcc or $CC) on this machine"),
-              pytest.mark.usefixtures("private_cache")]
+pytestmark = [NEEDS_CC, pytest.mark.usefixtures("private_cache")]
 
 X86 = platform.machine() in ("x86_64", "AMD64")
 
