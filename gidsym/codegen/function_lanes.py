@@ -20,8 +20,11 @@ lanes (``W × W`` register transposes, ``gidsym_to_lanes`` of ``_lanes_prelude.j
 of which the kernel reads at most :data:`PICK_FRACTION` of the values: those values copied
 lane by lane) beside the constants it reads, splatted once per call (a kernel of the loads
 reads a few of the model's inputs, and of ``p`` the loaded segments' only: the rest is not
-copied); the inputs and outputs of the frames ``GIDSYM_AHEAD`` vectors ahead are prefetched
-while the kernel runs (the transposes read and write in bursts); the swing-phase rule of ``F_batch`` is applied lane by lane (a
+copied); the inputs and outputs of the next vector of frames are prefetched by the kernel
+itself, one cache line every few dozen of its operations (:func:`gidsym.codegen.simd.prefetch_slots`:
+the transposes read and write in bursts, and the same prefetches issued in one burst before the
+kernel left them waiting on the cache's miss buffers: the full body's kinematics ``vjp`` + W
+measured 15 % faster spread); the swing-phase rule of ``F_batch`` is applied lane by lane (a
 load's cop with a NaN and grf = grm = 0 exactly is the loaded segment's proximal point); the
 kernel reads that block and writes one block of outputs, transposed back into the frame-major
 arrays. Lanes are independent: a NaN in one frame reaches only that frame's outputs, and the
@@ -52,34 +55,61 @@ from .templates import render
 
 @dataclass(frozen=True)
 class LaneKernel:
-    """One function's kernel over lanes: its C (``static void gidsym_kernel_k(a, r)``) and the
-    inputs its algorithm reads (the driver transposes only those, and splats only those)."""
+    """One function's kernel over lanes: its C (``static void gidsym_kernel_k(a, r, pf)``) and
+    what the driver reads for it (it transposes only those inputs, and splats only those)."""
 
     code: str
-    inputs_read: FrozenSet[int]
-    #: per input read, the indices of the values (nonzeros) its algorithm reads, sorted
+    #: per input the driver reads, the indices of the values (nonzeros) it reads, sorted: those
+    #: the kernel's algorithm reads and those the swing-phase rule reads
     values_read: Mapping[int, Tuple[int, ...]]
+    #: the loads whose swing-phase rule the driver applies (:func:`gidsym.codegen.library._unloaded`)
+    unloaded: Tuple[Mapping[str, object], ...]
+
+    @property
+    def inputs_read(self) -> FrozenSet[int]:
+        return frozenset(self.values_read)
 
 
-def lane_kernels(functions: Sequence[CFunction]) -> Dict[str, Optional[LaneKernel]]:
+def _values_read(f: ca.Function) -> Dict[int, Set[int]]:
+    """``{input: the nonzeros f's algorithm reads}`` of an SX function."""
+    values: Dict[int, Set[int]] = {}
+    for i in range(f.n_instructions()):
+        if f.instruction_id(i) == ca.OP_INPUT:
+            j, nz = f.instruction_input(i)[:2]
+            values.setdefault(j, set()).add(nz)
+    return values
+
+
+def lane_kernels(functions: Sequence[CFunction], chain: Optional[Mapping[str, object]] = None
+                 ) -> Dict[str, Optional[LaneKernel]]:
     """``{function name: its kernel over lanes, or None}`` (None: :func:`lane_code` raised
     ``NotImplementedError``, the function keeps its scalar driver). Kernel ``k`` of the list is
-    ``static void gidsym_kernel_k(a, r)``, over ``gidsym_va`` (vectors that may alias the
-    ``double`` buffers the driver transposes into)."""
+    ``static void gidsym_kernel_k(a, r, pf)``, over ``gidsym_va`` (vectors that may alias the
+    ``double`` buffers the driver transposes into); ``pf``: per stream, the first value of the
+    next vector's frames (the per-frame inputs the driver reads, in input order, then every
+    output), which the kernel prefetches, spread through its code
+    (:func:`gidsym.codegen.simd.prefetch_slots`). ``chain``: as :func:`function_lanes_source`."""
     out: Dict[str, Optional[LaneKernel]] = {}
     for k, fn in enumerate(functions):
         f = fn.function
+        if not f.is_a("SXFunction"):
+            out[fn.name] = None
+            continue
+        needed = _values_read(f)
+        # the swing-phase rule of a load whose cop the kernel reads reads its grf, grm and p
+        unloaded = tuple(u for u in _unloaded(fn, chain) if u["cop"] in needed)
+        for u in unloaded:
+            for key in ("cop", "grf", "grm"):
+                needed.setdefault(int(u[key]), set()).update(range(3))  # type: ignore[call-overload]
+            needed.setdefault(int(u["p"]), set()).update(3 * int(u["segment"]) + e for e in range(3))  # type: ignore[call-overload]
+        streams = [(p.nnz, 0) for i, p in enumerate(fn.inputs) if p.per_frame and i in needed]
+        streams += [(p.nnz, 1) for p in fn.outputs]
         try:
-            code = lane_code(f, f"gidsym_kernel_{k}", "gidsym_va")
+            code = lane_code(f, f"gidsym_kernel_{k}", "gidsym_va", streams)
         except NotImplementedError:
             out[fn.name] = None
             continue
-        values: Dict[int, Set[int]] = {}
-        for i in range(f.n_instructions()):
-            if f.instruction_id(i) == ca.OP_INPUT:
-                j, nz = f.instruction_input(i)[:2]
-                values.setdefault(j, set()).add(nz)
-        out[fn.name] = LaneKernel(code, frozenset(values), {j: tuple(sorted(v)) for j, v in values.items()})
+        out[fn.name] = LaneKernel(code, {j: tuple(sorted(v)) for j, v in needed.items()}, unloaded)
     return out
 
 
@@ -155,20 +185,13 @@ def _render(fns: List[Dict[str, object]], name: str, origin: str, isa_suffix: st
 
 def _functions_context(functions: Sequence[CFunction], chain: Optional[Mapping[str, object]]) -> List[Dict[str, object]]:
     """The template context of every function (its lane kernel printed once)."""
-    kernels = lane_kernels(functions)
+    kernels = lane_kernels(functions, chain)
     fns: List[Dict[str, object]] = []
     for k, fn in enumerate(functions):
         in_sizes = [p.nnz for p in fn.inputs]
         out_sizes = [p.nnz for p in fn.outputs]
         kernel = kernels[fn.name]
-        read = set(kernel.inputs_read) if kernel else set()
-        # the swing-phase rule of a load whose cop the kernel reads reads its grf, grm and p
-        unloaded = [u for u in _unloaded(fn, chain) if u["cop"] in read]
-        needed: Dict[int, Set[int]] = {i: set(v) for i, v in kernel.values_read.items()} if kernel else {}
-        for u in unloaded:  # the rule reads cop, grf, grm and the loaded segment's p
-            for key in ("cop", "grf", "grm"):
-                needed.setdefault(int(u[key]), set()).update(range(3))  # type: ignore[call-overload]
-            needed.setdefault(int(u["p"]), set()).update(3 * int(u["segment"]) + e for e in range(3))  # type: ignore[call-overload]
+        needed = {i: set(v) for i, v in kernel.values_read.items()} if kernel else {}
         read = set(needed)
         fns.append({
             "name": fn.name,
@@ -185,6 +208,6 @@ def _functions_context(functions: Sequence[CFunction], chain: Optional[Mapping[s
                         for j, (p, o) in enumerate(zip(fn.outputs, _offsets(out_sizes)))],
             "in_size": max(1, sum(in_sizes)),
             "out_size": max(1, sum(out_sizes)),
-            "unloaded": unloaded,
+            "unloaded": list(kernel.unloaded) if kernel else [],
         })
     return fns

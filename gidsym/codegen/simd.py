@@ -49,7 +49,7 @@ Text only: nothing here writes files or compiles.
 
 from __future__ import annotations
 
-from typing import Any, Dict, List, Sequence, Set, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Set, Tuple
 
 import casadi as ca
 
@@ -77,20 +77,62 @@ def tile_frames(values_per_frame: int) -> int:
 _BINARY = {ca.OP_ADD: "+", ca.OP_SUB: "-", ca.OP_MUL: "*", ca.OP_DIV: "/"}
 
 
-def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v") -> str:
+#: the vector widths (frames per vector) a lanes build may have (GIDSYM_LANES)
+LANE_WIDTHS = (2, 4, 8)
+
+
+def prefetch_slots(streams: Sequence[Tuple[int, int]], n: int) -> Dict[int, List[str]]:
+    """The prefetches of a kernel that spreads them through its code: ``{statement index: C
+    statements to put before it}`` over ``n`` statements.
+
+    ``streams``: per stream ``s`` (an array the driver reads or writes for the next vector of
+    frames), ``(S, rw)``: ``S`` values per frame and the ``__builtin_prefetch`` write flag. The
+    driver passes ``pf[s]``, the stream's first value of the next vector's frames, which span
+    ``GIDSYM_LANES * S`` values: ``GIDSYM_LANES * S / 8`` cache lines of 64 bytes. Line ``J``
+    (values ``8 J`` on) is prefetched under ``if (8 J < GIDSYM_LANES * S)``, a constant the
+    compiler folds, so every address lies inside those frames whatever the width. The lines of
+    each width's range (those 2 frames need, those 4 frames add, those 8 add) are spread evenly
+    over the statements on their own, so the prefetches of every width are evenly spread (one
+    burst of them waits on the cache's miss buffers: measured 15 % slower for the full body's
+    kinematics ``vjp`` + W)."""
+    levels: Dict[int, List[Tuple[float, int, int]]] = {w: [] for w in LANE_WIDTHS}
+    for s, (S, _) in enumerate(streams):
+        for J in range(S):  # 8 frames of S values: S lines
+            width = next(w for w in LANE_WIDTHS if 8 * J < w * S)
+            levels[width].append((J / S, s, J))
+    slots: Dict[int, List[str]] = {}
+    for width, items in levels.items():
+        items.sort()
+        for i, (_, s, J) in enumerate(items):
+            at = int((i + 0.5) / len(items) * n)
+            cond = "" if width == LANE_WIDTHS[0] else f"if ({8 * J} < GIDSYM_LANES * {streams[s][0]}) "
+            slots.setdefault(at, []).append(f"  {cond}__builtin_prefetch(pf[{s}] + {8 * J}, {streams[s][1]}, 3);")
+    return slots
+
+
+def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
+              prefetch: Optional[Sequence[Tuple[int, int]]] = None) -> str:
     """C of ``static void cname(const gidsym_v* restrict a, gidsym_v* restrict r)``: ``f``'s
     algorithm on vectors of frames. Input ``i`` nonzero ``k`` is ``a[offset_i + k]``, output
     ``j`` nonzero ``k`` is ``r[offset_j + k]`` (offsets: cumulative nonzero counts).
     ``vector_type``: the type ``a`` and ``r`` point to (a ``gidsym_v`` of another alignment or
-    aliasing, e.g. one that may alias ``double`` buffers); the values are ``gidsym_v``."""
+    aliasing, e.g. one that may alias ``double`` buffers); the values are ``gidsym_v``.
+    ``prefetch``: streams the kernel prefetches for the driver's next vector of frames, spread
+    through its code (:func:`prefetch_slots`); with it (even empty) the kernel takes a third
+    argument, ``const double* volatile const* pf``, one pointer per stream. Prefetches change no
+    result."""
     if not f.is_a("SXFunction"):
         raise NotImplementedError(f"{f.name()}: only SX functions are printed over lanes")
     off_in = [sum(f.nnz_in(j) for j in range(i)) for i in range(f.n_in())]
     off_out = [sum(f.nnz_out(j) for j in range(i)) for i in range(f.n_out())]
     nw = f.sz_w()
-    lines = [f"static void {cname}(const {vector_type}* restrict a, {vector_type}* restrict r) {{"]
+    # pf's pointers read as volatile: one load per prefetch, which keeps each in its place (with
+    # addresses known at entry, gcc's post-reload scheduler moves every prefetch to the top)
+    pf_arg = "" if prefetch is None else ", const double* volatile const* pf"
+    lines = [f"static void {cname}(const {vector_type}* restrict a, {vector_type}* restrict r{pf_arg}) {{"]
     for first in range(0, nw, 12):
         lines.append("  gidsym_v " + ", ".join(f"w{j}" for j in range(first, min(nw, first + 12))) + ";")
+    body = len(lines)
     for k in range(f.n_instructions()):
         op = f.instruction_id(k)
         i = f.instruction_input(k)
@@ -111,6 +153,13 @@ def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v") -> str:
             lines.append(f"  w{o[0]} = w{i[0]} + w{i[0]};")  # exact: 2x
         else:
             raise NotImplementedError(f"{f.name()}: CasADi operation {op} is not printed over lanes")
+    if prefetch is not None:
+        n = len(lines) - body
+        slots = prefetch_slots(prefetch, n)
+        lines = lines[:body] + [x for i, line in enumerate(lines[body:]) for x in slots.get(i, []) + [line]]
+        lines += [x for i in sorted(slots) if i >= n for x in slots[i]]  # none unless the kernel is empty
+        if not prefetch:
+            lines.append("  (void)pf;")
     lines.append("}")
     return "\n".join(lines)
 

@@ -14,7 +14,7 @@ import gidsym
 from gidsym.reference.cases import batch_inputs, random_chain, random_tree, rel_err, smooth_motion
 from gidsym.codegen import simd
 from gidsym.core.signature import Signature
-from tests.helpers.isa import run_baseline
+from tests.helpers.isa import forced_width, run_baseline
 
 
 def _cpuinfo():
@@ -378,19 +378,6 @@ int main(void) {
 """
 
 
-def _forced_width(src, W):
-    """The lanes source compiled for W frames per vector on any target (GNU C vectors; the
-    streaming stores as plain stores, which AddressSanitizer checks)."""
-    src, k = re.subn(r"#if defined\(__GNUC__\) && defined\(__AVX512F__\)\n#define GIDSYM_LANES 8\n.*?#endif\n",
-                     f"#define GIDSYM_LANES {W}\n", src, count=1, flags=re.S)
-    assert k == 1
-    for w in (8, 4, 2):
-        old = f"defined(__x86_64__) && GIDSYM_LANES == {w}\n#include"
-        assert src.count(old) == 1, old
-        src = src.replace(old, "0\n#include")
-    return src
-
-
 @pytest.mark.parametrize("n", [2, 9])
 def test_tile_prefetch_and_buffers_stay_in_bounds_for_every_width(n, tmp_path):
     """The frame-major driver (tiles, the next tile's prefetch, partial tiles, the scalar tail)
@@ -428,7 +415,7 @@ def test_tile_prefetch_and_buffers_stay_in_bounds_for_every_width(n, tmp_path):
                          capture_output=True, text=True)
     assert res.returncode == 0, res.stderr[-3000:]
     for W in (2, 4, 8):
-        src = f"#define NIN {len(sig.inputs)}\n#define N {n}\n" + _PREFETCH_HARNESS_HEAD + _forced_width(lanes, W) + main
+        src = f"#define NIN {len(sig.inputs)}\n#define N {n}\n" + _PREFETCH_HARNESS_HEAD + forced_width(lanes, W) + main
         (tmp_path / f"h{W}.c").write_text(src)
         res = subprocess.run([cc, *flags, "-I.", f"h{W}.c", f"{chain.name}.o", f"{chain.name}_batch.o", "-o", f"h{W}",
                               "-lm"], cwd=tmp_path, capture_output=True, text=True)

@@ -23,7 +23,7 @@ from gidsym.derivatives.jacobians import columns
 from gidsym.derivatives.reduced import reduced_function
 from gidsym.reference.cases import batch_inputs, random_tree, rel_err, smooth_motion
 from tests.helpers.cc import NEEDS_CC
-from tests.helpers.isa import run_baseline
+from tests.helpers.isa import forced_width, run_baseline
 
 pytestmark = [NEEDS_CC, pytest.mark.usefixtures("private_cache")]
 
@@ -254,3 +254,131 @@ def test_dispatched_variants_bitwise_equal_scalar(tmp_path):
     for k in ref:
         assert np.array_equal(here[k], ref[k], equal_nan=True), k
         assert np.array_equal(base[k], ref[k], equal_nan=True), k
+
+
+# A C program driving one function library's frame-major lanes driver on exact-size heap arrays
+# (AddressSanitizer sees any access past them), every prefetch checked against the frames of the
+# calling range of the arrays it reads and writes.
+_FN_HARNESS = r"""
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+static const char* pf_lo[NIN + NOUT];
+static const char* pf_hi[NIN + NOUT];
+static long pf_count;
+static unsigned long long rng_state = 11;
+static double uniform(void) { /* in [-1, 1) */
+  rng_state = rng_state * 6364136223846793005ULL + 1442695040888963407ULL;
+  return (double)(rng_state >> 11) / 4503599627370496.0 - 1.0;
+}
+static void pf_check(const void* p) {
+  const char* c = (const char*)p;
+  int i;
+  ++pf_count;
+  for (i = 0; i < NIN + NOUT; ++i)
+    if (pf_lo[i] && c >= pf_lo[i] && c < pf_hi[i]) return;
+  fprintf(stderr, "prefetch outside the frames of the range: %p\n", p);
+  abort();
+}
+#define __builtin_prefetch(p, rw, l) pf_check((const void*)(p))
+@LANES@
+int FN_batch_work(casadi_int*, casadi_int*);
+int main(void) {
+  static const casadi_int SI[NIN] = {@SIN@}, SO[NOUT] = {@SOUT@};
+  static const int PF[NIN] = {@PERFRAME@};
+  static const casadi_int Ts[] = {1, 2, 3, 5, 8, 9, 15, 16, 17, 24, 31, 33, 40};
+  casadi_int sz_iw, sz_w;
+  casadi_int* iw;
+  casadi_real* w;
+  int iT, k, c, j, i;
+  FN_batch_work(&sz_iw, &sz_w);
+  iw = malloc(sizeof(casadi_int) * (sz_iw + 1));
+  w = malloc(sizeof(casadi_real) * (sz_w + 1));
+  for (iT = 0; iT < (int)(sizeof Ts / sizeof Ts[0]); ++iT) {
+    casadi_int T = Ts[iT], f, len, cut[4];
+    casadi_real* in[NIN];
+    casadi_real* ref[NOUT];
+    casadi_real* out[NOUT];
+    for (i = 0; i < NIN; ++i) {
+      len = PF[i] ? T * SI[i] : SI[i];
+      in[i] = malloc(sizeof(casadi_real) * len);
+      for (f = 0; f < len; ++f) in[i][f] = uniform();
+    }
+    for (j = 0; j < NOUT; ++j) {
+      ref[j] = malloc(sizeof(casadi_real) * T * SO[j]);
+      out[j] = malloc(sizeof(casadi_real) * T * SO[j]);
+    }
+    if (FN_batch(0, T, (const casadi_real* const*)in, ref, iw, w)) return 2;
+    for (k = 1; k <= 3; ++k) { /* k threads' ranges, split at multiples of the vector width */
+      for (j = 0; j < NOUT; ++j) memset(out[j], 0x5a, sizeof(casadi_real) * T * SO[j]);
+      cut[0] = 0;
+      cut[k] = T;
+      for (c = 1; c < k; ++c) cut[c] = T * c / k / GIDSYM_LANES * GIDSYM_LANES;
+      for (c = 0; c < k; ++c) {
+        casadi_int a0 = (cut[c] + GIDSYM_LANES - 1) / GIDSYM_LANES * GIDSYM_LANES;
+        casadi_int a1 = cut[c + 1] / GIDSYM_LANES * GIDSYM_LANES;
+        for (i = 0; i < NIN; ++i) {
+          pf_lo[i] = PF[i] ? (const char*)(in[i] + a0 * SI[i]) : 0;
+          pf_hi[i] = PF[i] ? (const char*)(in[i] + a1 * SI[i]) : 0;
+        }
+        for (j = 0; j < NOUT; ++j) {
+          pf_lo[NIN + j] = (const char*)(out[j] + a0 * SO[j]);
+          pf_hi[NIN + j] = (const char*)(out[j] + a1 * SO[j]);
+        }
+        if (FN_batch_lanes(cut[c], cut[c + 1], (const casadi_real* const*)in, out, iw, w)) return 3;
+      }
+      for (j = 0; j < NOUT; ++j)
+        if (memcmp(out[j], ref[j], sizeof(casadi_real) * T * SO[j])) {
+          printf("differs: T=%ld ranges=%d output=%d\n", (long)T, k, j);
+          return 4;
+        }
+    }
+    for (i = 0; i < NIN; ++i) free(in[i]);
+    for (j = 0; j < NOUT; ++j) {
+      free(ref[j]);
+      free(out[j]);
+    }
+  }
+  free(iw);
+  free(w);
+  printf("ok lanes=%d prefetches=%ld\n", GIDSYM_LANES, pf_count);
+  return 0;
+}
+"""
+
+
+@pytest.mark.parametrize("kind, wrt, value", [("vjp", "kinematics", True), ("jvp", "loads", False)])
+def test_prefetch_and_buffers_stay_in_bounds_for_every_width(kind, wrt, value, tmp_path):
+    """The lanes driver of a function library (its kernel prefetching the next vector's frames,
+    spread through its code: gidsym.codegen.simd.prefetch_slots) compiled for 2, 4 and 8 frames
+    per vector whatever this CPU has, with AddressSanitizer and UBSan, on exact-size heap arrays:
+    every prefetched address lies in the frames of the calling range of an array the driver reads
+    or writes (one to three ranges, split as the threads split), no access past an array, the
+    outputs bitwise the scalar driver's (T = 1..40, tails and partial ranges). vjp + W of the
+    kinematics: 14 streams, a line's prefetch dropped for the narrower widths; jvp of the loads:
+    inputs of which the kernel reads a few values (copied one by one) and inputs it does not read
+    (not prefetched)."""
+    chain = gidsym.lower_limb()
+    f = reduced_function(chain, wrt, kind, value=value)
+    lib = c_derivatives.compiled(f, chain, march="native")  # one lanes unit, no runtime dispatch
+    folder = lib.library.built.folder
+    name = next(folder.glob("*_lanes.c")).name[:-len("_lanes.c")]
+    fname = str(f.name())
+    ins, outs = lib.library.ports(fname)
+    lanes = (folder / f"{name}_lanes.c").read_text()
+    assert lanes.count("__builtin_prefetch(pf[") > 0
+    main = (_FN_HARNESS.replace("FN", fname).replace("@SIN@", ", ".join(str(p.nnz) for p in ins))
+            .replace("@SOUT@", ", ".join(str(p.nnz) for p in outs))
+            .replace("@PERFRAME@", ", ".join(str(int(p.per_frame)) for p in ins)))
+    scalar = [p.name for p in folder.glob("*.c") if not p.name.endswith(("_lanes.c", "_threads.c"))]
+    cc = find_compiler()
+    flags = ["-std=c99", "-O0", "-fsanitize=address,undefined", "-fno-sanitize-recover=all"]
+    for W in (2, 4, 8):
+        src = f"#define NIN {len(ins)}\n#define NOUT {len(outs)}\n" + main.replace("@LANES@", forced_width(lanes, W))
+        (tmp_path / f"h{W}.c").write_text(src)
+        res = subprocess.run([*cc.command, *flags, f"-I{folder}", f"h{W}.c", *[str(folder / s) for s in scalar],
+                              "-o", f"h{W}", "-lm"], cwd=tmp_path, capture_output=True, text=True)
+        assert res.returncode == 0, res.stderr[-3000:]
+        res = subprocess.run([f"./h{W}"], cwd=tmp_path, capture_output=True, text=True)
+        assert res.returncode == 0 and f"ok lanes={W} prefetches=" in res.stdout, (W, res.stdout, res.stderr[-3000:])
+        assert int(res.stdout.split("prefetches=")[1]) > 0, res.stdout
