@@ -105,7 +105,9 @@ def lane_kernels(functions: Sequence[CFunction], chain: Optional[Mapping[str, ob
         streams = [(p.nnz, 0) for i, p in enumerate(fn.inputs) if p.per_frame and i in needed]
         streams += [(p.nnz, 1) for p in fn.outputs]
         try:
-            code = lane_code(f, f"gidsym_kernel_{k}", "gidsym_va", streams)
+            # not inlined into the driver's loop: the lower limb's kinematics jvp + W measured
+            # 17 % faster (inlined, gcc spills more of the kernel's values)
+            code = lane_code(f, f"gidsym_kernel_{k}", "gidsym_va", streams, noinline=True)
         except NotImplementedError:
             out[fn.name] = None
             continue

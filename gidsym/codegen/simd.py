@@ -111,7 +111,7 @@ def prefetch_slots(streams: Sequence[Tuple[int, int]], n: int) -> Dict[int, List
 
 
 def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
-              prefetch: Optional[Sequence[Tuple[int, int]]] = None) -> str:
+              prefetch: Optional[Sequence[Tuple[int, int]]] = None, noinline: bool = False) -> str:
     """C of ``static void cname(const gidsym_v* restrict a, gidsym_v* restrict r)``: ``f``'s
     algorithm on vectors of frames. Input ``i`` nonzero ``k`` is ``a[offset_i + k]``, output
     ``j`` nonzero ``k`` is ``r[offset_j + k]`` (offsets: cumulative nonzero counts).
@@ -120,7 +120,8 @@ def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
     ``prefetch``: streams the kernel prefetches for the driver's next vector of frames, spread
     through its code (:func:`prefetch_slots`); with it (even empty) the kernel takes a third
     argument, ``const double* volatile const* pf``, one pointer per stream. Prefetches change no
-    result."""
+    result. ``noinline``: GCC's ``noinline`` attribute (a kernel called once per vector from a
+    loop: inlined, its values compete with the loop's for registers)."""
     if not f.is_a("SXFunction"):
         raise NotImplementedError(f"{f.name()}: only SX functions are printed over lanes")
     off_in = [sum(f.nnz_in(j) for j in range(i)) for i in range(f.n_in())]
@@ -129,7 +130,8 @@ def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
     # pf's pointers read as volatile: one load per prefetch, which keeps each in its place (with
     # addresses known at entry, gcc's post-reload scheduler moves every prefetch to the top)
     pf_arg = "" if prefetch is None else ", const double* volatile const* pf"
-    lines = [f"static void {cname}(const {vector_type}* restrict a, {vector_type}* restrict r{pf_arg}) {{"]
+    attr = "__attribute__((noinline)) " if noinline else ""
+    lines = [f"{attr}static void {cname}(const {vector_type}* restrict a, {vector_type}* restrict r{pf_arg}) {{"]
     for first in range(0, nw, 12):
         lines.append("  gidsym_v " + ", ".join(f"w{j}" for j in range(first, min(nw, first + 12))) + ";")
     body = len(lines)
