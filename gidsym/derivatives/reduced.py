@@ -46,11 +46,13 @@ default build picks at run time; bitwise the scalar compiled code).
 
 Cost per frame (benchmarks/RESULTS.md, "Reduced kernels"; ``python benchmarks/bench_derivatives.py
 --reduced``), compiled over SIMD lanes against the solver's own SIMD kernel, timed alternately,
-n = 3 and 15: derivative only (``J v``, ``Jᵀ r``) 1.0-1.1× for BSPs, 1.6-2.0× for kinematics,
-0.2-0.5× for loads and gravity (the wrench is linear in them); with the wrench (``value=True``)
-or the objective (``value_and_gradient``) 1.2-1.8× for BSPs, 0.8-1.2× for loads and gravity,
-and 1.9-2.5× for kinematics, whose kernels do 2.6-2.9× the model's operations (the primal
-wrench and the adjoint sweep through ``R(q)``, ω and α).
+T = 2000, n = 3 and 15: derivative only (``J v``, ``Jᵀ r``) 0.8-0.9× for BSPs, 1.5-1.6× for
+kinematics, 0.2-0.5× for loads and gravity (the wrench is linear in them); with the wrench
+(``value=True``) or the objective (``value_and_gradient``) 1.3× for BSPs, 0.7-1.0× for loads and
+gravity, and 1.8-2.0× for kinematics, whose kernels do 2.6-2.9× the model's operations (the
+primal wrench and the adjoint sweep through ``R(q)``, ω and α); the lower limb's
+``value_and_gradient`` of the kinematics is the closest to 2× (1.9-2.0×: its adjoint sweep
+starts only once the whole wrench is known, so the most values are live).
 """
 
 from __future__ import annotations
