@@ -11,8 +11,13 @@ AVX2: :func:`lanes_sources`),
 and the model is cut into step functions generated once and called per segment, which keeps
 the code (and its compile time) flat in the number of segments (:func:`step_functions`):
 
-* ``step``: Eq. 16 for one segment, ``(kinematics, mass, com, inertia, gravity, F_d, M_d) →
-  (F, M)`` (:func:`gidsym.core.dynamics.proximal_wrench` of :func:`gidsym.core.dynamics.inertial_terms`);
+* ``step``: Eq. 16 for one segment, ``(kinematics (five inputs), bsp = (mass, com, inertia),
+  gravity, FdMd = (F_d, M_d)) → (F, M)`` (:func:`gidsym.core.dynamics.proximal_wrench` of
+  :func:`gidsym.core.dynamics.inertial_terms`), reading each input through its own pointer
+  (``lane_code(..., pointers=True)``): the driver passes where the values already are (the
+  tile's blocked buffer or the blocked arrays, the segment's splatted constants, its distal sum)
+  instead of copying about 30 vectors per segment into one argument block (full body at 1e6
+  frames 1.80× → 1.67× the memory floor, lower limb 1.41× → 1.37×; in cache 10 % faster);
 * ``child``: one distal neighbour's wrench moved to the proximal point, ``(p, p_j, F_j, M_j) →
   (F_j, M_j + (p_j − p) × F_j)`` and ``load``: one external load, ``(p, cop, grf, grm) → (−grf,
   −grm − (cop − p) × grf)`` (both :func:`gidsym.core.dynamics.distal_wrench`);
@@ -111,7 +116,8 @@ def prefetch_slots(streams: Sequence[Tuple[int, int]], n: int) -> Dict[int, List
 
 
 def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
-              prefetch: Optional[Sequence[Tuple[int, int]]] = None, noinline: bool = False) -> str:
+              prefetch: Optional[Sequence[Tuple[int, int]]] = None, noinline: bool = False,
+              pointers: bool = False) -> str:
     """C of ``static void cname(const gidsym_v* restrict a, gidsym_v* restrict r)``: ``f``'s
     algorithm on vectors of frames. Input ``i`` nonzero ``k`` is ``a[offset_i + k]``, output
     ``j`` nonzero ``k`` is ``r[offset_j + k]`` (offsets: cumulative nonzero counts).
@@ -121,7 +127,10 @@ def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
     through its code (:func:`prefetch_slots`); with it (even empty) the kernel takes a third
     argument, ``const double* volatile const* pf``, one pointer per stream. Prefetches change no
     result. ``noinline``: GCC's ``noinline`` attribute (a kernel called once per vector from a
-    loop: inlined, its values compete with the loop's for registers)."""
+    loop: inlined, its values compete with the loop's for registers). ``pointers``: the inputs
+    through one ``restrict`` pointer each, ``const gidsym_vu* restrict a0, a1, ..``, input ``i``
+    nonzero ``k`` at ``ai[k]`` (the caller passes where the values already are, no copy into one
+    block; one array of pointers instead measured no faster than the copies)."""
     if not f.is_a("SXFunction"):
         raise NotImplementedError(f"{f.name()}: only SX functions are printed over lanes")
     off_in = [sum(f.nnz_in(j) for j in range(i)) for i in range(f.n_in())]
@@ -131,7 +140,9 @@ def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
     # addresses known at entry, gcc's post-reload scheduler moves every prefetch to the top)
     pf_arg = "" if prefetch is None else ", const double* volatile const* pf"
     attr = "__attribute__((noinline)) " if noinline else ""
-    lines = [f"{attr}static void {cname}(const {vector_type}* restrict a, {vector_type}* restrict r{pf_arg}) {{"]
+    a_arg = (", ".join(f"const gidsym_vu* restrict a{j}" for j in range(f.n_in())) if pointers
+             else f"const {vector_type}* restrict a")
+    lines = [f"{attr}static void {cname}({a_arg}, {vector_type}* restrict r{pf_arg}) {{"]
     for first in range(0, nw, 12):
         lines.append("  gidsym_v " + ", ".join(f"w{j}" for j in range(first, min(nw, first + 12))) + ";")
     body = len(lines)
@@ -140,7 +151,7 @@ def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
         i = f.instruction_input(k)
         o = f.instruction_output(k)
         if op == ca.OP_INPUT:
-            lines.append(f"  w{o[0]} = a[{off_in[i[0]] + i[1]}];")
+            lines.append(f"  w{o[0]} = a{i[0]}[{i[1]}];" if pointers else f"  w{o[0]} = a[{off_in[i[0]] + i[1]}];")
         elif op == ca.OP_OUTPUT:
             lines.append(f"  r[{off_out[o[0]] + o[1]}] = w{i[0]};")
         elif op == ca.OP_CONST:
@@ -155,6 +166,9 @@ def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
             lines.append(f"  w{o[0]} = w{i[0]} + w{i[0]};")  # exact: 2x
         else:
             raise NotImplementedError(f"{f.name()}: CasADi operation {op} is not printed over lanes")
+    if pointers:  # an input the algorithm does not read (the step's p: it enters through the distal terms)
+        read = {f.instruction_input(k)[0] for k in range(f.n_instructions()) if f.instruction_id(k) == ca.OP_INPUT}
+        lines[body:body] = [f"  (void)a{j};" for j in range(f.n_in()) if j not in read]
     if prefetch is not None:
         n = len(lines) - body
         slots = prefetch_slots(prefetch, n)
@@ -200,13 +214,16 @@ def step_functions(entry: str, form: str) -> Dict[str, ca.Function]:
     kin_names = ("p", "pddot", "q", "qdot", "qddot") if entry == "quaternion" else ("p", "q", "omega", "alpha", "acom")
     sizes = {"p": 3, "pddot": 3, "q": 4, "qdot": 4, "qddot": 4, "omega": 3, "alpha": 3, "acom": 3}
     syms: Dict[str, Tuple[ca.SX, tuple]] = {k: _sym(k, sizes[k]) for k in kin_names}
-    for k, m in (("mass", 1), ("com", 3), ("inertia", 6), ("gravity", 3), ("Fd", 3), ("Md", 3)):
+    # bsp: mass, com (3), inertia (6); FdMd: F_d (3), M_d (3): one input each, which the driver
+    # passes as one pointer (the segment's splatted constants, its distal sum)
+    for k, m in (("bsp", 10), ("gravity", 3), ("FdMd", 6)):
         syms[k] = _sym(k, m)
     v = {k: s[1] for k, s in syms.items()}
-    seg = SEGMENT_INPUTS[entry](mass=v["mass"][0], com=v["com"], inertia=v["inertia"], **{k: v[k] for k in kin_names})
-    F, M = proximal_wrench(seg.mass, inertial_terms(seg, form), v["gravity"], v["Fd"], v["Md"])
+    bsp, fdmd = v["bsp"], v["FdMd"]
+    seg = SEGMENT_INPUTS[entry](mass=bsp[0], com=bsp[1:4], inertia=bsp[4:10], **{k: v[k] for k in kin_names})
+    F, M = proximal_wrench(seg.mass, inertial_terms(seg, form), v["gravity"], fdmd[0:3], fdmd[3:6])
     vec = lambda t: ca.vertcat(*[ca.SX(x) if not isinstance(x, ca.SX) else x for x in t])  # noqa: E731
-    step_in = list(kin_names) + ["mass", "com", "inertia", "gravity", "Fd", "Md"]
+    step_in = list(kin_names) + ["bsp", "gravity", "FdMd"]
     out = {"step": ca.Function("step", [syms[k][0] for k in step_in], [vec(F), vec(M)], step_in, ["F", "M"])}
     p, pj, Fj, Mj = (_sym(k, 3) for k in ("p", "pj", "Fj", "Mj"))
     dF, dM = distal_wrench(p[1], [(pj[1], Fj[1], Mj[1])], [])
@@ -268,15 +285,17 @@ def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str, di
         n=n,
         # only the kernels this chain calls, and the vector zero only where a segment has no
         # distal term: the emitted code has no unused function or variable (-Wall -Werror)
-        step_functions={k: lane_code(f, f"gidsym_{k}") for k, f in fns.items() if k not in ("child", "load") or k in used},
+        # the step reads its inputs through pointers (no copy per segment: full body at 1e6
+        # frames 10 % faster); the small child, load and scs kernels, inlined, from one block
+        step_functions={k: lane_code(f, f"gidsym_{k}", pointers=k == "step") for k, f in fns.items()
+                        if k not in ("child", "load") or k in used},
         zero_used=zero_used,
-        kin=[{"name": s.name, "rows": s.rows, "index": slot_index[s.name], "offset": _offset(step_in, fns["step"], s.name)}
-             for s in kin],
-        const_offsets={k: _offset(step_in, fns["step"], k) for k in ("mass", "com", "inertia", "gravity", "Fd", "Md")},
-        step_in_size=sum(fns["step"].nnz_in(i) for i in range(fns["step"].n_in())),
+        kin=[{"name": s.name, "rows": s.rows, "index": slot_index[s.name], "kl": sum(t.rows for t in kin[:j])}
+             for j, s in enumerate(kin)],
+        kin_size=sum(s.rows for s in kin),
         index={k: slot_index[k] for k in ("gravity", "mass", "com", "inertia")},
         segments=segments,
-        q_offset=_offset(step_in, fns["step"], "q"),
+        q_input=step_in.index("q"),
         streams=streams,
         frame_slots=frame_slots,
         tile_offsets=tile_offsets,
@@ -309,7 +328,3 @@ def lanes_sources(chain: Chain, entry: str, form: str, name: str, origin: str, d
                                                             isa_suffix=suffix)
     return files
 
-
-def _offset(names: Sequence[str], f: ca.Function, name: str) -> int:
-    k = list(names).index(name)
-    return sum(f.nnz_in(i) for i in range(k))

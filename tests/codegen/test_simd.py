@@ -97,8 +97,7 @@ def test_short_batches_and_offsets(pairs):
 
 def test_kernels_are_printed_from_the_model():
     fns = simd.step_functions("quaternion", "lean")
-    assert [str(x) for x in fns["step"].name_in()] == ["p", "pddot", "q", "qdot", "qddot", "mass", "com",
-                                                        "inertia", "gravity", "Fd", "Md"]
+    assert [str(x) for x in fns["step"].name_in()] == ["p", "pddot", "q", "qdot", "qddot", "bsp", "gravity", "FdMd"]
     code = simd.lane_code(fns["step"], "k")
     assert code.count("r[") == 6 and "static void k(" in code
     motion = simd.step_functions("motion", "lean")["step"]
