@@ -107,13 +107,17 @@ def lane_kernels(functions: Sequence[CFunction], chain: Optional[Mapping[str, ob
         try:
             # not inlined into the driver's loop: the lower limb's kinematics jvp + W measured
             # 17 % faster (inlined, gcc spills more of the kernel's values)
-            code = lane_code(f, f"gidsym_kernel_{k}", "gidsym_va", streams, noinline=True)
+            code = lane_code(f, f"gidsym_kernel_{k}", "gidsym_va", streams, noinline=True, reload=RELOAD)
         except NotImplementedError:
             out[fn.name] = None
             continue
         out[fn.name] = LaneKernel(code, {j: tuple(sorted(v)) for j, v in needed.items()}, unloaded)
     return out
 
+
+#: the kernels read their inputs again at each use, gcc told every this many statements that
+#: the buffer may have changed (:func:`gidsym.codegen.simd.lane_code`'s ``reload``: fewer spills)
+RELOAD = 64
 
 #: a per-frame input of which the kernel reads at most this fraction of the values has those
 #: values copied lane by lane (the others left unset); a larger fraction: the whole input

@@ -117,7 +117,7 @@ def prefetch_slots(streams: Sequence[Tuple[int, int]], n: int) -> Dict[int, List
 
 def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
               prefetch: Optional[Sequence[Tuple[int, int]]] = None, noinline: bool = False,
-              pointers: bool = False) -> str:
+              pointers: bool = False, reload: int = 0) -> str:
     """C of ``static void cname(const gidsym_v* restrict a, gidsym_v* restrict r)``: ``f``'s
     algorithm on vectors of frames. Input ``i`` nonzero ``k`` is ``a[offset_i + k]``, output
     ``j`` nonzero ``k`` is ``r[offset_j + k]`` (offsets: cumulative nonzero counts).
@@ -130,42 +130,69 @@ def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
     loop: inlined, its values compete with the loop's for registers). ``pointers``: the inputs
     through one ``restrict`` pointer each, ``const gidsym_vu* restrict a0, a1, ..``, input ``i``
     nonzero ``k`` at ``ai[k]`` (the caller passes where the values already are, no copy into one
-    block; one array of pointers instead measured no faster than the copies)."""
+    block; one array of pointers instead measured no faster than the copies). ``reload``
+    (GNU C): each use of an input reads it from ``a`` again, and every ``reload`` statements an
+    empty ``asm`` tells gcc that ``a`` may have changed, so that it reloads an input used far
+    apart instead of keeping it in a register and spilling it to the stack (gcc does not
+    rematerialise loads through a pointer argument: the lower limb's kinematics
+    ``value_and_gradient`` kernel, 2048 instructions, made 1142 stack accesses, 690 with
+    ``reload=32``, and ran 9 % faster)."""
     if not f.is_a("SXFunction"):
         raise NotImplementedError(f"{f.name()}: only SX functions are printed over lanes")
     off_in = [sum(f.nnz_in(j) for j in range(i)) for i in range(f.n_in())]
     off_out = [sum(f.nnz_out(j) for j in range(i)) for i in range(f.n_out())]
-    nw = f.sz_w()
     # pf's pointers read as volatile: one load per prefetch, which keeps each in its place (with
     # addresses known at entry, gcc's post-reload scheduler moves every prefetch to the top)
     pf_arg = "" if prefetch is None else ", const double* volatile const* pf"
     attr = "__attribute__((noinline)) " if noinline else ""
-    a_arg = (", ".join(f"const gidsym_vu* restrict a{j}" for j in range(f.n_in())) if pointers
-             else f"const {vector_type}* restrict a")
-    lines = [f"{attr}static void {cname}({a_arg}, {vector_type}* restrict r{pf_arg}) {{"]
-    for first in range(0, nw, 12):
-        lines.append("  gidsym_v " + ", ".join(f"w{j}" for j in range(first, min(nw, first + 12))) + ";")
-    body = len(lines)
+    if pointers:
+        a_arg = ", ".join(f"const gidsym_vu* restrict a{j}" for j in range(f.n_in()))
+    else:  # with reload, a is changed by the asm statements: not restrict
+        a_arg = f"const {vector_type}* {'' if reload else 'restrict '}a"
+    code: List[str] = []
+    held: Dict[int, str] = {}  # with reload: work value -> the input it holds (read again at each use)
+    written: Set[int] = set()
+
+    def rd(j: int) -> str:
+        return held.get(j, f"w{j}")
+
+    def wr(j: int) -> str:
+        held.pop(j, None)
+        written.add(j)
+        return f"w{j}"
+
     for k in range(f.n_instructions()):
         op = f.instruction_id(k)
         i = f.instruction_input(k)
         o = f.instruction_output(k)
         if op == ca.OP_INPUT:
-            lines.append(f"  w{o[0]} = a{i[0]}[{i[1]}];" if pointers else f"  w{o[0]} = a[{off_in[i[0]] + i[1]}];")
+            src = f"a{i[0]}[{i[1]}]" if pointers else f"a[{off_in[i[0]] + i[1]}]"
+            if reload:
+                held[o[0]] = src
+                continue
+            code.append(f"  {wr(o[0])} = {src};")
         elif op == ca.OP_OUTPUT:
-            lines.append(f"  r[{off_out[o[0]] + o[1]}] = w{i[0]};")
+            code.append(f"  r[{off_out[o[0]] + o[1]}] = {rd(i[0])};")
         elif op == ca.OP_CONST:
-            lines.append(f"  w{o[0]} = GIDSYM_SPLAT({float(f.instruction_constant(k))!r});")
+            code.append(f"  {wr(o[0])} = GIDSYM_SPLAT({float(f.instruction_constant(k))!r});")
         elif op in _BINARY:
-            lines.append(f"  w{o[0]} = w{i[0]} {_BINARY[op]} w{i[1]};")
-        elif op == ca.OP_NEG:
-            lines.append(f"  w{o[0]} = -w{i[0]};")
-        elif op == ca.OP_SQ:
-            lines.append(f"  w{o[0]} = w{i[0]} * w{i[0]};")
-        elif op == ca.OP_TWICE:
-            lines.append(f"  w{o[0]} = w{i[0]} + w{i[0]};")  # exact: 2x
+            x, y = rd(i[0]), rd(i[1])
+            code.append(f"  {wr(o[0])} = {x} {_BINARY[op]} {y};")
+        elif op in (ca.OP_NEG, ca.OP_SQ, ca.OP_TWICE):
+            x = rd(i[0])
+            expr = {ca.OP_NEG: f"-{x}", ca.OP_SQ: f"{x} * {x}", ca.OP_TWICE: f"{x} + {x}"}[op]  # twice: exact 2x
+            code.append(f"  {wr(o[0])} = {expr};")
         else:
             raise NotImplementedError(f"{f.name()}: CasADi operation {op} is not printed over lanes")
+    if reload:
+        code = [x for j, line in enumerate(code)
+                for x in ([line, '  __asm__("" : "+r"(a));'] if j % reload == reload - 1 else [line])]
+    used = sorted(written)
+    lines = [f"{attr}static void {cname}({a_arg}, {vector_type}* restrict r{pf_arg}) {{"]
+    for first in range(0, len(used), 12):
+        lines.append("  gidsym_v " + ", ".join(f"w{j}" for j in used[first:first + 12]) + ";")
+    body = len(lines)
+    lines += code
     if pointers:  # an input the algorithm does not read (the step's p: it enters through the distal terms)
         read = {f.instruction_input(k)[0] for k in range(f.n_instructions()) if f.instruction_id(k) == ca.OP_INPUT}
         lines[body:body] = [f"  (void)a{j};" for j in range(f.n_in()) if j not in read]
