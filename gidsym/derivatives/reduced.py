@@ -46,13 +46,13 @@ default build picks at run time; bitwise the scalar compiled code).
 
 Cost per frame (benchmarks/RESULTS.md, "Reduced kernels"; ``python benchmarks/bench_derivatives.py
 --reduced``), compiled over SIMD lanes against the solver's own SIMD kernel, timed alternately,
-T = 2000, n = 3 and 15: derivative only (``J v``, ``Jᵀ r``) 0.8-0.9× for BSPs, 1.5-1.6× for
+T = 2000, n = 3 and 15: derivative only (``J v``, ``Jᵀ r``) 0.8-1.1× for BSPs, 1.6-1.9× for
 kinematics, 0.2-0.5× for loads and gravity (the wrench is linear in them); with the wrench
-(``value=True``) or the objective (``value_and_gradient``) 1.3× for BSPs, 0.7-1.0× for loads and
-gravity, and 1.8-2.0× for kinematics, whose kernels do 2.6-2.9× the model's operations (the
-primal wrench and the adjoint sweep through ``R(q)``, ω and α); the lower limb's
-``value_and_gradient`` of the kinematics is the closest to 2× (1.9-2.0×: its adjoint sweep
-starts only once the whole wrench is known, so the most values are live).
+(``value=True``) or the objective (``value_and_gradient``) 1.3-1.5× for BSPs, 0.8-1.2× for
+loads and gravity, and 1.8-2.1× for kinematics, whose kernels do 2.6-2.9× the model's
+operations (the primal wrench and the adjoint sweep through ``R(q)``, ω and α) at about two
+vector operations a cycle; the full body's kinematics with W is at the 2× goal's edge
+(2.0-2.1× against the plain kernel of 2026-12-24, itself 10 % faster than before).
 """
 
 from __future__ import annotations
