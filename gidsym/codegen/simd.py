@@ -139,6 +139,8 @@ def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
     ``reload=32``, and ran 9 % faster)."""
     if not f.is_a("SXFunction"):
         raise NotImplementedError(f"{f.name()}: only SX functions are printed over lanes")
+    if pointers and reload:
+        raise ValueError(f"{cname}: reload (one buffer pointer changed by asm) does not combine with pointers")
     off_in = [sum(f.nnz_in(j) for j in range(i)) for i in range(f.n_in())]
     off_out = [sum(f.nnz_out(j) for j in range(i)) for i in range(f.n_out())]
     # pf's pointers read as volatile: one load per prefetch, which keeps each in its place (with

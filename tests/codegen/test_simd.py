@@ -107,6 +107,39 @@ def test_kernels_are_printed_from_the_model():
     x = ca.SX.sym("x")
     with pytest.raises(NotImplementedError, match="not printed over lanes"):
         simd.lane_code(ca.Function("g", [x], [ca.sin(x)]), "g")
+    with pytest.raises(ValueError, match="reload .* does not combine with pointers"):
+        simd.lane_code(fns["step"], "k", pointers=True, reload=8)
+
+
+def test_reload_reads_inputs_again_and_keeps_slot_reuse():
+    """lane_code(reload=R): no input copied into a work value, every use of an input reads it
+    from the buffer, an asm every R statements, and a work value that held an input and is then
+    overwritten (CasADi reuses work values) reads as the new value: the same algorithm as without
+    reload, statement for statement, once inputs are substituted (checked on the step function,
+    whose 270 statements reuse work values)."""
+    import re as _re
+
+    f = simd.step_functions("quaternion", "lean")["step"]
+    plain = simd.lane_code(f, "k").splitlines()
+    reloaded = simd.lane_code(f, "k", reload=8).splitlines()
+    assert not any(_re.match(r"\s*w\d+ = a\[\d+\];", line) for line in reloaded)
+    body = [line for line in reloaded[1:-1] if not line.lstrip().startswith(("gidsym_v ", "__asm__"))]
+    asm = [line for line in reloaded if "__asm__" in line]
+    assert len(asm) == len(body) // 8 and asm[0] == '  __asm__("" : "+r"(a));'
+    # substitute the inputs into the plain code by hand, in order, and compare
+    held, expect = {}, []
+    for line in plain[1:-1]:
+        if line.lstrip().startswith("gidsym_v "):
+            continue
+        m = _re.match(r"\s*(w\d+) = (a\[\d+\]);$", line)
+        if m:
+            held[m[1]] = m[2]
+            continue
+        lhs, _, rhs = line.partition(" = ")
+        rhs = _re.sub(r"\bw\d+\b", lambda w: held.get(w[0], w[0]), rhs)
+        held.pop(lhs.strip(), None)
+        expect.append(f"{lhs} = {rhs}")
+    assert body == expect
 
 
 def test_motion_entry_lanes(pairs):
