@@ -45,11 +45,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Dict, FrozenSet, List, Mapping, Optional, Sequence, Set, Tuple
 
-import casadi as ca
-
 from .casadi_c import CASADI_INT, CASADI_REAL
 from .library import CFunction, _unloaded
-from .simd import ISA_VARIANTS, lane_code, transpose_code
+from .simd import ISA_VARIANTS, lane_code, transpose_code, values_read
 from .templates import render
 
 
@@ -70,16 +68,6 @@ class LaneKernel:
         return frozenset(self.values_read)
 
 
-def _values_read(f: ca.Function) -> Dict[int, Set[int]]:
-    """``{input: the nonzeros f's algorithm reads}`` of an SX function."""
-    values: Dict[int, Set[int]] = {}
-    for i in range(f.n_instructions()):
-        if f.instruction_id(i) == ca.OP_INPUT:
-            j, nz = f.instruction_input(i)[:2]
-            values.setdefault(j, set()).add(nz)
-    return values
-
-
 def lane_kernels(functions: Sequence[CFunction], chain: Optional[Mapping[str, object]] = None
                  ) -> Dict[str, Optional[LaneKernel]]:
     """``{function name: its kernel over lanes, or None}`` (None: :func:`lane_code` raised
@@ -95,7 +83,7 @@ def lane_kernels(functions: Sequence[CFunction], chain: Optional[Mapping[str, ob
         if not f.is_a("SXFunction"):
             out[fn.name] = None
             continue
-        needed = _values_read(f)
+        needed = values_read(f)
         # the swing-phase rule of a load whose cop the kernel reads reads its grf, grm and p
         unloaded = tuple(u for u in _unloaded(fn, chain) if u["cop"] in needed)
         for u in unloaded:

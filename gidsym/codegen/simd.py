@@ -115,6 +115,16 @@ def prefetch_slots(streams: Sequence[Tuple[int, int]], n: int) -> Dict[int, List
     return slots
 
 
+def values_read(f: ca.Function) -> Dict[int, Set[int]]:
+    """``{input: the nonzeros f's algorithm reads}`` of an SX function."""
+    values: Dict[int, Set[int]] = {}
+    for i in range(f.n_instructions()):
+        if f.instruction_id(i) == ca.OP_INPUT:
+            j, nz = f.instruction_input(i)[:2]
+            values.setdefault(j, set()).add(nz)
+    return values
+
+
 def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
               prefetch: Optional[Sequence[Tuple[int, int]]] = None, noinline: bool = False,
               pointers: bool = False, reload: int = 0) -> str:
@@ -196,7 +206,7 @@ def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
     body = len(lines)
     lines += code
     if pointers:  # an input the algorithm does not read (the step's p: it enters through the distal terms)
-        read = {f.instruction_input(k)[0] for k in range(f.n_instructions()) if f.instruction_id(k) == ca.OP_INPUT}
+        read = values_read(f)
         lines[body:body] = [f"  (void)a{j};" for j in range(f.n_in()) if j not in read]
     if prefetch is not None:
         n = len(lines) - body

@@ -14,7 +14,7 @@ import gidsym
 from gidsym.reference.cases import batch_inputs, random_chain, random_tree, rel_err, smooth_motion
 from gidsym.codegen import simd
 from gidsym.core.signature import Signature
-from tests.helpers.isa import forced_width, run_baseline
+from tests.helpers.isa import PREFETCH_CHECK_C, forced_width, run_baseline
 
 
 def _cpuinfo():
@@ -320,28 +320,8 @@ _PREFETCH_HARNESS_HEAD = r"""
 #if defined(__x86_64__)
 #include <xmmintrin.h> /* _mm_sfence */
 #endif
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-static const char* pf_lo[NIN];
-static const char* pf_hi[NIN];
-static long pf_count;
-static unsigned long long rng_state = 7;
-static double uniform(void) { /* in [-1, 1) */
-  rng_state = rng_state * 6364136223846793005ULL + 1442695040888963407ULL;
-  return (double)(rng_state >> 11) / 4503599627370496.0 - 1.0;
-}
-static void pf_check(const void* p) {
-  const char* c = (const char*)p;
-  int i;
-  ++pf_count;
-  for (i = 0; i < NIN; ++i)
-    if (pf_lo[i] && c >= pf_lo[i] && c < pf_hi[i]) return;
-  fprintf(stderr, "prefetch outside the frames of the range: %p\n", p);
-  abort();
-}
-#define __builtin_prefetch(p, rw, l) pf_check((const void*)(p))
-"""
+#define PF_RANGES NIN
+""" + PREFETCH_CHECK_C
 
 _PREFETCH_HARNESS_MAIN = r"""
 int main(void) {

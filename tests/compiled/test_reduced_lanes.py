@@ -23,7 +23,7 @@ from gidsym.derivatives.jacobians import columns
 from gidsym.derivatives.reduced import reduced_function
 from gidsym.reference.cases import batch_inputs, random_tree, rel_err, smooth_motion
 from tests.helpers.cc import NEEDS_CC
-from tests.helpers.isa import forced_width, run_baseline
+from tests.helpers.isa import PREFETCH_CHECK_C, forced_width, run_baseline
 
 pytestmark = [NEEDS_CC, pytest.mark.usefixtures("private_cache")]
 
@@ -259,28 +259,7 @@ def test_dispatched_variants_bitwise_equal_scalar(tmp_path):
 # A C program driving one function library's frame-major lanes driver on exact-size heap arrays
 # (AddressSanitizer sees any access past them), every prefetch checked against the frames of the
 # calling range of the arrays it reads and writes.
-_FN_HARNESS = r"""
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-static const char* pf_lo[NIN + NOUT];
-static const char* pf_hi[NIN + NOUT];
-static long pf_count;
-static unsigned long long rng_state = 11;
-static double uniform(void) { /* in [-1, 1) */
-  rng_state = rng_state * 6364136223846793005ULL + 1442695040888963407ULL;
-  return (double)(rng_state >> 11) / 4503599627370496.0 - 1.0;
-}
-static void pf_check(const void* p) {
-  const char* c = (const char*)p;
-  int i;
-  ++pf_count;
-  for (i = 0; i < NIN + NOUT; ++i)
-    if (pf_lo[i] && c >= pf_lo[i] && c < pf_hi[i]) return;
-  fprintf(stderr, "prefetch outside the frames of the range: %p\n", p);
-  abort();
-}
-#define __builtin_prefetch(p, rw, l) pf_check((const void*)(p))
+_FN_HARNESS = "#define PF_RANGES (NIN + NOUT)\n" + PREFETCH_CHECK_C + r"""
 @LANES@
 int FN_batch_work(casadi_int*, casadi_int*);
 int main(void) {

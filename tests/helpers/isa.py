@@ -1,5 +1,5 @@
-"""Running a script under the SSE2 baseline of the default build's runtime dispatch, and a
-lanes source forced to a vector width the CPU may not have.
+"""Running a script under the SSE2 baseline of the default build's runtime dispatch, a lanes
+source forced to a vector width the CPU may not have, and the C that checks its prefetches.
 
 The default build picks its AVX2 variant at run time on a CPU that has it; a process started
 with ``GIDSYM_LANES_ISA=baseline`` keeps the SSE2 one (the choice is made once per process, at
@@ -40,3 +40,32 @@ def forced_width(src: str, W: int) -> str:
         assert src.count(old) == 1, old
         src = src.replace(old, "0\n#include")
     return src
+
+
+#: C for a harness of a lanes driver: ``PF_RANGES`` address ranges ``[pf_lo[i], pf_hi[i])`` (the
+#: frames of the calling range of every array the driver may prefetch; NULL: none), every
+#: ``__builtin_prefetch`` of the driver counted and checked to fall inside one of them (abort
+#: otherwise), and ``uniform()``, deterministic numbers in [-1, 1). Define ``PF_RANGES`` first.
+PREFETCH_CHECK_C = r"""
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+static const char* pf_lo[PF_RANGES];
+static const char* pf_hi[PF_RANGES];
+static long pf_count;
+static unsigned long long rng_state = 7;
+static double uniform(void) { /* in [-1, 1) */
+  rng_state = rng_state * 6364136223846793005ULL + 1442695040888963407ULL;
+  return (double)(rng_state >> 11) / 4503599627370496.0 - 1.0;
+}
+static void pf_check(const void* p) {
+  const char* c = (const char*)p;
+  int i;
+  ++pf_count;
+  for (i = 0; i < PF_RANGES; ++i)
+    if (pf_lo[i] && c >= pf_lo[i] && c < pf_hi[i]) return;
+  fprintf(stderr, "prefetch outside the frames of the range: %p\n", p);
+  abort();
+}
+#define __builtin_prefetch(p, rw, l) pf_check((const void*)(p))
+"""
