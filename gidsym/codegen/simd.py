@@ -45,7 +45,11 @@ pressure has a NaN and its force and moment are exactly zero (a swing phase), th
 of the centre of pressure is the loaded segment's proximal point (the rule of
 :func:`gidsym.backends.batch.prepare`, as the whole-chain driver applies it): the caller need
 not place it (the blocked driver takes its inputs as given). The same driver over the blocked
-layout (:mod:`gidsym.compiled.blocked`) is ``NAME_run_blocked_range``.
+layout (:mod:`gidsym.compiled.blocked`) is ``NAME_run_blocked_range``. Both walkers take the
+segments' constants (mass, centre of mass, inertia) and gravity splatted over the lanes once
+per call (``gidsym_splat_constants``; the full body's tiles of 4 frames splatted 153 vectors per
+tile before). The lanes files also carry ``NAME_q_candidates``, the vectorised prefilter of the
+threaded runner's unit-norm check (four quaternions at a time; ``_lanes_prelude.j2``).
 
 Only the operations the model uses are printed (``+ − × ÷``, negation, square, twice,
 constants); anything else raises ``NotImplementedError`` (the whole-chain path still works).

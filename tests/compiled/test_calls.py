@@ -307,6 +307,51 @@ def test_a_quaternion_at_the_tolerance_boundary_is_refused_as_numpy_refuses_it(s
     lib.call(solver.name, 1, ins, unit_quaternions="q")  # unit norm: no error
 
 
+def test_the_vectorised_quaternion_prefilter_flags_every_position(setup):
+    """NAME_q_candidates (NAME_lanes.c: four quaternions at a time, then one by one; the
+    baseline build and, where the CPU has it, the AVX2 variant, each called directly): a
+    quaternion just outside [lo, hi] at every position of the groups of four and of the tail
+    is flagged, one just inside, a NaN one or none are not. Then through the plain call: a
+    quaternion 2e-6 off unit norm in any frame and segment of a 70-frame call (one block of 64
+    frames, one of 6) is refused naming that frame."""
+    import ctypes
+
+    from tests.helpers.isa import has_avx2
+
+    chain, solver, inp = setup
+    lib = solver.library
+    names = [f"{lib.name}_q_candidates"] + ([f"{lib.name}_q_candidates_avx2"] if has_avx2() else [])
+    lo, hi = 0.998 ** 2, 1.002 ** 2
+    rng = np.random.default_rng(5)
+    for name in names:
+        fn = getattr(lib._lib, name)
+        fn.argtypes = [ctypes.c_void_p, ctypes.c_longlong, ctypes.c_double, ctypes.c_double]
+        fn.restype = ctypes.c_int
+        for nq in range(0, 22):  # 5 groups of four and a tail of up to 3
+            Q = rng.normal(size=(nq, 4))
+            Q /= np.linalg.norm(Q, axis=1, keepdims=True)
+            run = lambda A, fn=fn: fn(A.ctypes.data, A.size, lo, hi)  # noqa: E731
+            assert run(Q) == 0, (name, nq)
+            for j in range(nq):
+                for s2, flagged in ((hi * (1 + 1e-9), 1), (lo * (1 - 1e-9), 1), (hi * (1 - 1e-9), 0),
+                                    (lo * (1 + 1e-9), 0)):
+                    A = Q.copy()
+                    A[j] *= np.sqrt(s2)
+                    assert run(A) == flagged, (name, nq, j, s2)
+                A = Q.copy()
+                A[j, j % 4] = np.nan
+                assert run(A) == 0, (name, nq, j, "nan")
+    T = 70
+    sub = {k: v if k == "gravity" else np.ascontiguousarray(np.resize(v, (T,) + v.shape[1:])) for k, v in inp.items()}
+    solver(**sub)  # unit norm: no error
+    for f in range(T):
+        for i in range(chain.n):
+            bad = dict(sub, q=sub["q"].copy())
+            bad["q"][f, i] *= 1 + 2e-6
+            with pytest.raises(InputError, match=rf"frame {f}: quaternion norm"):
+                solver(**bad)
+
+
 def _slots(solver, arrays):
     """The function's inputs in slot order (CasADi's column-major values per frame)."""
     batch = prepare(solver.chain, arrays, entry=solver.entry, check_quaternions=False)

@@ -23,7 +23,7 @@ from gidsym.derivatives.jacobians import columns
 from gidsym.derivatives.reduced import reduced_function
 from gidsym.reference.cases import batch_inputs, random_tree, rel_err, smooth_motion
 from tests.helpers.cc import NEEDS_CC
-from tests.helpers.isa import PREFETCH_CHECK_C, forced_width, run_baseline
+from tests.helpers.isa import PREFETCH_CHECK_C, forced_width, has_avx2, run_baseline
 
 pytestmark = [NEEDS_CC, pytest.mark.usefixtures("private_cache")]
 
@@ -69,7 +69,7 @@ def test_lanes_bitwise_equal_to_scalar(cname):
         scalar = c_derivatives.compiled(f, chain, simd=False)
         assert scalar.library.lanes == 1
         if X86:  # SSE2, the x86-64 baseline (2 frames a vector), or its AVX2 variant (4), chosen at run time
-            assert lanes.library.lanes == (4 if _has_avx2() else 2)
+            assert lanes.library.lanes == (4 if has_avx2() else 2)
             assert (lanes.folder / f"{f.name()}_c_lanes_avx2.c").is_file()
         assert "gidsym_kernel_0(" in (lanes.folder / f"{f.name()}_c_lanes.c").read_text()
         extra = f.name_in()[-1]
@@ -193,15 +193,7 @@ def test_exported_names_carry_the_isa_suffix(tmp_path):
                         "-o", obj.name], cwd=tmp_path, check=True, capture_output=True, text=True)
         nm = subprocess.run(["nm", "-g", "--defined-only", str(obj)], capture_output=True, text=True, check=True)
         names = [line.split()[-1] for line in nm.stdout.splitlines() if line.strip()]
-        assert sorted(names) == sorted(["k_lanes_avx2", f"{f.name()}_batch_lanes_avx2"]), names
-
-
-def _has_avx2():
-    try:
-        flags = re.findall(r"^flags\s*:(.*)$", Path("/proc/cpuinfo").read_text(), re.M)
-    except OSError:
-        return False
-    return bool(flags) and "avx2" in flags[0].split()
+        assert sorted(names) == sorted(["k_lanes_avx2", "k_q_candidates_avx2", f"{f.name()}_batch_lanes_avx2"]), names
 
 
 def test_dispatched_function_lanes_sources():

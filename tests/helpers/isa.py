@@ -17,6 +17,15 @@ from typing import Dict
 import numpy as np
 
 
+def has_avx2() -> bool:
+    """Whether this CPU reports AVX2 (``/proc/cpuinfo``; False where that file is absent)."""
+    try:
+        flags = re.findall(r"^flags\s*:(.*)$", Path("/proc/cpuinfo").read_text(), re.M)
+    except OSError:
+        return False
+    return bool(flags) and "avx2" in flags[0].split()
+
+
 def run_baseline(script: str, folder: Path) -> Dict[str, np.ndarray]:
     """Run ``script`` (Python source that saves its results with ``np.savez(sys.argv[1], ...)``)
     in a new interpreter with ``GIDSYM_LANES_ISA=baseline`` (and this process's environment:
