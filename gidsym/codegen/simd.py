@@ -40,7 +40,10 @@ cache-bypassing (streaming) stores when the caller asks for them (see
 gidsym.compiled.calls.STREAM_FRAMES). No packing pass over the whole arrays. While a tile
 computes, the next tile's inputs are prefetched, one slice after each segment's step (the next
 tile's transposes would otherwise read every input in one burst that waits on memory: full body
-at 1e6 frames about 30 % faster, lower limb 5-10 %). In a frame where a load's centre of
+at 1e6 frames about 30 % faster, lower limb 5-10 %), and one slice of the next tile's output rows
+with the intent to write (the plain stores would otherwise read each line from memory first:
+full body at 1e6 frames 13 % faster with reused outputs, 8 % with fresh ones; not with
+streaming stores). In a frame where a load's centre of
 pressure has a NaN and its force and moment are exactly zero (a swing phase), the tile's copy
 of the centre of pressure is the loaded segment's proximal point (the rule of
 :func:`gidsym.backends.batch.prepare`, as the whole-chain driver applies it): the caller need

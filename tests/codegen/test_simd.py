@@ -320,7 +320,7 @@ _PREFETCH_HARNESS_HEAD = r"""
 #if defined(__x86_64__)
 #include <xmmintrin.h> /* _mm_sfence */
 #endif
-#define PF_RANGES NIN
+#define PF_RANGES (NIN + 4)
 """ + PREFETCH_CHECK_C
 
 _PREFETCH_HARNESS_MAIN = r"""
@@ -369,6 +369,10 @@ int main(void) {
               pf_lo[i] = PF[i] ? (const char*)(in[i] + a0 * S[i]) : 0;
               pf_hi[i] = PF[i] ? (const char*)(in[i] + a1 * S[i]) : 0;
             }
+            for (j = 0; j < 4; ++j) { /* the outputs' rows of the range (prefetched to be written) */
+              pf_lo[NIN + j] = (const char*)(out[j] + a0 * 3 * N);
+              pf_hi[NIN + j] = (const char*)(out[j] + a1 * 3 * N);
+            }
             if (fn(cut[c], cut[c + 1], (const casadi_real* const*)in, out, 0, 0)) return 3;
           }
           for (j = 0; j < (scs ? 4 : 2); ++j)
@@ -394,8 +398,9 @@ int main(void) {
 def test_tile_prefetch_and_buffers_stay_in_bounds_for_every_width(n, tmp_path):
     """The frame-major driver (tiles, the next tile's prefetch, partial tiles, the scalar tail)
     compiled for 2, 4 and 8 frames per vector whatever this CPU has (GNU C vectors), with
-    AddressSanitizer and UBSan, on exact-size heap arrays: every prefetched address lies in the
-    frames of the calling range (one to three ranges split at multiples of the width, as the
+    AddressSanitizer and UBSan, on exact-size heap arrays: every prefetched address (the next
+    tile's inputs, and its output rows prefetched to be written) lies in the frames of the
+    calling range of its array (one to three ranges split at multiples of the width, as the
     threads split), no access past an array, and the outputs bitwise the whole-chain driver's
     (streaming or not, scs or not, T = 1..100, a swing-phase frame per load). n = 2: tiles of 8
     frames, fewer segments than lanes; n = 9: tiles of 4 (8 with 8 lanes). The check of the
