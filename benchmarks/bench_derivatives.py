@@ -34,8 +34,9 @@ generation the reduced kernels share), both for the reduced kernels' default bui
 :mod:`gidsym.codegen.function_lanes`) and their scalar build (``simd=False``), with gcc's time
 of each build, and as the CasADi virtual
 machine against ``gidsym.backends.casadi_batch.evaluate`` (both from a validated batch, the
-VM's own chunked map; ``--vm-frames`` frames), each ratio from the two timed alternately
-(best of each: on a loaded machine both see the same load; the plain row gives the first pair).
+VM's own chunked map; ``--vm-frames`` frames), each compiled ratio the median over rounds of the
+ratio of the two timed back to back in that round (:func:`paired_ratio`; ns: the best of each;
+the plain row gives the first group's rounds), the VM's from the best of each.
 ``--march native``: every build of ``--reduced`` with that ``-march`` (wider lanes: 4 frames a
 vector with AVX, 8 with AVX-512); ``--vm-frames 0`` skips the VM timing.
 """
@@ -125,8 +126,8 @@ REDUCED = (("jvp", "jvp", False), ("jvp+W", "jvp", True), ("vjp", "vjp", False),
            ("vgrad", "value_and_gradient", False))
 
 
-def best_interleaved(fns: Sequence[Callable[[], object]], rounds: int, min_seconds: float) -> List[float]:
-    """Best time of each of ``fns``, run one after the other in rounds (at least ``rounds``
+def interleaved(fns: Sequence[Callable[[], object]], rounds: int, min_seconds: float) -> List[List[float]]:
+    """The times of each of ``fns``, run one after the other in rounds (at least ``rounds``
     rounds and ``min_seconds`` of running): on a loaded machine all see the same load."""
     for fn in fns:
         fn()  # warm-up: first touch of the outputs, the code
@@ -136,7 +137,20 @@ def best_interleaved(fns: Sequence[Callable[[], object]], rounds: int, min_secon
             t0 = time.perf_counter()
             fn()
             acc.append(time.perf_counter() - t0)
-    return [min(t) for t in times]
+    return times
+
+
+def best_interleaved(fns: Sequence[Callable[[], object]], rounds: int, min_seconds: float) -> List[float]:
+    """Best time of each of ``fns`` (:func:`interleaved`)."""
+    return [min(t) for t in interleaved(fns, rounds, min_seconds)]
+
+
+def paired_ratio(a: Sequence[float], b: Sequence[float]) -> float:
+    """The median over rounds of ``a[i] / b[i]``, two functions timed back to back in each round
+    of :func:`interleaved`: a burst of load from outside slows both of a pair, where the best
+    time of each may come from different rounds (on this shared machine the best-of ratios of
+    the same kernels moved by ±20 % from run to run, the paired medians by a few %)."""
+    return float(np.median(np.asarray(a) / np.asarray(b)))
 
 
 def run_reduced(n: int, T: int, T_vm: int, repeat: int, cache: str, march: Optional[str] = None
@@ -179,7 +193,8 @@ def run_reduced(n: int, T: int, T_vm: int, repeat: int, cache: str, march: Optio
             for comp in comps:
                 outs = [np.empty((T, p.nnz)) for p in comp.library.ports(comp.name)[1]]
                 runs.append(lambda comp=comp, outs=outs: comp.library.call_arrays(comp.name, T, ins, outs, 1))
-            ps, pn, ks, kn = best_interleaved(plain_runs + runs, repeat, 0.6)
+            ts = interleaved(plain_runs + runs, repeat, 0.6)
+            ps, pn, ks, kn = (min(t) for t in ts)
             pv = kv = float("nan")
             if vm_batch is not None:
                 vm_seed = np.ascontiguousarray(rng.normal(size=(T_vm, width)))
@@ -188,12 +203,14 @@ def run_reduced(n: int, T: int, T_vm: int, repeat: int, cache: str, march: Optio
             if not rows:
                 rows.append({"n": n, "group": "-", "kernel": f"plain (SIMD {solver_lanes}; scalar)",
                              "ops": gidsym.build(chain).operation_count(), "build": (float("nan"), float("nan")),
-                             "simd": (ps / T * 1e9, 1.0, ps / pn), "c": (pn / T * 1e9, pn / ps, 1.0),
+                             "simd": (ps / T * 1e9, 1.0, paired_ratio(ts[0], ts[1])),
+                             "c": (pn / T * 1e9, paired_ratio(ts[1], ts[0]), 1.0),
                              "vm": (pv / T_vm * 1e9 if T_vm else pv, 1.0)})
             rows.append({"n": n, "group": group, "kernel": label, "ops": comps[0].operations,
                          "build": (comps[0].library.built.manifest.get("build_seconds", float("nan")),
                                    comps[1].library.built.manifest.get("build_seconds", float("nan"))),
-                         "simd": (ks / T * 1e9, ks / ps, ks / pn), "c": (kn / T * 1e9, kn / ps, kn / pn),
+                         "simd": (ks / T * 1e9, paired_ratio(ts[2], ts[0]), paired_ratio(ts[2], ts[1])),
+                         "c": (kn / T * 1e9, paired_ratio(ts[3], ts[0]), paired_ratio(ts[3], ts[1])),
                          "vm": (kv / T_vm * 1e9 if T_vm else kv, kv / pv)})
     return rows
 
