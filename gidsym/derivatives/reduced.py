@@ -45,14 +45,16 @@ no frame left, value and gradient are NaN).
 default build picks at run time; bitwise the scalar compiled code).
 
 Cost per frame (benchmarks/RESULTS.md, "Reduced kernels"; ``python benchmarks/bench_derivatives.py
---reduced``), compiled over SIMD lanes against the solver's own SIMD kernel, timed alternately,
-T = 2000, n = 3 and 15: derivative only (``J v``, ``Jᵀ r``) 0.8-1.1× for BSPs, 1.6-1.9× for
-kinematics, 0.2-0.5× for loads and gravity (the wrench is linear in them); with the wrench
-(``value=True``) or the objective (``value_and_gradient``) 1.3-1.5× for BSPs, 0.8-1.2× for
-loads and gravity, and 1.8-2.1× for kinematics, whose kernels do 2.6-2.9× the model's
-operations (the primal wrench and the adjoint sweep through ``R(q)``, ω and α) at about two
-vector operations a cycle; the full body's kinematics with W is at the 2× goal's edge
-(2.0-2.1× against the plain kernel of 2026-12-24, itself 10 % faster than before).
+--reduced``), compiled over SIMD lanes against the solver's own SIMD kernel, the median of
+ratios of the two timed back to back, T = 2000, n = 3 and 15 (2026-12-24 04:33-04:37): derivative
+only (``J v``, ``Jᵀ r``) 1.0-1.4× for BSPs, 1.5-1.7× (lower limb) and 1.9-2.1× (full body) for
+kinematics, 0.4-0.6× for loads and gravity (the wrench is linear in them); with the wrench
+(``value=True``) or the objective (``value_and_gradient``) 1.4-2.0× for BSPs, 1.0-1.4× for
+loads and gravity, and 1.7-2.0× (lower limb) and 2.0-2.4× (full body) for kinematics, whose
+kernels do 2.6-2.9× the model's operations (the primal wrench and the adjoint sweep through
+``R(q)``, ω and α) at about two vector operations a cycle. The full body's kinematics kernels
+are above the 2× goal against the plain kernel of that day, itself about 20 % faster than the
+one they first met it against.
 """
 
 from __future__ import annotations
