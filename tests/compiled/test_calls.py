@@ -3,6 +3,8 @@ already what the C code reads skip the Python validation) and the bound call
 ``solver.bind(**arrays)``. Both give bitwise the validating path's results, the batch
 interface's errors, NaN in the NaN frames only."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -307,40 +309,31 @@ def test_a_quaternion_at_the_tolerance_boundary_is_refused_as_numpy_refuses_it(s
     lib.call(solver.name, 1, ins, unit_quaternions="q")  # unit norm: no error
 
 
-def test_the_vectorised_quaternion_prefilter_flags_every_position(setup):
-    """NAME_q_candidates (NAME_lanes.c: four quaternions at a time, then one by one; the
-    baseline build and, where the CPU has it, the AVX2 variant, each called directly): a
-    quaternion just outside [lo, hi] at every position of the groups of four and of the tail
-    is flagged, one just inside, a NaN one or none are not. Then through the plain call: a
-    quaternion 2e-6 off unit norm in any frame and segment of a 70-frame call (one block of 64
-    frames, one of 6) is refused naming that frame."""
-    import ctypes
-
-    from tests.helpers.isa import has_avx2
+def test_the_vectorised_quaternion_prefilter_flags_every_position(setup, tmp_path):
+    """NAME_q_candidates (NAME_lanes.c: four quaternions at a time, then one by one), called
+    directly: its SSE2 baseline (in a process with GIDSYM_LANES_ISA=baseline) and, where the CPU
+    has it, its AVX2 variant: a quaternion just outside [lo, hi] at every position of the groups
+    of four and of the tail is flagged, one just inside, a NaN one or none are not
+    (tests.helpers.isa.prefilter_flags). Then through the plain call: a quaternion 2e-6 off unit
+    norm in any frame and segment of a 70-frame call (one block of 64 frames, one of 6) is
+    refused naming that frame."""
+    from tests.helpers.isa import has_avx2, prefilter_flags, run_baseline
 
     chain, solver, inp = setup
     lib = solver.library
-    names = [f"{lib.name}_q_candidates"] + ([f"{lib.name}_q_candidates_avx2"] if has_avx2() else [])
     lo, hi = 0.998 ** 2, 1.002 ** 2
-    rng = np.random.default_rng(5)
-    for name in names:
-        fn = getattr(lib._lib, name)
-        fn.argtypes = [ctypes.c_void_p, ctypes.c_longlong, ctypes.c_double, ctypes.c_double]
-        fn.restype = ctypes.c_int
-        for nq in range(0, 22):  # 5 groups of four and a tail of up to 3
-            Q = rng.normal(size=(nq, 4))
-            Q /= np.linalg.norm(Q, axis=1, keepdims=True)
-            run = lambda A, fn=fn: fn(A.ctypes.data, A.size, lo, hi)  # noqa: E731
-            assert run(Q) == 0, (name, nq)
-            for j in range(nq):
-                for s2, flagged in ((hi * (1 + 1e-9), 1), (lo * (1 - 1e-9), 1), (hi * (1 - 1e-9), 0),
-                                    (lo * (1 + 1e-9), 0)):
-                    A = Q.copy()
-                    A[j] *= np.sqrt(s2)
-                    assert run(A) == flagged, (name, nq, j, s2)
-                A = Q.copy()
-                A[j, j % 4] = np.nan
-                assert run(A) == 0, (name, nq, j, "nan")
+    root = str(Path(__file__).resolve().parents[2])
+    script = (f"import ctypes, sys\nsys.path.insert(0, {root!r})\nimport numpy as np\n"
+              f"from tests.helpers.isa import prefilter_flags\n"
+              f"lib = ctypes.CDLL({str(lib.path)!r})\n"
+              f"got, want = prefilter_flags(lib.{lib.name}_q_candidates, {lo!r}, {hi!r})\n"
+              f"np.savez(sys.argv[1], lanes=lib.{lib.name}_lanes(), got=got, want=want)\n")
+    base = run_baseline(script, tmp_path)
+    assert int(base["lanes"]) in (0, 2) and len(base["want"]) > 1000  # the baseline's width, not AVX2's
+    assert np.array_equal(base["got"], base["want"]), np.flatnonzero(base["got"] != base["want"])
+    if has_avx2():
+        got, want = prefilter_flags(getattr(lib._lib, f"{lib.name}_q_candidates_avx2"), lo, hi)
+        assert np.array_equal(got, want), np.flatnonzero(got != want)
     T = 70
     sub = {k: v if k == "gravity" else np.ascontiguousarray(np.resize(v, (T,) + v.shape[1:])) for k, v in inp.items()}
     solver(**sub)  # unit norm: no error

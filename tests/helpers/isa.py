@@ -26,6 +26,36 @@ def has_avx2() -> bool:
     return bool(flags) and "avx2" in flags[0].split()
 
 
+def prefilter_flags(fn, lo: float, hi: float) -> "tuple[np.ndarray, np.ndarray]":
+    """What ``fn`` (a ctypes ``NAME_q_candidates``: values, their number, lo, hi) returns on
+    0..21 unit quaternions (groups of four, then a tail of up to 3) with, at every position in
+    turn, one quaternion whose |q|^2 is just outside [lo, hi] (flagged), just inside (not), or
+    has a NaN (not), and on none; and what it should return. Deterministic (a fixed seed)."""
+    import ctypes
+
+    fn.argtypes = [ctypes.c_void_p, ctypes.c_longlong, ctypes.c_double, ctypes.c_double]
+    fn.restype = ctypes.c_int
+    rng = np.random.default_rng(5)
+    got, want = [], []
+    for nq in range(0, 22):
+        Q = rng.normal(size=(nq, 4))
+        Q /= np.linalg.norm(Q, axis=1, keepdims=True)
+        cases = [(Q, 0)]
+        for j in range(nq):
+            for s2, flagged in ((hi * (1 + 1e-9), 1), (lo * (1 - 1e-9), 1), (hi * (1 - 1e-9), 0), (lo * (1 + 1e-9), 0)):
+                A = Q.copy()
+                A[j] *= np.sqrt(s2)
+                cases.append((A, flagged))
+            A = Q.copy()
+            A[j, j % 4] = np.nan
+            cases.append((A, 0))
+        for A, flagged in cases:
+            A = np.ascontiguousarray(A)
+            got.append(fn(A.ctypes.data, A.size, lo, hi))
+            want.append(flagged)
+    return np.array(got), np.array(want)
+
+
 def run_baseline(script: str, folder: Path) -> Dict[str, np.ndarray]:
     """Run ``script`` (Python source that saves its results with ``np.savez(sys.argv[1], ...)``)
     in a new interpreter with ``GIDSYM_LANES_ISA=baseline`` (and this process's environment:
