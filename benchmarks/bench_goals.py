@@ -179,12 +179,13 @@ def single_rows(repeat: int, calls: int) -> List[Row]:
 
 
 def _first_and_warm(fn: Callable[[], object], repeat: int) -> Tuple[float, float]:
-    """The first call and the best warm one: of at least 20 (or ``repeat``) calls and 0.2 s (a
-    few milliseconds each: the best of 3 moved by 30 % between runs on the shared machine)."""
+    """The first call and the best warm one: of at least 20 (or ``repeat``) calls and 1 s (a
+    few milliseconds each: the best of 3 moved by 30 % between runs on the shared machine, the
+    best of 0.2 s between 3.4 and 6.2 ms for the toolbox sample in one hour of 2026-12-24)."""
     t0 = time.perf_counter()
     fn()
     first = time.perf_counter() - t0
-    return first, best(fn, max(repeat, 20), min_seconds=0.2)
+    return first, best(fn, max(repeat, 20), min_seconds=1.0)
 
 
 def trial_rows(data: Optional[Path], repeat: int) -> List[Row]:
