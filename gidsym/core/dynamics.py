@@ -86,23 +86,31 @@ def inertial_terms_paper(
     pddot: Vec3, q: Quat, qdot: Quat, qddot: Quat, com_scs: Vec3, inertia_scs: Sym6
 ) -> InertialTerms:
     """Eqs. 18, 21, 22, 23 and 25 written literally with quaternion products."""
-    q_conj, qdot_conj, qddot_conj = sp.quat_conj(q), sp.quat_conj(qdot), sp.quat_conj(qddot)
-    com_pure = sp.pure(com_scs)
-    com_ics = sp.quat_vec(sp.quat_mul(sp.quat_mul(q, com_pure), q_conj))  # Eq. 18
-    acc_rel_ics = sp.add(
-        sp.add(
-            sp.quat_vec(sp.quat_mul(sp.quat_mul(qddot, com_pure), q_conj)),
-            sp.scale(2, sp.quat_vec(sp.quat_mul(sp.quat_mul(qdot, com_pure), qdot_conj))),
-        ),
-        sp.quat_vec(sp.quat_mul(sp.quat_mul(q, com_pure), qddot_conj)),
-    )
-    acom_ics = sp.add(pddot, acc_rel_ics)  # Eq. 21
+    q_conj, qdot_conj = sp.quat_conj(q), sp.quat_conj(qdot)
+    com_ics = sp.quat_vec(sp.quat_mul(sp.quat_mul(q, sp.pure(com_scs)), q_conj))  # Eq. 18
+    acom_ics = com_acceleration_paper(pddot, q, qdot, qddot, com_scs)  # Eq. 21
     omega_ics = angular_velocity(qdot, q_conj)  # Eq. 22
     alpha_ics = angular_acceleration(qdot, qddot, q_conj, qdot_conj)  # Eq. 23
     R = sp.attitude_matrix(q)
     I_ics = sp.mat_mul(sp.mat_mul(R, sp.sym_to_mat(inertia_scs)), sp.transpose(R))  # Eq. 25
     H_ics = sp.add(sp.mat_vec(I_ics, alpha_ics), sp.cross(omega_ics, sp.mat_vec(I_ics, omega_ics)))
     return InertialTerms(c=com_ics, acom=acom_ics, H=H_ics)
+
+
+def com_acceleration_paper(pddot: Vec3, q: Quat, qdot: Quat, qddot: Quat, com_scs: Vec3) -> Vec3:
+    """Eq. 21, ICS: the acceleration of the point at ``com_scs`` (SCS) of the segment,
+    ``p̈ + vec(q̈ ⊗ c ⊗ q* + 2 q̇ ⊗ c ⊗ q̇* + q ⊗ c ⊗ q̈*)`` (``c`` the pure quaternion of
+    ``com_scs``), as the paper writes it; :func:`inertial_terms_paper` uses it, and so does the
+    Dumas toolbox order of :mod:`gidsym.lab.kinematics`, which needs no other inertial term."""
+    com_pure = sp.pure(com_scs)
+    acc_rel_ics = sp.add(
+        sp.add(
+            sp.quat_vec(sp.quat_mul(sp.quat_mul(qddot, com_pure), sp.quat_conj(q))),
+            sp.scale(2, sp.quat_vec(sp.quat_mul(sp.quat_mul(qdot, com_pure), sp.quat_conj(qdot)))),
+        ),
+        sp.quat_vec(sp.quat_mul(sp.quat_mul(q, com_pure), sp.quat_conj(qddot))),
+    )
+    return sp.add(pddot, acc_rel_ics)
 
 
 def angular_velocity(qdot: Quat, q_conj: Quat) -> Vec3:

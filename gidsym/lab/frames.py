@@ -55,6 +55,18 @@ def orthonormality_error(R: np.ndarray) -> np.ndarray:
         return np.max(np.abs(np.einsum("tkji,tkjl->tkil", R, R) - np.eye(3)), axis=(2, 3))
 
 
+def det3(R: np.ndarray) -> np.ndarray:
+    """(...) determinants of ``R`` (..., 3, 3), by cofactors along the first row, NaN where
+    ``R`` has a NaN. Seventeen array operations for all frames at once: ``np.linalg.det``
+    (an LU factorisation per matrix, NaN replaced first) took 0.15 ms for the 500 matrices
+    of a 131-frame trial, 5 % of its ``gidsym.process``."""
+    a, b, c = R[..., 0, 0], R[..., 0, 1], R[..., 0, 2]
+    d, e, f = R[..., 1, 0], R[..., 1, 1], R[..., 1, 2]
+    g, h, i = R[..., 2, 0], R[..., 2, 1], R[..., 2, 2]
+    with np.errstate(invalid="ignore", over="ignore"):
+        return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+
+
 def check_rotations(R: np.ndarray, where: str, name: str = "R", segments: Tuple[str, ...] = ("",),
                     tol: float = ROTATION_TOL, err: np.ndarray | None = None) -> None:
     """Finite frames of ``R`` (T, k, 3, 3) must be rotations: ``|RᵀR − E| ≤ tol`` and
@@ -62,8 +74,7 @@ def check_rotations(R: np.ndarray, where: str, name: str = "R", segments: Tuple[
     naming ``where``, the field ``name``, the segment (``segments[k]``) and the first bad frame.
     ``err``: :func:`orthonormality_error` of ``R`` when the caller has it."""
     err = orthonormality_error(R) if err is None else err
-    with np.errstate(invalid="ignore"):
-        det = np.linalg.det(np.where(np.isfinite(R), R, 0.0))
+    det = det3(R)
     bad = np.isfinite(err) & ((err > tol) | (np.abs(det - 1) > tol))
     if np.any(bad):
         t, i = np.argwhere(bad)[0]

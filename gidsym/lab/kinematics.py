@@ -463,18 +463,18 @@ def differentiate_then_filter(diff: Differentiator, p: np.ndarray, q: np.ndarray
     Q, Qd, Qdd = tuple(P[3:]), tuple(D1[3:]), tuple(D2[3:])
     omega = dynamics.angular_velocity(Qd, sp.quat_conj(Q))  # Eq. 22 (as angular_velocity())
     alpha = dynamics.angular_acceleration(Qd, Qdd, sp.quat_conj(Q), sp.quat_conj(Qd))  # Eq. 23 in full, as the toolbox
-    # Eq. 21 through the model's own paper-form kernel (inertia irrelevant here), one call for
-    # every segment and for its centre of mass and the SCS unit points e_k (∂acom/∂c^s, the
-    # relative acceleration of e_k: p̈ taken as 0): an axis of 4 points (c^s, e_0, e_1, e_2)
+    # Eq. 21 through the model's own paper form (gidsym.core.dynamics.com_acceleration_paper,
+    # which inertial_terms_paper uses), one call for every segment and for its centre of mass
+    # and the SCS unit points e_k (∂acom/∂c^s, the relative acceleration of e_k: p̈ taken as 0):
+    # an axis of 4 points (c^s, e_0, e_1, e_2)
     points = np.concatenate([np.asarray(com[:n], dtype=float)[:, None, :], np.broadcast_to(np.eye(3), (n, 3, 3))],
                             axis=1)  # (n, 4, 3)
     cm = np.ascontiguousarray(np.moveaxis(points, -1, 0))[..., None]  # (3, n, 4, 1)
     c = (cm[0], cm[1], cm[2])
     a_P = np.zeros((3, n, 4, T))
     a_P[:, :, 0] = D2[:3]
-    no_inertia = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     Q4, Qd4, Qdd4 = (tuple(x[:, None, :] for x in y) for y in (Q, Qd, Qdd))  # (n, 1, T) components
-    acc = dynamics.inertial_terms_paper((a_P[0], a_P[1], a_P[2]), Q4, Qd4, Qdd4, c, no_inertia).acom  # 3 (j) × (n, 4, T)
+    acc = dynamics.com_acceleration_paper((a_P[0], a_P[1], a_P[2]), Q4, Qd4, Qdd4, c)  # 3 (j) × (n, 4, T)
     acc_rows = np.stack(np.broadcast_arrays(*acc), axis=2)  # (n, 4, 3 (j), T)
     # one filter call per run of frames for all of them, each 3-column block its own runs:
     # rows (block, component) of a (21 n, T) matrix, its transpose the (T, 21 n) columns

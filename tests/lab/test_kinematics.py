@@ -165,3 +165,32 @@ def test_float32_rotations_are_accepted_and_orthonormalised():
     assert any("field 'R_above'" in n.text for n in res.notes)
     ref = gidsym.process(t)
     assert np.max(np.abs(res.M - ref.M)) < 1e-3 * np.max(np.abs(ref.M))
+
+
+def test_trial_rotation_check_refuses_reflections_and_skewed_axes_and_passes_missing_frames(rng):
+    """The trial's rotation check (``gidsym.lab.frames.check_rotations``, its determinant by
+    cofactors) against numpy's LU determinant, and on a trial: a reflected frame (det −1) or
+    skewed axes raise a DataError naming the field, segment and frame; a NaN frame passes."""
+    import dataclasses
+
+    from gidsym.lab import frames
+    from gidsym.lab.synthetic import gait
+
+    M = rng.normal(size=(7, 5, 3, 3))
+    assert np.allclose(frames.det3(M), np.linalg.det(M), rtol=1e-13, atol=1e-13)
+    M[2, 3, 1, 2] = np.nan
+    d = frames.det3(M)
+    assert np.isnan(d[2, 3]) and np.isfinite(np.delete(d.reshape(-1), 2 * 5 + 3)).all()
+    R = _random_rotations(rng, 50)
+    assert np.max(np.abs(frames.det3(R) - 1)) < 1e-14
+
+    t = gait()
+    for k, (edit, what) in enumerate(((lambda r: -r, "det = -1"), (lambda r: r + 1e-4 * np.triu(np.ones((3, 3))), "det = 1"))):
+        R = t.R.copy()
+        R[17 + k, 1] = edit(R[17 + k, 1])
+        with pytest.raises(DataError, match=rf"field 'R', segment '{t.segments[1]}', frame {17 + k}: not a rotation "
+                                            rf"matrix .*{what}"):
+            dataclasses.replace(t, R=R, notes=[]).validate()
+    R = t.R.copy()
+    R[5, 0] = np.nan
+    dataclasses.replace(t, R=R, notes=[]).validate()  # a missing pose is not a bad rotation
