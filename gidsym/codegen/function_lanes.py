@@ -1,6 +1,8 @@
 """Any per-frame SX function printed over vectors of frames (*lane code*), with a generic
 frame-major driver: ``NAME_lanes.c`` of a function library (:mod:`gidsym.compiled.functions`;
-the compiled reduced derivative kernels of :mod:`gidsym.compiled.derivatives` use it).
+the compiled reduced derivative kernels of :mod:`gidsym.compiled.derivatives` use it). A
+model library's plain call runs its whole-chain function through the same driver
+(:func:`whole_chain_walk`, :data:`WHOLE_CHAIN_MAX_OPERATIONS`; :mod:`gidsym.codegen.simd`).
 
 For each function ``F`` of the library, ``F_batch_lanes(t0, t1, in, out, iw, w)`` has the
 arguments, layout and results of the scalar ``F_batch`` of ``NAME_batch.c`` (frame-major
@@ -45,8 +47,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Dict, FrozenSet, List, Mapping, Optional, Sequence, Set, Tuple
 
+from ..backends.casadi_model import count_operations
+from ..model.chain import Chain
 from .casadi_c import CASADI_INT, CASADI_REAL
-from .library import CFunction, _unloaded
+from .library import CFunction, _unloaded, chain_context, model_functions
 from .simd import ISA_VARIANTS, lane_code, transpose_code, values_read
 from .templates import render
 
@@ -140,7 +144,7 @@ def function_lanes_source(
     (:func:`gidsym.codegen.library.chain_context`; its loads give the swing-phase rule, as in
     ``F_batch``), None for generic functions. ``dispatch``, ``isa_suffix``: the runtime dispatch
     of :func:`function_lanes_sources`."""
-    return _render(_functions_context(functions, chain), name, origin, isa_suffix, dispatch)
+    return _render(functions_context(functions, chain), name, origin, isa_suffix, dispatch)
 
 
 def function_lanes_sources(
@@ -155,7 +159,7 @@ def function_lanes_sources(
     kernels compiled for AVX2, which ``NAME_lanes.c``'s exported functions call on a CPU that
     supports it (as the model's lanes: :func:`gidsym.codegen.simd.lanes_sources`). The kernels
     are printed once for both."""
-    ctx = _functions_context(functions, chain)
+    ctx = functions_context(functions, chain)
     files = {f"{name}_lanes.c": _render(ctx, name, origin, "", dispatch)}
     if dispatch:
         for suffix, _ in ISA_VARIANTS:
@@ -177,8 +181,10 @@ def _render(fns: List[Dict[str, object]], name: str, origin: str, isa_suffix: st
     )
 
 
-def _functions_context(functions: Sequence[CFunction], chain: Optional[Mapping[str, object]]) -> List[Dict[str, object]]:
-    """The template context of every function (its lane kernel printed once)."""
+def functions_context(functions: Sequence[CFunction], chain: Optional[Mapping[str, object]]) -> List[Dict[str, object]]:
+    """The template context of every function (its lane kernel printed once): what
+    ``vector_walk`` of ``_lanes_prelude.j2`` renders (also for the model library's plain call,
+    :func:`whole_chain_walk`)."""
     kernels = lane_kernels(functions, chain)
     fns: List[Dict[str, object]] = []
     for k, fn in enumerate(functions):
@@ -205,3 +211,25 @@ def _functions_context(functions: Sequence[CFunction], chain: Optional[Mapping[s
             "unloaded": list(kernel.unloaded) if kernel else [],
         })
     return fns
+
+
+#: the plain call's frame-major driver (``NAME_batch_lanes``, not the SCS or streaming ones) runs
+#: the whole-chain function printed over lanes (:func:`whole_chain_walk`) for a model of at most
+#: this many operations (the lower limb has 708, the full body 3561), the step walker for a
+#: larger one (whose straight-line kernel, and its compile time, grow with the chain)
+WHOLE_CHAIN_MAX_OPERATIONS = 4000
+
+
+def whole_chain_walk(chain: Chain, entry: str, form: str, name: str,
+                     model: Optional[CFunction] = None) -> Optional[Dict[str, object]]:
+    """The template context of the plain call's whole-chain driver of a model library
+    (``vector_walk`` of ``_lanes_prelude.j2`` in ``NAME_lanes.c``, rendered by
+    :func:`gidsym.codegen.simd.lanes_source`) for the model function ``name`` (``model``: its
+    :class:`~gidsym.codegen.library.CFunction`, built here when None), or None: a model of more
+    than :data:`WHOLE_CHAIN_MAX_OPERATIONS` operations, or one :func:`lane_code` cannot print
+    (the step walker then runs the plain call too)."""
+    fn = model if model is not None else model_functions(chain, entry, form, name)[0]
+    if count_operations(fn.function) > WHOLE_CHAIN_MAX_OPERATIONS:
+        return None
+    ctx = functions_context([fn], chain_context(chain))[0]
+    return ctx if ctx["kernel"] else None

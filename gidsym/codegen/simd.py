@@ -31,7 +31,22 @@ whole-chain code, so the results are bitwise identical to it (the tests hold the
 Blocks of ``W`` frames start at multiples of ``W`` of the absolute frame index (the threaded
 runner splits at such multiples); the last ``T mod W`` frames go through the whole-chain code.
 
-Frame-major arrays (the batch interface) are read in *tiles* of 8 or 4 frames (whole vectors,
+The plain call's frame-major driver (``NAME_batch_lanes``: F and M, plain stores) is instead,
+for a model of at most
+:data:`gidsym.codegen.function_lanes.WHOLE_CHAIN_MAX_OPERATIONS` operations (every preset), the
+whole-chain function of ``NAME.c`` itself printed over lanes with the driver of the function
+libraries (:func:`gidsym.codegen.function_lanes.whole_chain_walk`; ``vector_walk`` of ``_lanes_prelude.j2``, as
+:mod:`gidsym.codegen.function_lanes`): one vector of frames at a time, its inputs transposed
+into a block, the kernel (which prefetches the next vector's inputs and output rows, spread
+through its code), the outputs transposed back; bitwise the scalar code (the same function's
+operations). At 1e6 frames with fresh outputs it measured 1.31× → 1.14× the memory floor for
+the lower limb, 1.66× → 1.59× for a 7-segment chain and 1.49× → 1.43× for the full body
+against the step walker (``benchmarks/bench_ab.py``, benchmarks/RESULTS.md): no copies of
+positions and wrenches between segments, one prefetch stream spread through a long kernel.
+The SCS outputs (``NAME_scs_batch_lanes``), the streaming stores (``_nt``), the blocked layout
+and larger models keep the step walker, whose code and build time stay flat in the chain.
+
+Frame-major arrays (the batch interface) are read by the step walker in *tiles* of 8 or 4 frames (whole vectors,
 :func:`tile_frames`): each per-frame input of the tile is transposed into the blocked layout in
 a buffer that stays in L1 (``W × W`` register transposes, :func:`transpose_code`; with ``W = 2``
 the two frames are read straight from the arrays, cheaper than a transposed copy), the driver
@@ -292,13 +307,15 @@ ISA_VARIANTS: Tuple[Tuple[str, str], ...] = (("_avx2", "avx2"),)
 
 
 def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str, dispatch: bool = False,
-                 isa_suffix: str = "") -> str:
+                 isa_suffix: str = "", whole: Optional[Dict[str, object]] = None) -> str:
     """``NAME_lanes.c``: the step functions over lanes and ``NAME_batch_lanes`` / ``NAME_scs_batch_lanes``
     (same arguments and layout as the batch drivers; ``..._lanes_nt``: outputs stored bypassing
     the cache), compiled only where GNU vector extensions and AVX are available (``GIDSYM_LANES`` > 0).
     ``dispatch``: the runtime-dispatched build of :func:`lanes_sources` (``isa_suffix`` ``""``:
     the baseline, whose exported functions pick a variant; ``"_avx2"``: the AVX2 variant, every
-    exported name with that suffix)."""
+    exported name with that suffix). ``whole``: the context of the plain call's whole-chain
+    driver (:func:`gidsym.codegen.function_lanes.whole_chain_walk`); None: the step walker runs
+    the plain call too."""
     fns = step_functions(entry, form)
     sig = Signature(chain, entry=entry)
     n = chain.n
@@ -352,6 +369,7 @@ def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str, di
                    "grf": slot_index[f"grf_{ld}"], "grm": slot_index[f"grm_{ld}"], "p": slot_index["p"]}
                   for ld, i in chain.loads.items()],
         transposes={w: transpose_code(w) for w in (2, 4, 8)},
+        whole=whole,
         dispatch=dispatch,
         isa_suffix=isa_suffix,
         n_in=len(sig.inputs),
@@ -360,17 +378,18 @@ def lanes_source(chain: Chain, entry: str, form: str, name: str, origin: str, di
     )
 
 
-def lanes_sources(chain: Chain, entry: str, form: str, name: str, origin: str, dispatch: bool) -> Dict[str, str]:
+def lanes_sources(chain: Chain, entry: str, form: str, name: str, origin: str, dispatch: bool,
+                  whole: Optional[Dict[str, object]] = None) -> Dict[str, str]:
     """The lanes translation units of the shared library: ``{file name: C}``. Without
     ``dispatch`` (a build for one ``-march``) the one ``NAME_lanes.c``; with it (the default
     build) also ``NAME_lanes_avx2.c``, the same kernels and drivers compiled for AVX2 by a GCC
     target pragma, which ``NAME_lanes.c``'s exported functions call on a CPU that supports it
     (``__builtin_cpu_supports``; environment ``GIDSYM_LANES_ISA=baseline`` keeps the baseline).
     Same operations on the same operands in every variant: bitwise identical results."""
-    files = {f"{name}_lanes.c": lanes_source(chain, entry, form, name, origin, dispatch=dispatch)}
+    files = {f"{name}_lanes.c": lanes_source(chain, entry, form, name, origin, dispatch=dispatch, whole=whole)}
     if dispatch:
         for suffix, _ in ISA_VARIANTS:
             files[f"{name}_lanes{suffix}.c"] = lanes_source(chain, entry, form, name, origin, dispatch=True,
-                                                            isa_suffix=suffix)
+                                                            isa_suffix=suffix, whole=whole)
     return files
 

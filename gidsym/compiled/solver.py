@@ -61,6 +61,7 @@ import numpy as np
 from ..backends.batch import Batch, check_quaternions, check_threads, prepare
 from ..backends.casadi_model import CASADI_VERSION
 from ..codegen.library import c_name_field, chain_origin, check_c_name, library_units, model_library_sources
+from ..codegen.function_lanes import whole_chain_walk
 from ..codegen.simd import lanes_sources
 from ..codegen.templates import templates_dir
 from ..core.signature import Signature
@@ -349,7 +350,9 @@ def build_solver_library(
     origin = chain_origin(chain, entry, form)
     if simd:
         # the default build (no -march) dispatches at run time to AVX2 lanes where the CPU has them
-        files.update(lanes_sources(chain, entry, form, name, origin, dispatch=options.march is None))
+        # the plain call's whole-chain driver (gidsym.codegen.function_lanes.whole_chain_walk), printed once
+        whole = whole_chain_walk(chain, entry, form, name, functions[0])
+        files.update(lanes_sources(chain, entry, form, name, origin, dispatch=options.march is None, whole=whole))
     per_frame = sum(1 for s in Signature(chain, entry=entry, bsp="input").inputs if s.per_frame)
     files, units = library_units(functions, name, origin, files, lanes=simd, objects=per_frame)
     check_header_names(files, name, c_name_field(chain, None if name == chain.name else name), options, cc)

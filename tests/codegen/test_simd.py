@@ -1,7 +1,7 @@
-"""SIMD over frames (gidsym.codegen.simd): per-segment kernels over vectors of frames
-(the default build: 2 frames per vector with SSE2; march="native": 8 with AVX-512), bitwise
-identical to the whole-chain code (simd=False), whatever the number of threads, block tails
-and NaN frames."""
+"""SIMD over frames (gidsym.codegen.simd): per-segment kernels over vectors of frames and the
+whole-chain kernel of the plain call (the default build: 2 frames per vector with SSE2;
+march="native": 8 with AVX-512), bitwise identical to the whole-chain code (simd=False),
+whatever the number of threads, block tails and NaN frames."""
 
 import platform
 import re
@@ -12,7 +12,8 @@ import pytest
 
 import gidsym
 from gidsym.reference.cases import batch_inputs, random_chain, random_tree, rel_err, smooth_motion
-from gidsym.codegen import simd
+from gidsym.codegen import function_lanes, simd
+from gidsym.codegen.function_lanes import whole_chain_walk
 from gidsym.core.signature import Signature
 from tests.helpers.isa import PREFETCH_CHECK_C, forced_width, run_baseline
 
@@ -31,18 +32,22 @@ def _flags():
 
 
 def _assert_bitwise_every_way(solvers, ref, inp, monkeypatch, threads, what=()):
-    """Each of ``solvers`` on ``inp`` (scs=True), with and without streaming stores
-    (gidsym.compiled.calls.STREAM_FRAMES) and on each of ``threads``: bitwise ``ref`` on every
-    frame, NaN included. Returns the last outputs."""
+    """Each of ``solvers`` on ``inp``, the plain call (F, M: the whole-chain kernel over lanes,
+    gidsym.codegen.function_lanes.WHOLE_CHAIN_MAX_OPERATIONS) and with scs=True (the step walker), with
+    and without streaming stores (gidsym.compiled.calls.STREAM_FRAMES: the walker) and on each
+    of ``threads``: bitwise ``ref`` (scs=True) on every frame, NaN included. Returns the last
+    outputs (scs=True)."""
     from gidsym.compiled import calls
 
     for stream_frames in (None, 1):
         monkeypatch.setattr(calls, "STREAM_FRAMES", stream_frames)
         for solver in solvers:
             for th in threads:
-                out = solver(scs=True, threads=th, **inp)
-                for k in ref:
-                    assert np.array_equal(out[k], ref[k], equal_nan=True), (*what, k, th, solver.lanes, stream_frames)
+                for scs in (False, True):
+                    out = solver(scs=scs, threads=th, **inp)
+                    for k in out:
+                        assert np.array_equal(out[k], ref[k], equal_nan=True), (*what, k, th, scs, solver.lanes,
+                                                                               stream_frames)
     return out
 
 
@@ -223,6 +228,39 @@ def test_small_tiles_of_a_long_chain_and_the_prefetch(monkeypatch):
         assert np.all(np.isnan(out["M"][bad, 4])) and np.all(np.isfinite(np.delete(out["M"], bad, axis=0)))
 
 
+def test_plain_call_runs_the_whole_chain_kernel_up_to_the_operation_limit(monkeypatch, tmp_path):
+    """The plain call's frame-major driver is the whole-chain function over lanes for a model
+    of at most WHOLE_CHAIN_MAX_OPERATIONS operations and the step walker above it: both bitwise
+    the whole-chain code (simd=False) on every frame, a NaN frame local, a swing phase, one and
+    three threads (each solver built in its own cache: the limit is not part of the recipe)."""
+    from gidsym.backends.casadi_model import count_operations
+    from gidsym.codegen.library import model_functions
+
+    chain = random_tree(np.random.default_rng(41))  # 7 segments, three loads
+    assert chain.loads
+    ops = count_operations(model_functions(chain)[0].function)
+    scalar = gidsym.compile(chain, simd=False)
+    T = 1024 + 4 * 7 + 3
+    inp = batch_inputs(smooth_motion(chain, T, np.random.default_rng(42)))
+    inp["qdot"][13, 1] = np.nan
+    for ld in chain.loads:  # a swing phase: no force, no moment, cop unknown
+        inp[f"cop_{ld}"][20:30] = np.nan
+        inp[f"grf_{ld}"][20:30] = 0.0
+        inp[f"grm_{ld}"][20:30] = 0.0
+    ref = scalar(**inp)
+    assert np.any(np.isnan(ref["M"][13])) and np.all(np.isfinite(np.delete(ref["M"], 13, axis=0)))
+    for limit, whole in ((ops, True), (ops - 1, False)):
+        monkeypatch.setattr(function_lanes, "WHOLE_CHAIN_MAX_OPERATIONS", limit)
+        assert (whole_chain_walk(chain, "quaternion", "lean", chain.name) is not None) == whole
+        solver = gidsym.compile(chain, cache_dir=tmp_path / str(limit))
+        src = (Path(solver.library.path).parent / f"{chain.name}_lanes.c").read_text()
+        assert ("static void gidsym_lanes_0(" in src) == whole, limit
+        for th in (1, 3):
+            out = solver(threads=th, **inp)
+            for k in ("F", "M"):
+                assert np.array_equal(out[k], ref[k], equal_nan=True), (limit, th, k)
+
+
 def test_tile_transposes_are_exact():
     """The W x W register transposes of the tiles (gidsym.codegen.simd.transpose_code),
     interpreted on index arrays: r[i][j] becomes r[j][i] for every width."""
@@ -394,10 +432,13 @@ int main(void) {
 """
 
 
+@pytest.mark.parametrize("whole", [True, False], ids=["whole-chain plain call", "walker only"])
 @pytest.mark.parametrize("n", [2, 9])
-def test_tile_prefetch_and_buffers_stay_in_bounds_for_every_width(n, tmp_path):
-    """The frame-major driver (tiles, the next tile's prefetch, partial tiles, the scalar tail)
-    compiled for 2, 4 and 8 frames per vector whatever this CPU has (GNU C vectors), with
+def test_tile_prefetch_and_buffers_stay_in_bounds_for_every_width(n, whole, tmp_path):
+    """The frame-major drivers (the plain call's whole-chain kernel over lanes, one vector at a
+    time, and the next vector's prefetch, when ``whole``; the step walker's tiles, the next
+    tile's prefetch, partial tiles; the scalar tail) compiled for 2, 4 and 8 frames per vector
+    whatever this CPU has (GNU C vectors), with
     AddressSanitizer and UBSan, on exact-size heap arrays: every prefetched address (the next
     tile's inputs, and its output rows prefetched to be written) lies in the frames of the
     calling range of its array (one to three ranges split at multiples of the width, as the
@@ -425,7 +466,9 @@ def test_tile_prefetch_and_buffers_stay_in_bounds_for_every_width(n, tmp_path):
             .replace("@LOADS@", ", ".join(f"{{{idx['cop_' + ld]}, {idx['grf_' + ld]}, {idx['grm_' + ld]}}}"
                                          for ld in chain.loads))
             .replace("@TS@", ", ".join(map(str, [1, 2, 3, 4, 7, 8, 9, 12, 16, 17, 24, 31, 32, 33, 40, 64, 65, 100]))))
-    lanes = simd.lanes_source(chain, "quaternion", "lean", chain.name, "test")
+    lanes = simd.lanes_source(chain, "quaternion", "lean", chain.name, "test",
+                              whole=whole_chain_walk(chain, "quaternion", "lean", chain.name) if whole else None)
+    assert ("gidsym_lanes_0(a0, a1, in, out);" in lanes) == whole  # the plain call's driver
     # ISO C as the library is built (no contraction into FMAs); -O0 to keep the build short
     flags = ["-std=c99", "-O0", "-fsanitize=address,undefined", "-fno-sanitize-recover=all"]
     res = subprocess.run([cc, *flags, "-c", f"{chain.name}.c", f"{chain.name}_batch.c"], cwd=tmp_path,
