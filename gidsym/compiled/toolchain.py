@@ -123,7 +123,11 @@ class BuildOptions:
             # -fno-tree-slp-vectorize: with -march, gcc 12's SLP vectoriser pairs operations of
             # the scalar whole-chain code into fmaddsub-like instructions that round differently
             # (1 ulp in F_scs); without it every build and every path rounds alike (bitwise).
-            flags += [f"-march={self.march}", "-fno-tree-slp-vectorize"]
+            # -mtune=generic: -march picks the instruction set (the vector width); the tuning
+            # stays the default build's (its AVX2 variant is tuned generic): gcc 12's znver3
+            # tuning of -march=native made the plain call 5-7 % slower on this machine
+            # (lower limb at 1e6 frames 1.25x -> 1.17x the floor, benchmarks/RESULTS.md)
+            flags += [f"-march={self.march}", "-mtune=generic", "-fno-tree-slp-vectorize"]
         return flags
 
     def ldflags(self) -> List[str]:
