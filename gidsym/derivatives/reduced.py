@@ -45,16 +45,17 @@ no frame left, value and gradient are NaN).
 default build picks at run time; bitwise the scalar compiled code).
 
 Cost per frame (benchmarks/RESULTS.md, "Reduced kernels"; ``python benchmarks/bench_derivatives.py
---reduced``), compiled over SIMD lanes against the solver's own SIMD kernel, the median of
-ratios of the two timed back to back, T = 2000, n = 3 and 15 (2026-12-24 04:33-04:37): derivative
-only (``J v``, ``Jᵀ r``) 1.0-1.4× for BSPs, 1.5-1.7× (lower limb) and 1.9-2.1× (full body) for
-kinematics, 0.4-0.6× for loads and gravity (the wrench is linear in them); with the wrench
-(``value=True``) or the objective (``value_and_gradient``) 1.4-2.0× for BSPs, 1.0-1.4× for
-loads and gravity, and 1.7-2.0× (lower limb) and 2.0-2.4× (full body) for kinematics, whose
-kernels do 2.6-2.9× the model's operations (the primal wrench and the adjoint sweep through
-``R(q)``, ω and α) at about two vector operations a cycle. The full body's kinematics kernels
-are above the 2× goal against the plain kernel of that day, itself about 20 % faster than the
-one they first met it against.
+--reduced``), compiled over SIMD lanes against the solver's own SIMD plain call, the median of
+ratios of the two timed back to back, T = 2000, n = 3 and 15 (2026-12-24 07:08-07:14, against
+the plain call's whole-chain kernel, :func:`gidsym.codegen.function_lanes.whole_chain_walk`):
+derivative only (``J v``, ``Jᵀ r``) 1.1-1.2× for BSPs, 1.8-1.9× (lower limb) and 1.7-2.1×
+(full body) for kinematics, 0.4-0.6× for loads and gravity (the wrench is linear in them);
+with the wrench (``value=True``) or the objective (``value_and_gradient``) 1.5-1.8× for BSPs,
+1.0-1.3× for loads and gravity, and 2.0-2.2× (lower limb) and 2.1-2.3× (full body) for
+kinematics, whose kernels do 2.6-2.9× the model's operations (the primal wrench and the adjoint
+sweep through ``R(q)``, ω and α). The kinematics kernels with the wrench are above the 2× goal:
+the plain call they are measured against got 10-15 % faster that day (its whole-chain kernel),
+and about 20 % faster in the two sessions before.
 """
 
 from __future__ import annotations
