@@ -2,8 +2,9 @@
 ``NAME_simd.c``.
 
 ``NAME_simd.c`` holds, behind the macro ``GIDSYM_SIMD``, the lanes kernels of the compiled
-library (:func:`gidsym.codegen.simd.lanes_source`, unchanged: GNU C vector extensions, bitwise
-equal to the whole-chain functions); without the macro (the default, plain C99) the same four
+library (:func:`gidsym.codegen.simd.lanes_source` with the plain call's whole-chain driver of
+:func:`gidsym.codegen.function_lanes.whole_chain_walk`, unchanged: GNU C vector extensions,
+bitwise equal to the whole-chain functions); without the macro (the default, plain C99) the same four
 functions call the scalar drivers, so a program links and gives the same numbers either way.
 Built with ``make CFLAGS="... -DGIDSYM_SIMD"`` (and ``-march=...`` for wider vectors). Text only.
 """
@@ -14,6 +15,7 @@ from typing import Dict
 
 from ..model.chain import Chain
 from .casadi_c import CASADI_INT, CASADI_REAL
+from .function_lanes import whole_chain_walk
 from .simd import lanes_source
 from .templates import render
 
@@ -23,5 +25,7 @@ def simd_sources(chain: Chain, entry: str, form: str, name: str, origin: str) ->
     ctx = dict(origin=origin, name=name, casadi_real=CASADI_REAL, casadi_int=CASADI_INT)
     return {
         f"{name}_simd.h": render("simd.h.j2", guard=f"GIDSYM_{name.upper()}_SIMD_H", **ctx),
-        f"{name}_simd.c": render("simd.c.j2", lanes=lanes_source(chain, entry, form, name, origin).rstrip(), **ctx),
+        f"{name}_simd.c": render("simd.c.j2", lanes=lanes_source(chain, entry, form, name, origin,
+                                                                whole=whole_chain_walk(chain, entry, form, name)).rstrip(),
+                                 **ctx),
     }

@@ -215,7 +215,8 @@ def functions_context(functions: Sequence[CFunction], chain: Optional[Mapping[st
 
 #: the plain call's frame-major driver (``NAME_batch_lanes``, not the SCS or streaming ones) runs
 #: the whole-chain function printed over lanes (:func:`whole_chain_walk`) for a model of at most
-#: this many operations (the lower limb has 708, the full body 3561), the step walker for a
+#: this many operations (the lower limb has 708, the full body 3561 in the lean form; 1212 and
+#: 6081 in the paper form), the step walker for a
 #: larger one (whose straight-line kernel, and its compile time, grow with the chain)
 WHOLE_CHAIN_MAX_OPERATIONS = 4000
 

@@ -33,7 +33,7 @@ runner splits at such multiples); the last ``T mod W`` frames go through the who
 
 The plain call's frame-major driver (``NAME_batch_lanes``: F and M, plain stores) is instead,
 for a model of at most
-:data:`gidsym.codegen.function_lanes.WHOLE_CHAIN_MAX_OPERATIONS` operations (every preset), the
+:data:`gidsym.codegen.function_lanes.WHOLE_CHAIN_MAX_OPERATIONS` operations (every preset in the lean form), the
 whole-chain function of ``NAME.c`` itself printed over lanes with the driver of the function
 libraries (:func:`gidsym.codegen.function_lanes.whole_chain_walk`; ``vector_walk`` of ``_lanes_prelude.j2``, as
 :mod:`gidsym.codegen.function_lanes`): one vector of frames at a time, its inputs transposed

@@ -19,9 +19,11 @@ by :func:`unpack`); constant slots (mass, com, inertia, gravity) are kept as the
 are ``(B, 3 n, W)``, 64-byte aligned (the blocked driver stores them with cache-bypassing stores).
 With ``W = 1`` (no vectors in this build) the layout is the frame-major one.
 
-Results are bitwise identical to ``solver(**arrays)``: the same step functions on the same
-operands (the default call runs the last ``T mod W`` frames through the whole-chain code,
-itself bitwise identical to them). ``threads`` splits the blocks in the library's C runner, as
+Results are bitwise identical to ``solver(**arrays)``: both are bitwise the whole-chain code
+(the blocked driver runs the step functions, the same operations on the same operands; the
+default call runs the whole-chain function over lanes, or the step functions for a model
+above :data:`gidsym.codegen.function_lanes.WHOLE_CHAIN_MAX_OPERATIONS` operations, and the last
+``T mod W`` frames through the whole-chain code). ``threads`` splits the blocks in the library's C runner, as
 the default call splits frames (:meth:`~gidsym.compiled.library.CompiledLibrary.run_blocked`:
 at least 1024 frames per thread); any number of threads gives the same bits.
 """

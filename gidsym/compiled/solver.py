@@ -11,8 +11,9 @@ The inputs are the batch interface of :func:`gidsym.evaluate` (validated by
 :func:`gidsym.backends.batch.prepare`, same errors). The library is built from the very sources of the
 standalone folder (:func:`gidsym.codegen.library.model_library_sources`, as
 :func:`gidsym.codegen.folder.folder_sources` has them: ``NAME.c``, ``NAME_batch.c``: the
-whole-chain functions, the reference) plus the SIMD step functions of
-:mod:`gidsym.codegen.simd` (vectors of 2 frames with SSE2, or 4 with the AVX2 variant the
+whole-chain functions, the reference) plus the SIMD kernels of :mod:`gidsym.codegen.simd`
+(the plain call's whole-chain kernel and the per-segment step functions; vectors of 2 frames
+with SSE2, or 4 with the AVX2 variant the
 default build picks at run time where the CPU has it; 8 with AVX-512 under ``march="native"``;
 bitwise identical to the whole-chain functions, ``simd=False`` leaves them out) and the
 threaded runner, built by :mod:`gidsym.compiled.cache` (gcc, content-hash cache) and loaded by
@@ -28,8 +29,11 @@ quaternion the message is the batch interface's own. ``threads`` splits the fram
 contiguous blocks (at multiples of the vector width): every frame is computed by the same
 code, so any number of threads gives bitwise identical results. A frame with a NaN input gives NaN in that frame's outputs only.
 
-The C code reads the frame-major arrays in tiles of 8 or 4 frames transposed into its vector
-lanes, the next tile prefetched while one computes (:mod:`gidsym.codegen.simd`; streaming
+The C code reads the frame-major arrays transposed into its vector lanes, the next frames
+prefetched while it computes: for the plain call of a model of at most
+:data:`gidsym.codegen.function_lanes.WHOLE_CHAIN_MAX_OPERATIONS` operations, one vector of
+frames at a time through the whole-chain kernel; otherwise (and for ``scs=True``) tiles of 8
+or 4 frames through the per-segment step functions (:mod:`gidsym.codegen.simd`; streaming
 stores for fresh outputs: ``gidsym.compiled.calls.STREAM_FRAMES``, off by default). Arrays already as
 the C code reads them skip the Python validation, and ``call = solver.bind(**arrays)``
 validates once then evaluates on the same arrays, updated in place (:mod:`gidsym.compiled.calls`:
@@ -384,8 +388,8 @@ def compile(  # noqa: A001 - gidsym.compile, as the issue names it
     (default 3); ``march``: e.g. ``"native"`` (the library then only runs on this CPU type);
     ``name``: the C symbol prefix (default the chain name); ``cache_dir``: default
     ``$GIDSYM_CACHE_DIR`` or the user cache; ``cc``: the compiler (default ``$CC`` or gcc);
-    ``simd``: evaluate vectors of frames with the per-segment kernels of
-    :mod:`gidsym.codegen.simd` where the compiler and CPU allow (2 frames per vector with
+    ``simd``: evaluate vectors of frames with the kernels of :mod:`gidsym.codegen.simd`
+    (whole-chain or per-segment) where the compiler and CPU allow (2 frames per vector with
     SSE2 or NEON; 4 with AVX2, which the default build picks at run time where the CPU has it
     (environment ``GIDSYM_LANES_ISA=baseline``: SSE2); 4 with AVX, 8 with AVX-512 under
     ``march="native"``); ``False`` runs the

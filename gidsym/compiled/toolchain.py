@@ -15,6 +15,7 @@ Nothing here knows about the cache (:mod:`gidsym.compiled.cache`) or generated c
 from __future__ import annotations
 
 import os
+import platform
 import shlex
 import shutil
 import subprocess
@@ -123,11 +124,14 @@ class BuildOptions:
             # -fno-tree-slp-vectorize: with -march, gcc 12's SLP vectoriser pairs operations of
             # the scalar whole-chain code into fmaddsub-like instructions that round differently
             # (1 ulp in F_scs); without it every build and every path rounds alike (bitwise).
-            # -mtune=generic: -march picks the instruction set (the vector width); the tuning
-            # stays the default build's (its AVX2 variant is tuned generic): gcc 12's znver3
-            # tuning of -march=native made the plain call 5-7 % slower on this machine
-            # (lower limb at 1e6 frames 1.25x -> 1.17x the floor, benchmarks/RESULTS.md)
-            flags += [f"-march={self.march}", "-mtune=generic", "-fno-tree-slp-vectorize"]
+            flags += [f"-march={self.march}", "-fno-tree-slp-vectorize"]
+            if platform.machine().lower() in ("x86_64", "amd64"):
+                # -mtune=generic: -march picks the instruction set (the vector width); the
+                # tuning stays the default build's (its AVX2 variant is tuned generic): gcc
+                # 12's znver3 tuning of -march=native made the plain call 5-7 % slower on this
+                # machine (lower limb at 1e6 frames 1.25x -> 1.17x the floor,
+                # benchmarks/RESULTS.md). x86-64 only: not every target's gcc knows "generic".
+                flags.append("-mtune=generic")
         return flags
 
     def ldflags(self) -> List[str]:

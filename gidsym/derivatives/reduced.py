@@ -54,7 +54,7 @@ with the wrench (``value=True``) or the objective (``value_and_gradient``) 1.5-1
 1.0-1.3× for loads and gravity, and 2.0-2.2× (lower limb) and 2.1-2.3× (full body) for
 kinematics, whose kernels do 2.6-2.9× the model's operations (the primal wrench and the adjoint
 sweep through ``R(q)``, ω and α). The kinematics kernels with the wrench are above the 2× goal:
-the plain call they are measured against got 10-15 % faster that day (its whole-chain kernel),
+the plain call they are measured against got 8-11 % faster that day (its whole-chain kernel),
 and about 20 % faster in the two sessions before.
 """
 

@@ -51,7 +51,7 @@ def frame_from_natural(u: np.ndarray, rP: np.ndarray, rD: np.ndarray) -> np.ndar
 
 def orthonormality_error(R: np.ndarray) -> np.ndarray:
     """(T, k) ``max |RᵀR − E|`` of ``R`` (T, k, 3, 3); NaN where ``R`` is."""
-    with np.errstate(invalid="ignore"):
+    with np.errstate(invalid="ignore", over="ignore"):
         return np.max(np.abs(np.einsum("tkji,tkjl->tkil", R, R) - np.eye(3)), axis=(2, 3))
 
 
@@ -69,13 +69,16 @@ def det3(R: np.ndarray) -> np.ndarray:
 
 def check_rotations(R: np.ndarray, where: str, name: str = "R", segments: Tuple[str, ...] = ("",),
                     tol: float = ROTATION_TOL, err: np.ndarray | None = None) -> None:
-    """Finite frames of ``R`` (T, k, 3, 3) must be rotations: ``|RᵀR − E| ≤ tol`` and
-    ``|det R − 1| ≤ tol``; NaN frames (missing poses) pass. Raises one :class:`DataError`
-    naming ``where``, the field ``name``, the segment (``segments[k]``) and the first bad frame.
-    ``err``: :func:`orthonormality_error` of ``R`` when the caller has it."""
+    """Frames of ``R`` (T, k, 3, 3) must be rotations: ``|RᵀR − E| ≤ tol`` and
+    ``|det R − 1| ≤ tol`` (an infinite or huge entry fails); frames with a NaN (missing poses)
+    pass. Raises one :class:`DataError` naming ``where``, the field ``name``, the segment
+    (``segments[k]``) and the first bad frame. ``err``: :func:`orthonormality_error` of ``R``
+    when the caller has it."""
     err = orthonormality_error(R) if err is None else err
     det = det3(R)
-    bad = np.isfinite(err) & ((err > tol) | (np.abs(det - 1) > tol))
+    # a frame with a NaN is a missing pose; any other must be a rotation (an infinite or huge
+    # entry makes err inf or NaN: not one)
+    bad = ~np.isnan(R).any(axis=(-2, -1)) & ~((err <= tol) & (np.abs(det - 1) <= tol))
     if np.any(bad):
         t, i = np.argwhere(bad)[0]
         seg = f", segment {segments[i]!r}" if segments[i] else ""

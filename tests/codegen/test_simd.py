@@ -147,19 +147,30 @@ def test_reload_reads_inputs_again_and_keeps_slot_reuse():
     assert body == expect
 
 
-def test_motion_entry_lanes(pairs):
+@pytest.mark.parametrize("entry, form", [("motion", "lean"), ("quaternion", "paper")])
+def test_other_entry_and_form_lanes(pairs, entry, form):
+    """The motion entry and the paper form over lanes, default and native builds, the plain call
+    (whole-chain kernel) and scs=True (the step walker), two threads: bitwise simd=False, and
+    the numpy reference to 1e-12."""
     chain = pairs["tree"][0]
     rng = np.random.default_rng(24)
-    case = batch_inputs(smooth_motion(chain, 20, rng))
-    inp = {k: v for k, v in case.items() if k not in ("pddot", "qdot", "qddot")}
-    inp.update(omega=rng.normal(size=(20, chain.n, 3)), alpha=rng.normal(size=(20, chain.n, 3)),
-               acom=rng.normal(size=(20, chain.n, 3)))
-    a = gidsym.compile(chain, entry="motion", march="native")(scs=True, threads=2, **inp)
-    b = gidsym.evaluate(chain, "numpy", entry="motion", scs=True, **inp)
-    c = gidsym.compile(chain, entry="motion", simd=False)(scs=True, **inp)
-    for k in a:
-        assert rel_err(a[k], b[k]) <= 1e-12
-        assert np.array_equal(a[k], c[k])
+    T = 203
+    inp = batch_inputs(smooth_motion(chain, T, rng))
+    if entry == "motion":
+        inp = {k: v for k, v in inp.items() if k not in ("pddot", "qdot", "qddot")}
+        inp.update(omega=rng.normal(size=(T, chain.n, 3)), alpha=rng.normal(size=(T, chain.n, 3)),
+                   acom=rng.normal(size=(T, chain.n, 3)))
+    opts = dict(entry=entry, form=form)
+    ref = gidsym.compile(chain, simd=False, **opts)(scs=True, **inp)
+    num = gidsym.evaluate(chain, "numpy", scs=True, **opts, **inp)
+    for k in ref:
+        assert rel_err(ref[k], num[k]) <= 1e-12
+    for solver in (gidsym.compile(chain, **opts), gidsym.compile(chain, march="native", **opts)):
+        assert solver.lanes > 1
+        for scs in (False, True):
+            out = solver(scs=scs, threads=2, **inp)
+            for k in out:
+                assert np.array_equal(out[k], ref[k]), (entry, form, solver.lanes, scs, k)
 
 
 def test_native_build_rounds_like_the_default_on_every_frame():

@@ -191,6 +191,13 @@ def test_trial_rotation_check_refuses_reflections_and_skewed_axes_and_passes_mis
         with pytest.raises(DataError, match=rf"field 'R', segment '{t.segments[1]}', frame {17 + k}: not a rotation "
                                             rf"matrix .*{what}"):
             dataclasses.replace(t, R=R, notes=[]).validate()
+    for k, edit in enumerate((lambda r: 1e160 * r, lambda r: r + np.diag([np.inf, 0, 0]))):
+        R = t.R.copy()  # huge or infinite entries: not a rotation (|RᵀR − E| overflows: inf or NaN)
+        R[40 + k, 2] = edit(R[40 + k, 2])
+        with pytest.raises(DataError, match=rf"segment '{t.segments[2]}', frame {40 + k}: not a rotation matrix "
+                                            r"\(\|RᵀR − E\| = (nan|inf)"):
+            dataclasses.replace(t, R=R, notes=[]).validate()
     R = t.R.copy()
     R[5, 0] = np.nan
+    R[6, 1, 1, 2] = np.nan  # one value missing: the pose is missing too
     dataclasses.replace(t, R=R, notes=[]).validate()  # a missing pose is not a bad rotation
