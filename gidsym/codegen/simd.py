@@ -32,21 +32,22 @@ Blocks of ``W`` frames start at multiples of ``W`` of the absolute frame index (
 runner splits at such multiples); the last ``T mod W`` frames go through the whole-chain code.
 
 The plain call's frame-major driver (``NAME_batch_lanes``: F and M, plain stores) is instead,
-for a model of at most
-:data:`gidsym.codegen.function_lanes.WHOLE_CHAIN_MAX_OPERATIONS` operations (every preset in the lean form), the
-whole-chain function of ``NAME.c`` itself printed over lanes with the driver of the function
-libraries (:func:`gidsym.codegen.function_lanes.whole_chain_walk`; ``vector_walk`` of ``_lanes_prelude.j2``, as
-:mod:`gidsym.codegen.function_lanes`): one vector of frames at a time, its inputs transposed
-into a block, the kernel (which prefetches the next vector's inputs and output rows, spread
-through its code), the outputs transposed back; bitwise the scalar code (the same function's
-operations). At 1e6 frames with fresh outputs it measured 1.31× → 1.14× the memory floor for
-the lower limb, 1.66× → 1.59× for a 7-segment chain and 1.49× → 1.43× for the full body
-against the step walker (``benchmarks/bench_ab.py``, benchmarks/RESULTS.md): no copies of
-positions and wrenches between segments, one prefetch stream spread through a long kernel.
-The SCS outputs (``NAME_scs_batch_lanes``), the streaming stores (``_nt``), the blocked layout
-and larger models keep the step walker, whose code and build time stay flat in the chain.
+for a model of at most :data:`gidsym.codegen.function_lanes.WHOLE_CHAIN_MAX_OPERATIONS`
+operations (every preset in the lean form), the whole-chain function of ``NAME.c`` itself
+printed over lanes with the driver of the function libraries
+(:func:`gidsym.codegen.function_lanes.whole_chain_walk`; ``vector_walk`` of
+``_lanes_prelude.j2``): one vector of frames at a time, its inputs transposed into a block, the
+kernel (which prefetches the next vector's inputs and output rows, spread through its code),
+the outputs transposed back; bitwise the scalar code (the same function's operations). At 1e6
+frames with fresh outputs it measured 1.31× → 1.14× the memory floor for the lower limb,
+1.66× → 1.59× for a 7-segment chain and 1.49× → 1.43× for the full body against the step
+walker (``benchmarks/bench_ab.py``, benchmarks/RESULTS.md): no copies of positions and
+wrenches between segments, one prefetch stream spread through a long kernel. The SCS outputs
+(``NAME_scs_batch_lanes``), the streaming stores (``_nt``), the blocked layout and larger
+models keep the step walker, whose code and build time stay flat in the chain.
 
-Frame-major arrays (the batch interface) are read by the step walker in *tiles* of 8 or 4 frames (whole vectors,
+Frame-major arrays (the batch interface) are read by the step walker in *tiles* of 8 or 4
+frames (whole vectors,
 :func:`tile_frames`): each per-frame input of the tile is transposed into the blocked layout in
 a buffer that stays in L1 (``W × W`` register transposes, :func:`transpose_code`; with ``W = 2``
 the two frames are read straight from the arrays, cheaper than a transposed copy), the driver
