@@ -124,7 +124,7 @@ def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
         files.update(folder_derivatives.derivative_sources(chain, derivatives, entry, form, name, jacobian_layout))
         sources += [f"{name}_derivatives.c", f"{name}_derivatives_batch.c"]
     if simd:
-        files.update(folder_simd.simd_sources(chain, entry, form, name, origin))
+        files.update(folder_simd.simd_sources(chain, entry, form, name, origin, model=functions[0]))
         sources.append(f"{name}_simd.c")
     check = bool(derivatives) or simd
     if check:
