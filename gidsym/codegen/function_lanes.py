@@ -72,7 +72,8 @@ class LaneKernel:
         return frozenset(self.values_read)
 
 
-def lane_kernels(functions: Sequence[CFunction], chain: Optional[Mapping[str, object]] = None
+def lane_kernels(functions: Sequence[CFunction], chain: Optional[Mapping[str, object]] = None,
+                 schedules: Optional[Mapping[str, Sequence[Sequence[int]]]] = None
                  ) -> Dict[str, Optional[LaneKernel]]:
     """``{function name: its kernel over lanes, or None}`` (None: :func:`lane_code` raised
     ``NotImplementedError``, the function keeps its scalar driver). Kernel ``k`` of the list is
@@ -80,7 +81,10 @@ def lane_kernels(functions: Sequence[CFunction], chain: Optional[Mapping[str, ob
     ``double`` buffers the driver transposes into); ``pf``: per stream, the first value of the
     next vector's frames (the per-frame inputs the driver reads, in input order, then every
     output), which the kernel prefetches, spread through its code
-    (:func:`gidsym.codegen.simd.prefetch_slots`). ``chain``: as :func:`function_lanes_source`."""
+    (:func:`gidsym.codegen.simd.prefetch_slots`). ``chain``: as :func:`function_lanes_source`.
+    ``schedules``: per function name, the output groups its kernel is printed in, cut into
+    chunks of :data:`CHUNK_OPERATIONS` (:func:`gidsym.codegen.simd.lane_code`'s ``schedule``;
+    CasADi's order in one function for the others)."""
     out: Dict[str, Optional[LaneKernel]] = {}
     for k, fn in enumerate(functions):
         f = fn.function
@@ -99,7 +103,9 @@ def lane_kernels(functions: Sequence[CFunction], chain: Optional[Mapping[str, ob
         try:
             # not inlined into the driver's loop: the lower limb's kinematics jvp + W measured
             # 17 % faster (inlined, gcc spills more of the kernel's values)
-            code = lane_code(f, f"gidsym_kernel_{k}", "gidsym_va", streams, noinline=True, reload=RELOAD)
+            schedule = (schedules or {}).get(fn.name)
+            code = lane_code(f, f"gidsym_kernel_{k}", "gidsym_va", streams, noinline=True, reload=RELOAD,
+                             schedule=schedule, chunk_operations=CHUNK_OPERATIONS if schedule else 0)
         except NotImplementedError:
             out[fn.name] = None
             continue
@@ -110,6 +116,15 @@ def lane_kernels(functions: Sequence[CFunction], chain: Optional[Mapping[str, ob
 #: the kernels read their inputs again at each use, gcc told every this many statements that
 #: the buffer may have changed (:func:`gidsym.codegen.simd.lane_code`'s ``reload``: fewer spills)
 RELOAD = 64
+
+#: a scheduled kernel (the plain call's whole-chain one, :func:`whole_chain_walk`) is cut into
+#: functions of at least this many operations, at the end of a segment: the full body (237
+#: operations a segment) in five chunks of three segments, the lower limb (708) in one.
+#: The full body's plain call measured 10 % faster in cache, 4 % at 1e6 frames, in chunks of
+#: three segments than in one function in CasADi's order (in one function printed segment by
+#: segment, 3 %; chunks of 200, 1200, 1800 operations no better; benchmarks/RESULTS.md,
+#: 2026-12-24 08:40-09:30)
+CHUNK_OPERATIONS = 600
 
 #: a per-frame input of which the kernel reads at most this fraction of the values has those
 #: values copied lane by lane (the others left unset); a larger fraction: the whole input
@@ -181,11 +196,12 @@ def _render(fns: List[Dict[str, object]], name: str, origin: str, isa_suffix: st
     )
 
 
-def functions_context(functions: Sequence[CFunction], chain: Optional[Mapping[str, object]]) -> List[Dict[str, object]]:
+def functions_context(functions: Sequence[CFunction], chain: Optional[Mapping[str, object]],
+                      schedules: Optional[Mapping[str, Sequence[Sequence[int]]]] = None) -> List[Dict[str, object]]:
     """The template context of every function (its lane kernel printed once): what
     ``vector_walk`` of ``_lanes_prelude.j2`` renders (also for the model library's plain call,
-    :func:`whole_chain_walk`)."""
-    kernels = lane_kernels(functions, chain)
+    :func:`whole_chain_walk`). ``schedules``: as :func:`lane_kernels`."""
+    kernels = lane_kernels(functions, chain, schedules)
     fns: List[Dict[str, object]] = []
     for k, fn in enumerate(functions):
         in_sizes = [p.nnz for p in fn.inputs]
@@ -228,9 +244,21 @@ def whole_chain_walk(chain: Chain, entry: str, form: str, name: str,
     :func:`gidsym.codegen.simd.lanes_source`) for the model function ``name`` (``model``: its
     :class:`~gidsym.codegen.library.CFunction`, built here when None), or None: a model of more
     than :data:`WHOLE_CHAIN_MAX_OPERATIONS` operations, or one :func:`lane_code` cannot print
-    (the step walker then runs the plain call too)."""
+    (the step walker then runs the plain call too).
+
+    The kernel is printed segment by segment in the recursion's order (distal first: a
+    segment's F, then its M, after the values they need), cut into chunks of
+    :data:`CHUNK_OPERATIONS` (:func:`recursion_schedule`)."""
     fn = model if model is not None else model_functions(chain, entry, form, name)[0]
     if count_operations(fn.function) > WHOLE_CHAIN_MAX_OPERATIONS:
         return None
-    ctx = functions_context([fn], chain_context(chain))[0]
+    ctx = functions_context([fn], chain_context(chain), {fn.name: recursion_schedule(chain)})[0]
     return ctx if ctx["kernel"] else None
+
+
+def recursion_schedule(chain: Chain) -> List[List[int]]:
+    """The output groups of the whole-chain function's kernel (outputs ``F``, then ``M``, each
+    3 × n, segment ``i`` at nonzeros ``3 i .. 3 i + 2``): one group per segment, ``F_i`` then
+    ``M_i``, segments in the recursion's order (``chain.topology.order``, children first)."""
+    n3 = 3 * chain.n
+    return [[3 * i + c for c in range(3)] + [n3 + 3 * i + c for c in range(3)] for i in chain.topology.order]

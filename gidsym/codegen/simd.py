@@ -42,7 +42,10 @@ the outputs transposed back; bitwise the scalar code (the same function's operat
 frames with fresh outputs it measured 1.31× → 1.14× the memory floor for the lower limb,
 1.66× → 1.59× for a 7-segment chain and 1.49× → 1.43× for the full body against the step
 walker (``benchmarks/bench_ab.py``, benchmarks/RESULTS.md): no copies of positions and
-wrenches between segments, one prefetch stream spread through a long kernel. The SCS outputs
+wrenches between segments, one prefetch stream spread through a long kernel. That kernel is
+printed segment by segment and cut into functions of a few segments
+(:func:`gidsym.codegen.function_lanes.recursion_schedule`, :mod:`gidsym.codegen.lane_schedule`:
+the full body 10 % faster in cache, 4 % at 1e6 frames). The SCS outputs
 (``NAME_scs_batch_lanes``), the streaming stores (``_nt``), the blocked layout and larger
 models keep the step walker, whose code and build time stay flat in the chain.
 
@@ -85,6 +88,7 @@ from ..core.dynamics import SEGMENT_INPUTS, distal_wrench, inertial_terms, proxi
 from ..model.chain import Chain
 from ..core.signature import Signature
 from .casadi_c import CASADI_INT, CASADI_REAL
+from .lane_schedule import cuts, depth_first, live_across
 from .templates import render
 
 #: frames per tile of the frame-major driver (:func:`tile_frames`): at most this many...
@@ -150,7 +154,8 @@ def values_read(f: ca.Function) -> Dict[int, Set[int]]:
 
 def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
               prefetch: Optional[Sequence[Tuple[int, int]]] = None, noinline: bool = False,
-              pointers: bool = False, reload: int = 0) -> str:
+              pointers: bool = False, reload: int = 0,
+              schedule: Optional[Sequence[Sequence[int]]] = None, chunk_operations: int = 0) -> str:
     """C of ``static void cname(const gidsym_v* restrict a, gidsym_v* restrict r)``: ``f``'s
     algorithm on vectors of frames. Input ``i`` nonzero ``k`` is ``a[offset_i + k]``, output
     ``j`` nonzero ``k`` is ``r[offset_j + k]`` (offsets: cumulative nonzero counts).
@@ -169,11 +174,25 @@ def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
     apart instead of keeping it in a register and spilling it to the stack (gcc does not
     rematerialise loads through a pointer argument: the lower limb's kinematics
     ``value_and_gradient`` kernel, 2048 instructions, made 1142 stack accesses, 690 with
-    ``reload=32``, and ran 9 % faster)."""
+    ``reload=32``, and ran 9 % faster).
+
+    ``schedule``: groups of output positions (output ``j`` nonzero ``k`` is position
+    ``offset_j + k``), each position once: the algorithm printed group by group, each group's
+    outputs after the values they need not yet computed, depth first
+    (:func:`gidsym.codegen.lane_schedule.depth_first`; CasADi's own order when None), and with
+    ``chunk_operations`` cut at group boundaries into chunks of at least that many operations,
+    each a ``noinline`` function ``cname_c<k>(a, r, [pf,] s)`` that ``cname`` calls in turn, the
+    values used across a cut passed through ``s``, an array of ``cname``'s
+    (:mod:`gidsym.codegen.lane_schedule`). Same operations on the same operands: bitwise the
+    same results."""
     if not f.is_a("SXFunction"):
         raise NotImplementedError(f"{f.name()}: only SX functions are printed over lanes")
     if pointers and reload:
         raise ValueError(f"{cname}: reload (one buffer pointer changed by asm) does not combine with pointers")
+    if schedule is not None:
+        if pointers:
+            raise ValueError(f"{cname}: a schedule does not combine with pointers")
+        return _scheduled_lane_code(f, cname, vector_type, prefetch, noinline, reload, schedule, chunk_operations)
     off_in = [sum(f.nnz_in(j) for j in range(i)) for i in range(f.n_in())]
     off_out = [sum(f.nnz_out(j) for j in range(i)) for i in range(f.n_out())]
     # pf's pointers read as volatile: one load per prefetch, which keeps each in its place (with
@@ -239,6 +258,97 @@ def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
         if not prefetch:
             lines.append("  (void)pf;")
     lines.append("}")
+    return "\n".join(lines)
+
+
+def _scheduled_lane_code(f: ca.Function, cname: str, vector_type: str,
+                         prefetch: Optional[Sequence[Tuple[int, int]]], noinline: bool, reload: int,
+                         schedule: Sequence[Sequence[int]], chunk_operations: int) -> str:
+    """:func:`lane_code` with a ``schedule``: every value a node of its own (``w<node>``),
+    printed in the order of :func:`gidsym.codegen.lane_schedule.depth_first`."""
+    off_in = [sum(f.nnz_in(j) for j in range(i)) for i in range(f.n_in())]
+    off_out = [sum(f.nnz_out(j) for j in range(i)) for i in range(f.n_out())]
+    expr: List[str] = []  # per node: its C expression, operands as {0}, {1}
+    deps: List[Tuple[int, ...]] = []
+    inline: List[bool] = []  # an input read again at each use (reload): no statement
+    ops: List[int] = []
+    cur: Dict[int, int] = {}  # CasADi work value -> node
+    out_node = [-1] * sum(f.nnz_out(j) for j in range(f.n_out()))
+
+    def node(e: str, d: Tuple[int, ...], n_ops: int, is_inline: bool = False) -> int:
+        expr.append(e)
+        deps.append(d)
+        ops.append(n_ops)
+        inline.append(is_inline)
+        return len(expr) - 1
+
+    for k in range(f.n_instructions()):
+        op = f.instruction_id(k)
+        i = f.instruction_input(k)
+        o = f.instruction_output(k)
+        if op == ca.OP_INPUT:
+            cur[o[0]] = node(f"a[{off_in[i[0]] + i[1]}]", (), 0, bool(reload))
+        elif op == ca.OP_OUTPUT:
+            out_node[off_out[o[0]] + o[1]] = cur[i[0]]
+        elif op == ca.OP_CONST:
+            cur[o[0]] = node(f"GIDSYM_SPLAT({float(f.instruction_constant(k))!r})", (), 0)
+        elif op in _BINARY:
+            cur[o[0]] = node(f"{{0}} {_BINARY[op]} {{1}}", (cur[i[0]], cur[i[1]]), 1)
+        elif op in (ca.OP_NEG, ca.OP_SQ, ca.OP_TWICE):
+            e = {ca.OP_NEG: "-{0}", ca.OP_SQ: "{0} * {0}", ca.OP_TWICE: "{0} + {0}"}[op]  # twice: exact 2x
+            cur[o[0]] = node(e, (cur[i[0]],), 1)
+        else:
+            raise NotImplementedError(f"{f.name()}: CasADi operation {op} is not printed over lanes")
+    if -1 in out_node:
+        raise NotImplementedError(f"{f.name()}: output position {out_node.index(-1)} is not written by the algorithm")
+    seq, ends = depth_first(deps, inline, schedule, out_node)
+    chunks = cuts(seq, ends, ops, chunk_operations)
+    loads, stores = live_across(seq, chunks, deps, inline, out_node)
+
+    def ref(x: int) -> str:
+        return expr[x] if inline[x] else f"w{x}"
+
+    def statement(kind: str, x: int) -> str:
+        if kind == "out":
+            return f"  r[{x}] = {ref(out_node[x])};"
+        return f"  w{x} = {expr[x].format(*(ref(d) for d in deps[x]))};"
+
+    slots = prefetch_slots(prefetch, len(seq)) if prefetch is not None else {}
+    attr = "__attribute__((noinline)) " if noinline else ""
+    a_arg = f"const {vector_type}* {'' if reload else 'restrict '}a"
+    pf_arg = "" if prefetch is None else ", const double* volatile const* pf"
+    slot = {x: j for j, x in enumerate(sorted({x for s in stores for x in s}))}
+    single = len(chunks) == 1
+    lines: List[str] = []
+    for c, (s0, s1) in enumerate(chunks):
+        body: List[str] = []
+        for pos in range(s0, s1):
+            body += slots.get(pos, [])
+            body.append(statement(*seq[pos]))
+            if reload and pos % reload == reload - 1:
+                body.append('  __asm__("" : "+r"(a));')
+        if c == len(chunks) - 1:
+            body += [x for i in sorted(slots) if i >= len(seq) for x in slots[i]]  # none unless empty
+        names = sorted({x for kind, x in seq[s0:s1] if kind == "node"} | set(loads[c]))
+        if single:
+            lines.append(f"{attr}static void {cname}({a_arg}, {vector_type}* restrict r{pf_arg}) {{")
+        else:
+            lines.append(f"__attribute__((noinline)) static void {cname}_c{c}({a_arg}, {vector_type}* restrict r{pf_arg}, "
+                         "gidsym_v* restrict s) {")
+        for first in range(0, len(names), 12):
+            lines.append("  gidsym_v " + ", ".join(f"w{j}" for j in names[first:first + 12]) + ";")
+        # a chunk may read no input, write no output, prefetch nothing: -Wunused-parameter
+        lines += ["  (void)a;", "  (void)r;"] + ([] if prefetch is None else ["  (void)pf;"]) + ([] if single else ["  (void)s;"])
+        lines += [f"  w{x} = s[{slot[x]}];" for x in loads[c]]
+        lines += body
+        lines += [f"  s[{slot[x]}] = w{x};" for x in stores[c]]
+        lines.append("}")
+    if not single:
+        args = "a, r" + ("" if prefetch is None else ", pf") + ", s"
+        lines.append(f"{attr}static void {cname}({a_arg}, {vector_type}* restrict r{pf_arg}) {{")
+        lines.append(f"  gidsym_v s[{max(1, len(slot))}];")
+        lines += [f"  {cname}_c{c}({args});" for c in range(len(chunks))]
+        lines.append("}")
     return "\n".join(lines)
 
 
