@@ -168,13 +168,14 @@ def function_lanes_sources(
     origin: str,
     chain: Optional[Mapping[str, object]] = None,
     dispatch: bool = False,
+    schedules: Optional[Mapping[str, Sequence[Sequence[int]]]] = None,
 ) -> Dict[str, str]:
     """The lanes translation units of library ``name``: ``{file name: C}``, ``NAME_lanes.c``
     and, with ``dispatch`` (the default build, no ``-march``), ``NAME_lanes_avx2.c``, the same
     kernels compiled for AVX2, which ``NAME_lanes.c``'s exported functions call on a CPU that
     supports it (as the model's lanes: :func:`gidsym.codegen.simd.lanes_sources`). The kernels
-    are printed once for both."""
-    ctx = functions_context(functions, chain)
+    are printed once for both. ``schedules``: as :func:`lane_kernels`."""
+    ctx = functions_context(functions, chain, schedules)
     files = {f"{name}_lanes.c": _render(ctx, name, origin, "", dispatch)}
     if dispatch:
         for suffix, _ in ISA_VARIANTS:
@@ -262,3 +263,12 @@ def recursion_schedule(chain: Chain) -> List[List[int]]:
     ``M_i``, segments in the recursion's order (``chain.topology.order``, children first)."""
     n3 = 3 * chain.n
     return [[3 * i + c for c in range(3)] + [n3 + 3 * i + c for c in range(3)] for i in chain.topology.order]
+
+
+def row_schedule(chain: Chain, n_outputs: int) -> List[List[int]]:
+    """The output groups of a kernel whose ``n_outputs`` outputs are each the 6n wrench rows
+    (segment by segment, F x y z then M x y z: ``W`` and ``Jv`` of a forward-mode reduced
+    kernel, :mod:`gidsym.derivatives.reduced`): one group per segment, in the recursion's
+    order, its six rows of every output."""
+    n6 = 6 * chain.n
+    return [[j * n6 + 6 * i + c for j in range(n_outputs) for c in range(6)] for i in chain.topology.order]

@@ -36,6 +36,7 @@ import numpy as np
 from ..backends.batch import Batch
 from ..backends.casadi_model import count_operations
 from ..codegen import casadi_c
+from ..codegen.function_lanes import row_schedule
 from ..codegen.library import chain_context, chain_origin, c_function
 from ..codegen.names import MAX_NAME_LENGTH, MAX_SUFFIX_LENGTH, check_identifier
 from ..core.signature import Signature, Slot
@@ -166,9 +167,14 @@ def compiled(
     described = c_function(f, per_frame, slots, doc)
     lib_name = check_identifier("library name", f"{name}_c", max_length=MAX_NAME_LENGTH + MAX_SUFFIX_LENGTH)
     origin = f"{chain_origin(chain, sig.entry, form)}, function {name}"
+    # a forward-mode kernel (outputs Jv and W, each the 6n wrench rows) printed segment by
+    # segment in chunks, as the plain call's (the full body's jvp + W of its kinematics 7 % faster)
+    rows = set(f.name_out()) <= {"Jv", "W"} and all(f.size1_out(j) * f.size2_out(j) == 6 * chain.n
+                                                    for j in range(f.n_out()))
+    schedules = {name: row_schedule(chain, f.n_out())} if rows else None
     library = build_functions([described], lib_name, origin, BuildOptions(level, march), cache_dir,
                               chain=chain_context(chain), title=f"{lib_name}: {name} over batches of frames",
-                              description=list(description), simd=simd)
+                              description=list(description), simd=simd, schedules=schedules)
     out = CompiledFunction(f, library, level, ops)
     with _LOCK:
         _CACHE[key] = out

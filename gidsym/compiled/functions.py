@@ -53,16 +53,19 @@ def build_functions(
     title: str = "",
     description: Sequence[str] = (),
     simd: bool = False,
+    schedules: Optional[Mapping[str, Sequence[Sequence[int]]]] = None,
 ) -> CompiledLibrary:
     """Emit ``functions`` as library ``name`` (``origin``, ``chain``, ``title``,
     ``description``: see :func:`gidsym.codegen.library.library_sources`), build it in the
     cache and load it (a cached library that does not load is rebuilt once). ``simd``: also
     ``NAME_lanes.c`` (:mod:`gidsym.codegen.function_lanes`: each function over vectors of
     frames where it can be printed so, bitwise the scalar drivers), which the threaded runner
-    then calls."""
+    then calls. ``schedules``: per function, the output groups its lanes kernel is printed in
+    (:func:`gidsym.codegen.function_lanes.lane_kernels`)."""
     files = library_sources(functions, name, origin, chain=chain, title=title, description=description, split=True)
     if simd:  # the default build (no -march) dispatches at run time to AVX2 lanes where the CPU has them
-        files.update(function_lanes_sources(functions, name, origin, chain=chain, dispatch=options.march is None))
+        files.update(function_lanes_sources(functions, name, origin, chain=chain, dispatch=options.march is None,
+                                            schedules=schedules))
     files, units = library_units(functions, name, origin, files, lanes=simd, model=False)
     manifest = functions_manifest(functions, lanes=simd)
     return load_or_rebuild(lambda force: build_library(files, name, units, manifest, options, cache_dir, cc, force=force))

@@ -14,7 +14,9 @@ import pytest
 
 import gidsym
 from gidsym.codegen import lane_schedule as ls
-from gidsym.codegen.function_lanes import CHUNK_OPERATIONS, recursion_schedule, whole_chain_walk
+from gidsym.codegen.function_lanes import CHUNK_OPERATIONS, lane_kernels, recursion_schedule, row_schedule, whole_chain_walk
+from gidsym.codegen.library import c_function, chain_context
+from gidsym.derivatives.reduced import reduced_function
 
 # nodes: 0, 1 inputs read at each use (no statement); 2 = 0 * 1; 3 = 2 + 0; 4 = 2 * 2; 5 = 4 - 3
 DEPS = [(), (), (0, 1), (2, 0), (2, 2), (4, 3)]
@@ -94,3 +96,21 @@ def test_full_body_kernel_is_cut_where_few_values_are_alive():
     bodies = re.split(r"static void gidsym_kernel_0_c\d+\(", code)[1:]
     for body in bodies[:-1]:  # every chunk but the last holds at least CHUNK_OPERATIONS operations
         assert len(re.findall(r"^  w\d+ = (?!GIDSYM_SPLAT)[^;]*[-+*/][^;]*;$", body, re.M)) >= CHUNK_OPERATIONS
+
+
+def test_forward_mode_reduced_kernels_are_scheduled_and_the_others_not():
+    """The reduced kernels whose outputs are the 6n wrench rows (jvp's Jv and W) get the
+    recursion's schedule (their results are checked bitwise against the scalar build by
+    tests/compiled/test_reduced_lanes.py); vjp's (Jᵀ r: columns, not rows) keep CasADi's order."""
+    chain = gidsym.lower_limb()
+    groups = row_schedule(chain, 2)
+    assert groups[0] == [0, 1, 2, 3, 4, 5, 18, 19, 20, 21, 22, 23]  # segment 0: its rows of Jv, then of W
+    f = reduced_function(chain, "kinematics", "jvp", value=True)
+    per_frame = [s for s in f.name_in() if s not in ("gravity", "mass", "com", "inertia")]
+    fn = c_function(f, per_frame)
+    scheduled = lane_kernels([fn], chain_context(chain), {fn.name: row_schedule(chain, f.n_out())})[fn.name]
+    plain = lane_kernels([fn], chain_context(chain))[fn.name]
+    assert scheduled is not None and plain is not None
+    assert "gidsym_kernel_0_c1(" in scheduled.code and "gidsym_kernel_0_c1(" not in plain.code
+    with pytest.raises(ValueError, match="output positions"):
+        lane_kernels([fn], chain_context(chain), {fn.name: row_schedule(chain, 1)})  # W's rows missing
