@@ -11,11 +11,18 @@ Named processing choices (docs/method.md §6):
   one-sided first differences at the two ends: ``numpy.gradient(edge_order=1)``), or a cubic
   ``"spline"`` (``scipy.interpolate.make_smoothing_spline``, smoothing by generalised
   cross-validation unless ``lam`` is given) differentiated analytically.
-* Zero-lag Butterworth: ``scipy.signal.butter(order, fc / (f / 2))`` run forward and backward
-  by ``filtfilt`` with MATLAB's edge handling: odd reflection of ``3 (max(len(a), len(b)) − 1)``
-  samples at each end, initial conditions from ``lfilter_zi`` (scipy's default pads
-  ``3 max(len(a), len(b))``, three samples more: 15 against 12 for order 4; we set ``padlen``
-  so the Dumas toolbox's numbers are reproduced).
+* Zero-lag Butterworth: ``scipy.signal.butter(order, fc / (f / 2), output="sos")`` run
+  forward and backward by ``sosfiltfilt`` with MATLAB's edge handling: odd reflection of
+  ``3 order`` samples at each end (MATLAB ``filtfilt``'s ``3 (max(len(a), len(b)) − 1)``, the
+  filter having ``order + 1`` coefficients; scipy's default pads three samples more: 15
+  against 12 for order 4; we set ``padlen`` so the Dumas toolbox's numbers are reproduced),
+  initial conditions from the steady state of a step (``sosfilt_zi``, as ``lfilter_zi`` for
+  ``filtfilt``). Second-order sections, not the transfer function ``(b, a)``: the polynomial
+  form loses its accuracy as the order grows and the normalised cut-off falls (its poles
+  crowd at ``z = 1``): order 16 at 2 Hz and 100 Hz gave moments of 10²⁵ N·m, order 12 at
+  1 Hz was already wrong, silently; the sections stay exact. For order 4 at 6 Hz (the
+  default) the two forms agree to 5e-14 of the signal (tests/lab/test_kinematics.py), so the
+  toolbox's numbers are unchanged.
 * Two orders, by name: ``"differentiate-then-filter"`` (the Dumas toolbox:
   ``q̇ = gradient(q)``, ``q̈ = gradient(q̇)``, ``p̈ = gradient(gradient(p))``, then ω, α and the
   centre-of-mass acceleration of Eqs. 21–23 formed, and only those filtered; they feed the
@@ -272,24 +279,48 @@ def spline_derivatives(x: np.ndarray, dt: float, lam: float | None = None) -> Tu
     return tuple(o.reshape(x.shape) for o in outs)  # type: ignore[return-value]
 
 
+def check_filter(rate: float, cutoff_hz: object, order: object) -> Tuple[float, int]:
+    """``(cutoff_hz, order)`` checked: ``cutoff_hz`` a real number (not a bool or a string) with
+    ``0 < fc <`` half the sampling rate ``rate``, ``order`` an integer ≥ 1 (not a bool);
+    a :class:`DataError` naming the argument otherwise."""
+    if isinstance(cutoff_hz, (bool, np.bool_)) or not isinstance(cutoff_hz, (int, float, np.integer, np.floating)):
+        raise DataError(f"cutoff_hz {cutoff_hz!r}: expected a number of Hz (0 < fc < half the sampling rate, "
+                        f"{rate / 2:g} Hz) or None (no filter), got {type(cutoff_hz).__name__}")
+    fc = float(cutoff_hz)
+    if not (0 < fc < rate / 2):
+        raise DataError(f"cutoff_hz (cut-off) {cutoff_hz!r} Hz: expected 0 < fc < half the sampling rate "
+                        f"(Nyquist, {rate / 2:g} Hz)")
+    if isinstance(order, (bool, np.bool_)) or not isinstance(order, (int, float, np.integer, np.floating)) \
+            or not np.isfinite(order) or int(order) != order or order < 1:
+        raise DataError(f"order (filter order) {order!r}: expected a positive integer (the Butterworth order, "
+                        "4 for the toolbox)")
+    return fc, int(order)
+
+
 def butter_coefficients(rate: float, cutoff_hz: float, order: int = 4) -> Tuple[np.ndarray, np.ndarray]:
-    """MATLAB ``butter(order, fc / (f / 2))``: low-pass ``(b, a)``."""
-    if not (0 < cutoff_hz < rate / 2):
-        raise DataError(f"cut-off {cutoff_hz!r} Hz: expected 0 < fc < half the sampling rate ({rate / 2:g} Hz)")
-    if int(order) != order or order < 1:
-        raise DataError(f"filter order {order!r}: expected a positive integer")
-    b, a = _butter(int(order), cutoff_hz / (rate / 2))
-    return b.copy(), a.copy()
+    """MATLAB ``butter(order, fc / (f / 2))``: low-pass ``(b, a)``. For reference and checks
+    only: the filter runs in second-order sections (:func:`butter_sos`, module docstring)."""
+    fc, n = check_filter(rate, cutoff_hz, order)
+    from scipy import signal
+
+    b, a = signal.butter(n, fc / (rate / 2))
+    return b, a
+
+
+def butter_sos(rate: float, cutoff_hz: float, order: int = 4) -> np.ndarray:
+    """The low-pass ``butter(order, fc / (f / 2))`` as second-order sections (``(⌈order/2⌉, 6)``,
+    ``scipy.signal.butter(..., output="sos")``), arguments checked (:func:`check_filter`)."""
+    fc, n = check_filter(rate, cutoff_hz, order)
+    return _butter_sos(n, fc / (rate / 2)).copy()
 
 
 @lru_cache(maxsize=64)
-def _butter(order: int, wn: float) -> Tuple[np.ndarray, np.ndarray]:
-    """``scipy.signal.butter(order, wn)``, computed once per design (it costs ~0.1 ms, more than
-    filtering a trial's channels); callers get copies (:func:`butter_coefficients`)."""
+def _butter_sos(order: int, wn: float) -> np.ndarray:
+    """``scipy.signal.butter(order, wn, output="sos")``, computed once per design (it costs
+    ~0.1 ms, more than filtering a trial's channels); callers get copies (:func:`butter_sos`)."""
     from scipy import signal  # lazy: scipy.signal is slow to import (benchmarks/RESULTS.md)
 
-    b, a = signal.butter(order, wn)
-    return b, a
+    return signal.butter(order, wn, output="sos")
 
 
 def padlen(b: np.ndarray, a: np.ndarray) -> int:
@@ -297,17 +328,25 @@ def padlen(b: np.ndarray, a: np.ndarray) -> int:
     return 3 * (max(len(a), len(b)) - 1)
 
 
+def filter_padlen(order: int) -> int:
+    """MATLAB ``filtfilt``'s edge padding for a Butterworth low-pass of ``order``: ``3 order``
+    samples (:func:`padlen` of its ``order + 1`` coefficients); a run of frames must be longer."""
+    return 3 * int(order)
+
+
 def butterworth(x: np.ndarray, rate: float, cutoff_hz: float, order: int = 4) -> np.ndarray:
-    """Zero-lag low-pass along axis 0 (one finite run): ``filtfilt(butter(order, fc/(f/2)))``
-    with MATLAB's padding. The effective order is ``2 × order`` (forward and backward)."""
-    b, a = butter_coefficients(rate, cutoff_hz, order)
+    """Zero-lag low-pass along axis 0 (one finite run): ``sosfiltfilt`` of ``butter(order,
+    fc/(f/2))`` in second-order sections with MATLAB's padding (module docstring). The
+    effective order is ``2 × order`` (forward and backward): ``|H(f)|² = 1 / (1 + (f/fc)^(2
+    order))`` squared."""
+    sos = butter_sos(rate, cutoff_hz, order)
     x = np.asarray(x, dtype=float)
-    n = padlen(b, a)
+    n = filter_padlen(order)
     if x.shape[0] <= n:
         raise DataError(f"{x.shape[0]} frames: too few to filter (MATLAB filtfilt needs more than {n})")
     from scipy import signal
 
-    return signal.filtfilt(b, a, x, axis=0, padtype="odd", padlen=n)
+    return signal.sosfiltfilt(sos, x, axis=0, padtype="odd", padlen=n)
 
 
 @dataclass
@@ -322,11 +361,18 @@ class Differentiator:
     notes: List[Note] = field(default_factory=list)
 
     def __post_init__(self) -> None:
-        if self.method not in DIFFERENTIATORS:
+        if not isinstance(self.method, str) or self.method not in DIFFERENTIATORS:
             raise DataError(f"differentiator {self.method!r}: expected one of {DIFFERENTIATORS}")
+        if self.lam is not None:
+            lam = self.lam
+            if isinstance(lam, (bool, np.bool_)) or not isinstance(lam, (int, float, np.integer, np.floating)) \
+                    or not (np.isfinite(lam) and lam >= 0):
+                raise DataError(f"spline_lam {lam!r}: expected None (smoothing by generalised cross-validation) "
+                                "or a finite number ≥ 0 (the smoothing spline's penalty weight)")
+            self.lam = float(lam)
         if self.cutoff_hz is not None:
-            b, a = butter_coefficients(self.rate, self.cutoff_hz, self.order)
-            self._min_len = padlen(b, a) + 1
+            self.cutoff_hz, self.order = check_filter(self.rate, self.cutoff_hz, self.order)
+            self._min_len = filter_padlen(self.order) + 1
         else:
             self._min_len = 2 if self.method == "central" else 4
 

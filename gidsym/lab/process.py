@@ -34,7 +34,7 @@ from .arrays import frame_ranges
 from .conventions import DEFAULT as DEFAULT_CONVENTION, JointMoments, joint_moments
 from .forceplate import filtered_loads
 from .kinematics import (DERIVATIVES, Differentiator, check_quaternion_residual, differentiate_then_filter,
-                         filter_then_differentiate, matrix_from_quaternion, quaternion_continuity,
+                         filter_padlen, filter_then_differentiate, matrix_from_quaternion, quaternion_continuity,
                          quaternion_from_matrix, quaternion_residual)
 from .notes import WRENCH_NAN, Note, info, warning
 from .outputs import CycleSpec, cycle_curves, joint_power, joint_wrench
@@ -292,6 +292,10 @@ def process(
         notes.append(warning(f"segment {s!r}: pose missing at {len(frames)} frame(s) ({frame_ranges(frames)}): NaN there"))
     notes += _missing_frame_notes(trial)
     diff = Differentiator(trial.rate, cutoff_hz, order, differentiator, spline_lam, notes)
+    if cutoff_hz is not None and trial.T <= filter_padlen(diff.order):
+        raise DataError(f"order {order!r}: the zero-lag filter pads {filter_padlen(diff.order)} frames at each end "
+                        f"(3 × order, MATLAB filtfilt), more than trial {trial.name!r} has ({trial.T} frames): "
+                        f"expected order < {trial.T / 3:g} (or cutoff_hz=None, no filter)")
     # the chain's and the segment above's attitudes in one extraction, checked in that order
     R_top, p_top = trial.R_above, trial.p_above
     above = R_top is not None and p_top is not None

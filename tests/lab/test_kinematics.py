@@ -94,6 +94,62 @@ def test_butterworth_reproduces_matlab_filtfilt(rng):
         kin.butter_coefficients(100.0, 60.0)
 
 
+def test_sections_equal_the_transfer_function_at_the_default_order(rng):
+    # the default design (order 4 at 6 Hz, 100 Hz), where (b, a) is still accurate: the
+    # second-order sections give MATLAB filtfilt's numbers (written out above, from (b, a)) to
+    # 1e-12 of the signal, so the toolbox comparisons are unchanged by the change of form
+    x = np.cumsum(rng.normal(size=(221, 4)), axis=0)
+    b, a = kin.butter_coefficients(100.0, 6.0, 4)
+    ref = np.stack([_matlab_filtfilt(b, a, x[:, j]) for j in range(4)], axis=1)
+    assert np.max(np.abs(kin.butterworth(x, 100.0, 6.0, 4) - ref)) < 1e-12 * np.max(np.abs(x))
+
+
+@pytest.mark.parametrize("order, fc", [(12, 1.0), (12, 2.0), (16, 1.0), (16, 2.0)])
+def test_high_order_filter_has_the_analytic_butterworth_response(order, fc):
+    """Independent reference: the digital Butterworth's magnitude (bilinear transform, cut-off
+    prewarped), ``|H|² = 1 / (1 + (tan(π f / fs) / tan(π fc / fs))^(2 n))``; forward and
+    backward, the gain is ``|H|²`` and the phase 0. Sinusoids from fc/4 to 1.5 fc (whole cycles
+    in the 20 s window read, 30 s from the ends, where the edge transients have died out); the
+    gain of each from a least-squares fit of its sine and cosine. Tolerances: 1e-8 in gain,
+    1e-6 rad in phase where the gain is above 1e-3 (measured: ≤ 1.3e-9 and 5e-8 for order 16 at
+    1 Hz, ~1e-14 at 2 Hz); a sinusoid at fc/4 passes to 1e-8 of its amplitude there. The
+    transfer-function form (b, a) that ran before fails this: its output is ~1e44, NaN or
+    ~1e210 for these designs (asserted below, so the test could fail on the old code)."""
+    rate, T = 100.0, 8000
+    t = np.arange(T) / rate
+    fs = np.array([0.25, 0.5, 0.8, 0.9, 1.0, 1.1, 1.25, 1.5]) * fc
+    x = sum(np.sin(2 * np.pi * f * t + k) for k, f in enumerate(fs))
+    y = kin.butterworth(x[:, None], rate, fc, order)[:, 0]
+    assert np.all(np.isfinite(y)) and np.max(np.abs(y)) <= np.max(np.abs(x))  # bounded: no gain above 1
+    w = slice(3000, 5000)
+    A = np.concatenate([np.stack([np.sin(2 * np.pi * f * t[w]), np.cos(2 * np.pi * f * t[w])], 1) for f in fs], 1)
+    cx = np.linalg.lstsq(A, x[w], rcond=None)[0].reshape(-1, 2)
+    cy = np.linalg.lstsq(A, y[w], rcond=None)[0].reshape(-1, 2)
+    gain = np.hypot(cy[:, 0], cy[:, 1]) / np.hypot(cx[:, 0], cx[:, 1])
+    H2 = 1 / (1 + (np.tan(np.pi * fs / rate) / np.tan(np.pi * fc / rate)) ** (2 * order))
+    assert np.max(np.abs(gain - H2)) < 1e-8
+    phase = np.angle((cy[:, 1] + 1j * cy[:, 0]) / (cx[:, 1] + 1j * cx[:, 0]))
+    assert np.max(np.abs(phase[gain > 1e-3])) < 1e-6
+    low = np.sin(2 * np.pi * 0.25 * fc * t)  # well inside the passband: preserved
+    assert np.max(np.abs(kin.butterworth(low[:, None], rate, fc, order)[w, 0] - low[w])) < 1e-8
+    b, a = signal.butter(order, fc / (rate / 2))  # the old path: unstable here
+    with np.errstate(all="ignore"):
+        old = signal.filtfilt(b, a, x, padtype="odd", padlen=3 * order)
+    assert not (np.all(np.isfinite(old)) and np.max(np.abs(old - y)) < 1e-3)
+
+
+def test_filter_arguments_are_checked():
+    for fc in (0.0, -6.0, 50.0, 60.0, float("nan"), float("inf")):
+        with pytest.raises(DataError, match=r"cutoff_hz .*expected 0 < fc < half the sampling rate"):
+            kin.butter_sos(100.0, fc, 4)
+    for fc in ("6", True, None, [6.0]):
+        with pytest.raises(DataError, match=r"cutoff_hz .*expected a number of Hz"):
+            kin.butter_sos(100.0, fc, 4)  # type: ignore[arg-type]
+    for order in (0, -2, 4.5, True, "4", float("nan")):
+        with pytest.raises(DataError, match=r"order .*expected a positive integer"):
+            kin.butter_sos(100.0, 6.0, order)  # type: ignore[arg-type]
+
+
 def test_gaps_split_signals_and_short_runs_are_reported():
     t = np.arange(200) / 100.0
     x = np.stack([np.sin(2 * np.pi * t), np.cos(3 * t)], 1)

@@ -59,12 +59,17 @@ def _blocks(rng, T=131):
 def test_filter_blocks_equal_per_channel_filtfilt_run_by_run(rng):
     blocks = _blocks(rng)
     b, a = signal.butter(ORDER, FC / (RATE / 2))
+    sos = signal.butter(ORDER, FC / (RATE / 2), output="sos")
     pad = 3 * (max(len(a), len(b)) - 1)  # MATLAB's 12
     diff = kin.Differentiator(RATE, FC, ORDER)
     got = diff.filter_blocks(blocks, [f"block {k}" for k in range(5)])
     for k, x in enumerate(blocks):
-        ref = _per_channel(x, lambda v: signal.filtfilt(b, a, v, padtype="odd", padlen=pad), pad + 1)
+        ref = _per_channel(x, lambda v: signal.sosfiltfilt(sos, v, padtype="odd", padlen=pad), pad + 1)
         assert np.array_equal(got[k], ref, equal_nan=True), k  # the same arithmetic: bit for bit
+        # and MATLAB's transfer-function filtfilt (accurate at this order) to 1e-12 of the signal
+        ba = _per_channel(x, lambda v: signal.filtfilt(b, a, v, padtype="odd", padlen=pad), pad + 1)
+        assert np.array_equal(np.isnan(ba), np.isnan(got[k]))
+        assert np.nanmax(np.abs(got[k] - ba)) < 1e-12 * np.nanmax(np.abs(x)), k
     assert np.isnan(got[3][:9]).all() and np.isfinite(got[3][9:]).all()
     assert np.isnan(got[4][90]).all() and np.isfinite(got[4][91:]).all()  # the frame's other components too
     # the notes: one, for the short run, worded as by_runs words it
