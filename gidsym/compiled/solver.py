@@ -58,7 +58,7 @@ import subprocess
 import tempfile
 from functools import lru_cache
 from pathlib import Path
-from typing import Dict, FrozenSet, List, Mapping, Optional, Tuple, Union
+from typing import Any, Dict, FrozenSet, List, Mapping, Optional, Tuple, Union
 
 import numpy as np
 
@@ -117,6 +117,15 @@ class Solver:
             self._spec = calls.CallSpec(self)
         return self._spec
 
+    def __reduce__(self) -> Any:
+        """A solver holds a loaded shared library (its handle and function pointers belong to this
+        process): it cannot be pickled. Send the chain (picklable, or ``chain.to_toml()``) and
+        call ``gidsym.compile(chain)`` in the other process: the library is then found in the
+        cache, not built again."""
+        raise TypeError(f"a compiled gidsym solver ({self.name!r}) cannot be pickled: it holds a shared library "
+                        "loaded in this process; send the chain instead and rebuild the solver there with "
+                        "gidsym.compile(chain) (the compiled library is taken from the cache)")
+
     def __repr__(self) -> str:
         return (f"<gidsym.Solver {self.name!r}: chain {self.chain.name!r}, {self.chain.n} segments, entry {self.entry!r}, "
                 f"{self.lanes} frame(s) per vector, {self.library.path}>")
@@ -141,6 +150,8 @@ class Solver:
         :class:`~gidsym.errors.InputError` naming both. Arrays that are already what the C
         code reads skip the Python validation (:mod:`gidsym.compiled.calls`: same results and
         errors, microseconds for one frame)."""
+        if out is not None:
+            check_out(out, scs)
         if out is None and type(threads) is int and threads >= 1:
             spec = self._calls()
             done = spec.call(arrays, threads, scs)  # checked in C (gidsym.compiled.calls)
@@ -216,6 +227,10 @@ class Solver:
         call. The per-frame inputs must be C-contiguous aligned float64 numpy arrays (they are
         read in place); gravity and BSPs are taken now. The contract:
         :mod:`gidsym.compiled.calls`."""
+        if "out" in arrays:
+            raise InputError("bind: 'out' is not an argument of bind: the bound call writes into its own arrays, "
+                             "call.out['F'], call.out['M'] (overwritten each call); to write into your arrays call "
+                             "solver(out={'F': F, 'M': M}, **arrays)")
         batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=True, place_unloaded_cops=False)
         return calls.BoundCall(self, batch, arrays, threads, scs)
 
@@ -238,6 +253,20 @@ class Solver:
     def unpack(self, result: Blocked) -> Dict[str, np.ndarray]:
         """:meth:`run_blocked`'s result as ``{name: (T, n, 3)}`` arrays, as :meth:`__call__` returns."""
         return blocked_layout.unpack(self.chain.n, result)
+
+
+def check_out(out: object, scs: bool) -> None:
+    """``out=`` of a solver call: ``None`` or a mapping of output names (``"F"``, ``"M"``, and
+    ``"F_scs"``, ``"M_scs"`` with ``scs``) to arrays (their shapes and dtypes are checked by
+    :meth:`Solver.evaluate_batch`); anything else (a list of arrays, one array) is an
+    :class:`~gidsym.errors.InputError` saying so."""
+    names = ["F", "M"] + (["F_scs", "M_scs"] if scs else [])
+    if not isinstance(out, Mapping):
+        raise InputError(f"out: expected a mapping of output names ({', '.join(names)}) to arrays, e.g. "
+                         f"out={{'F': F, 'M': M}}, got {type(out).__name__}")
+    bad = [k for k in out if not isinstance(k, str)]
+    if bad:
+        raise InputError(f"out: keys {bad!r}: expected output names ({', '.join(names)}) mapped to arrays")
 
 
 #: numpy's "too hard to decide" error of shares_memory (np.exceptions since numpy 1.25)

@@ -353,3 +353,45 @@ def test_misaligned_inputs_and_outputs_give_the_aligned_bits(chains, solvers, mo
     # the aligned reference calls take the fast path (gidsym.compiled.calls, which leaves
     # misaligned data to this validating path): the 4 misaligned calls come here
     assert len(seen) == 4 and all(off == 0 for call in seen for off in call), seen
+
+
+def test_out_must_be_a_mapping_of_output_names(chains, solvers, motions):
+    # a list or one array is not a mapping: the message says what out is (was: AttributeError /
+    # numpy's ambiguous truth value), with and without scs; bind has no out and says where its
+    # results go
+    solver, inp, n = solvers["chain2"], motions["chain2"], chains["chain2"].n
+    F, M = np.empty((64, n, 3)), np.empty((64, n, 3))
+    for scs, names in ((False, r"\(F, M\)"), (True, r"\(F, M, F_scs, M_scs\)")):
+        for out in ([F, M], (F, M), F, "F"):
+            with pytest.raises(InputError, match=r"out: expected a mapping of output names " + names):
+                solver(scs=scs, out=out, **inp)
+    with pytest.raises(InputError, match=r"out: keys \[0\]: expected output names"):
+        solver(out={0: F}, **inp)
+    with pytest.raises(InputError, match=r"bind: 'out' is not an argument of bind.*call\.out\['F'\]"):
+        solver.bind(out={"F": F}, **inp)
+
+
+def test_a_solver_refuses_pickling_with_how_to_rebuild_it(chains, solvers, motions):
+    import pickle
+
+    for obj in (solvers["chain2"], solvers["chain2"].bind(**motions["chain2"])):  # the bound call holds the solver
+        with pytest.raises(TypeError, match=r"compiled gidsym solver .* cannot be pickled.*gidsym\.compile\(chain\)"):
+            pickle.dumps(obj)
+
+
+def test_quaternion_norm_in_the_message_does_not_overflow(chains, solvers, motions):
+    # |q| of (qs, qx, 1e155, qz) is 1e155 to 16 digits (the other components are ≤ 1); squaring
+    # overflows to inf, which the message printed before. Every path gives the same message.
+    chain, inp = chains["chain2"], motions["chain2"]
+    q = inp["q"].copy()
+    q[5, 1, 2] = 1e155
+    msgs = []
+    for run in (lambda: solvers["chain2"](**dict(inp, q=q)), lambda: gidsym.evaluate(chain, "numpy", **dict(inp, q=q)),
+                lambda: solvers["chain2"].bind(**dict(inp, q=q))()):
+        with pytest.raises(InputError) as err:
+            run()
+        msgs.append(str(err.value))
+    assert len(set(msgs)) == 1 and "frame 5: quaternion norm 1e+155;" in msgs[0], msgs
+    q[5, 1] = [np.inf, 0.0, 0.0, 0.0]  # a real infinity stays inf
+    with pytest.raises(InputError, match="quaternion norm inf;"):
+        gidsym.evaluate(chain, "numpy", **dict(inp, q=q))
