@@ -63,7 +63,7 @@ from .forceplate import (DEFAULT_THRESHOLD_N, Assignment, Foot, Plate, PlateData
 from .frames import frame_from_axis_points, lower_limb_from_markers
 from .markerset import MarkerSet, build_leg, load_markerset, nan_note, presets, processing_values
 from .notes import Note, info, warning
-from .trial import Load, Trial
+from .trial import BODY_MASS_KG, HEIGHT_M, Load, Trial, real_number
 
 _LENGTH = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
 SIDES = {"right": "R", "left": "L"}
@@ -560,21 +560,44 @@ def check_lengths(f: C3DFile, leg: Dict[str, np.ndarray], side: str) -> None:
                             "fix POINT:UNITS in the file")
 
 
+def check_gravity(gravity: object) -> np.ndarray:
+    """``read_c3d(gravity=)`` as a (3,) float array: three finite real numbers (m/s², ICS), not
+    all zero (a bool, string or complex array, another length: one :class:`DataError` naming
+    ``gravity``)."""
+    try:
+        arr = np.asarray(gravity)
+    except (TypeError, ValueError):  # ragged sequences
+        arr = np.asarray(None)
+    if arr.dtype.kind not in "iuf" or arr.shape != (3,) or not np.all(np.isfinite(arr)) \
+            or not np.linalg.norm(arr.astype(float)) > 0:
+        raise DataError(f"gravity {gravity!r}: expected 3 finite real numbers (m/s², ICS), not all zero, "
+                        "e.g. (0, 0, -9.81) for a Z-up laboratory")
+    return arr.astype(float)
+
+
 def parse_plates(spec: Union[str, Dict[int, str]], n_plates: int) -> Dict[int, str]:
     """``"1=left,2=right"`` (or a dict) → ``{1: "left", 2: "right"}``, checked against the
-    file's ``n_plates`` plates; ``none`` as a side: the plate's load on no foot."""
-    items = spec.items() if isinstance(spec, dict) else [
-        tuple(x.split("=", 1)) if "=" in x else (x, "") for x in (y.strip() for y in str(spec).split(",")) if x]
+    file's ``n_plates`` plates; ``none`` as a side: the plate's load on no foot. A plate is an
+    integer (a dict key: an ``int``, not a bool, or a string of digits) and is named once (``{4:
+    "right", "4": "left"}`` is refused, not resolved by order)."""
+    if not isinstance(spec, (str, dict)):
+        raise DataError(f"plates {spec!r}: expected 'PLATE=SIDE,...' (e.g. '1=left,2=right') or a dict "
+                        f"{{PLATE: SIDE}}, got {type(spec).__name__}")
+    items = list(spec.items()) if isinstance(spec, dict) else [
+        tuple(x.split("=", 1)) if "=" in x else (x, "") for x in (y.strip() for y in spec.split(",")) if x]
     out: Dict[int, str] = {}
     for k, v in items:
-        try:
+        idx = -1
+        if isinstance(k, (int, np.integer)) and not isinstance(k, (bool, np.bool_)):
             idx = int(k)
-        except ValueError:
-            idx = -1
-        sd = str(v).strip().lower()
+        elif isinstance(k, str) and k.strip().isdigit():
+            idx = int(k.strip())
+        sd = v.strip().lower() if isinstance(v, str) else None
         if not 1 <= idx <= n_plates or sd not in ("right", "left", "none"):
-            raise DataError(f"plates {spec!r}: item {k}={v}: expected PLATE=SIDE with PLATE 1–{n_plates} (the file's "
-                            "force plates) and SIDE right, left or none, e.g. 1=left,2=right")
+            raise DataError(f"plates {spec!r}: item {k!r}={v!r}: expected PLATE=SIDE with PLATE 1–{n_plates} (an integer: "
+                            "the file's force plates) and SIDE right, left or none, e.g. 1=left,2=right")
+        if idx in out:
+            raise DataError(f"plates {spec!r}: plate {idx} named twice ({out[idx]!r} and {sd!r}): name each plate once")
         out[idx] = sd
     return out
 
@@ -637,20 +660,23 @@ def subject_data(f: C3DFile, body_mass: float | None = None, height: float | Non
     notes: List[Note] = []
     st = C3DFile(static) if static is not None else None
     out: List[float | None] = []
-    for what, given, unit, src in (("body mass", body_mass, "kg", "body_mass_source"),
-                                   ("height", height, "m", "height_source")):
+    for what, given, unit, src, arg, bounds in (
+            ("body mass", body_mass, "kg", "body_mass_source", "body_mass", BODY_MASS_KG),
+            ("height", height, "m", "height_source", "height", HEIGHT_M)):
         if given is not None:
-            if not (np.isfinite(given) and given > 0):
-                raise DataError(f"{f.path}: {what} {given!r}: expected a positive number ({unit})")
+            given = real_number(str(f.path), arg if arg == what else f"{arg} ({what})", given, unit, bounds)
             own = getattr(f, src)()
             extra = f" (the file's {own[1]} says {own[0]:g} {unit})" if own and abs(own[0] - given) > 1e-6 * given else ""
             notes.append(info(f"{what} {given:g} {unit}: given{extra}"))
             out.append(float(given))
             continue
         own = getattr(f, src)()
+        if own is not None:  # a file's value out of a person's range: refused, naming the parameter
+            real_number(str(f.path), f"{own[1]} ({what}; give {arg}= to override)", own[0], unit, bounds)
         if own is None and st is not None:
             v = getattr(st, src)()
             if v is not None:
+                real_number(str(st.path), f"{v[1]} ({what}; give {arg}= to override)", v[0], unit, bounds)
                 notes.append(info(f"{what} {v[0]:g} {unit}: from the static trial {st.path.name} ({v[1]})"))
                 out.append(v[0])
                 continue
@@ -685,7 +711,9 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     units, or wrong (``"N"``: N and N × the point unit; ``"N,Nmm"``…;
     :meth:`C3DFile.plate_data`). ``plates``: which foot stands on which plate, ``"1=left,2=right"``
     or ``{1: "left", 2: "right"}`` (:func:`parse_plates`): each plate's load goes to that foot at
-    every contact frame, a plate not named to no foot; default: decided frame by frame
+    every contact frame, a plate not named to no foot (where it is loaded while this ``side``'s
+    foot stands over it and its load goes to another foot or none, this foot's load is unknown:
+    NaN, a warning names the plate and frames); default: decided frame by frame
     (:func:`gidsym.lab.forceplate.assign_feet`). ``frames``: also a marker set, a preset
     (``"plug-in-gait"``, ``"isb"``) or a ``FILE.toml`` (:mod:`gidsym.lab.markerset`);
     ``measurements``: subject measurements it needs, used instead of the file's ``PROCESSING``
@@ -693,8 +721,10 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     contact that touches the first or the last frame of the recording (its start or end not
     seen) is not used, ``"drop"`` (default, as Vicon Nexus's plate auto-assignment; a foot over
     the plate there: NaN; :func:`cut_contacts`), or used as any other, ``"keep"``."""
-    if side not in SIDES:
+    if not isinstance(side, str) or side not in SIDES:
         raise DataError(f"side {side!r}: expected one of {sorted(SIDES)}")
+    if gravity is not None:
+        check_gravity(gravity)
     if edge_contacts not in EDGE_CONTACTS:
         raise InputError(f"edge_contacts {edge_contacts!r}: expected one of {list(EDGE_CONTACTS)}")
     ms = None if frames in FRAMES else _markerset(frames)
@@ -733,7 +763,7 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
             up_axis = np.array([0.0, 0.0, 1.0])
         gravity = -9.81 * up_axis + 0.0  # + 0.0: no −0.0 components in the note
         notes.append(info(f"gravity {gravity.tolist()} m/s² (vertical {'from the plate normals' if data else 'assumed Z'})"))
-    g = np.asarray(gravity, float)
+    g = check_gravity(gravity)
     up = -g / np.linalg.norm(g)
     loads: Dict[str, Load] = {}
     chosen = parse_plates(plates, f.n_plates) if plates is not None else None
@@ -765,17 +795,32 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
                                  "there: NaN); --edge-contacts keep to use it"))
             d = replace(d, contact=d.contact & ~cut)
         over_it = _over_plate(d.plate, feet[side], up, f.rate, events_stance)
+        withheld = np.zeros(f.T, bool)
         if chosen is not None:
             a = _chosen_plate(d, chosen, list(feet) + [side])
-            cut &= chosen.get(d.plate.index) == side  # a cut contact is NaN on the foot the user named only
+            to = chosen.get(d.plate.index, "none")
+            if to != side:
+                # the plate loaded (a cut contact too) while this foot stands over it, its load given
+                # to another foot or to none: this foot's load is unknown there (it may stand on the
+                # plate), NaN, as a foot over a plate it does not get in assign_feet
+                withheld = over_it & (d.contact | cut)
+                if withheld.any():
+                    whom = ("no foot (not named in plates=)" if d.plate.index not in chosen else
+                            "no foot (plates= says none)" if to == "none" else f"the {to} foot")
+                    notes.append(warning(
+                        f"{d.name}: loaded at {int(withheld.sum())} frame(s) ({frame_list(np.flatnonzero(withheld))}) "
+                        f"while the {side} foot stands over it (heel or toe inside its outline, in stance), but "
+                        f"plates= gives its load to {whom}: the {side} foot's load is unknown there, NaN"))
+            cut &= to == side  # a cut contact is NaN on the foot the user named (and on a foot over it: above)
         else:
             a = assign_feet(d, feet, up, f.rate, contact_radius)
             cut &= over_it
         notes += a.notes
         mine = a.frames.get(side, np.zeros(f.T, bool))
         # frames where the plate's wrench is missing (NaN analog samples) and this foot is over
-        # it, or of a contact cut by the recording on this foot: NaN
-        lost = (~np.all(np.isfinite(d.F), axis=1) & over_it) | cut
+        # it, of a contact cut by the recording on this foot, or of a loaded plate under this foot
+        # whose load plates= gives elsewhere: NaN
+        lost = (~np.all(np.isfinite(d.F), axis=1) & over_it) | cut | withheld
         if not (mine.any() or lost.any()):
             continue
         covered |= mine | lost

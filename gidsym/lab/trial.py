@@ -28,6 +28,32 @@ from .notes import Note, info
 SEQUENCES = ("zyx", "zxy")
 
 
+#: The body masses (kg) a person has, bounds included: outside, a body mass is a mistake (grams,
+#: pounds × 1000, a file's placeholder such as 1e6) that would scale every segment's BSPs and
+#: every normalised output silently, so it is refused (a new-born is ~3 kg, the heaviest
+#: people recorded ~600 kg are not walked over force plates; 1–500 kg leaves room for both
+#: ends of a clinic and a unit mistake of 1000 is always outside).
+BODY_MASS_KG = (1.0, 500.0)
+#: ... and heights (m), bounds included (a height above 3 in a C3D file is read as mm first).
+HEIGHT_M = (0.3, 3.0)
+
+
+def real_number(where: str, name: str, value: object, unit: str, bounds: Tuple[float, float] | None = None) -> float:
+    """``value`` as a float: a real number (Python or numpy; not a bool, a string, a sequence
+    or a complex number), finite and > 0, within ``bounds`` (inclusive) when given; else one
+    :class:`DataError` naming ``where``, the field ``name``, the value and what was expected."""
+    rng = f" within {bounds[0]:g}–{bounds[1]:g} {unit}" if bounds is not None else f" ({unit})"
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise DataError(f"{where}: {name} {value!r}: expected a positive real number{rng}, got "
+                        f"{type(value).__name__}")
+    x = float(value)
+    if not (np.isfinite(x) and x > 0):
+        raise DataError(f"{where}: {name} {value!r}: expected a positive real number{rng}")
+    if bounds is not None and not bounds[0] <= x <= bounds[1]:
+        raise DataError(f"{where}: {name} {x:g} {unit}: expected{rng} (a person's); check the unit and the value")
+    return x
+
+
 def default_sequence(joint: str) -> str:
     """``"zyx"`` for a joint whose name contains "ankle" or "wrist", ``"zxy"`` otherwise."""
     j = joint.lower()
@@ -197,9 +223,10 @@ class Trial:
                         "(gidsym.lab.forceplate.resample)"
                     )
                 setattr(ld, k, a)
-        for what, val in (("body_mass", self.body_mass), ("height", self.height)):
-            if val is not None and not (np.isfinite(val) and val > 0):
-                raise DataError(f"{where}: field {what!r}: expected a positive number or None, got {val!r}")
+        if self.body_mass is not None:
+            self.body_mass = real_number(where, "field 'body_mass'", self.body_mass, "kg", BODY_MASS_KG)
+        if self.height is not None:
+            self.height = real_number(where, "field 'height'", self.height, "m", HEIGHT_M)
         if len(self.joint_names) != n:
             raise DataError(f"{where}: field 'joint_names': expected {n} names (one per segment), "
                             f"got {self.joint_names}")

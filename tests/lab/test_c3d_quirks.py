@@ -356,17 +356,24 @@ def test_other_leg_not_built_but_its_foot_markers_present(tmp_path):
 def test_plates_override_puts_each_plate_on_the_named_foot():
     from gidsym.lab.c3d import read_c3d
     t = read_c3d(WALK, side="right", plates="4=right,2=left")
-    assert sorted(t.loads) == ["plate4", "unmeasured"] or sorted(t.loads) == ["plate4"]
+    assert sorted(t.loads) == ["plate1", "plate4"]
     d = t.loads["plate4"]
     assert np.all(np.isfinite(d.grf)) and np.count_nonzero(np.any(d.grf != 0, axis=1)) == 70
     assert any("plate4: on the right foot" in n.text and "plates= given" in n.text for n in t.notes)
     assert any("plate1: on no foot" in n.text for n in t.notes)
+    # plate 1 (not named) is loaded 123–220 and the right foot stands over it 123–200 (its stance
+    # by the events, 2 frames of slack): its load is not applied, and the right foot's is unknown
+    # there (NaN, noted), never the zero of a swing phase
+    assert not np.any(np.nan_to_num(t.loads["plate1"].grf) != 0)
+    assert np.array_equal(np.flatnonzero(np.isnan(t.loads["plate1"].grf).any(axis=1)), np.arange(123, 201))
+    assert any("plate1: loaded at 78 frame(s) (frames 123–200) while the right foot stands over it" in n.text
+               and "no foot (not named in plates=)" in n.text and n.level == "warning" for n in t.notes)
     left = read_c3d(WALK, side="left", plates={1: "left", 2: "left"}, edge_contacts="keep")
     assert np.count_nonzero(np.any(np.nan_to_num(left.loads["plate1"].grf) != 0, axis=1)) == 98
     # by default plate 1's contact (123–220, cut by the end of the recording) is not used: NaN on the named foot
     left = read_c3d(WALK, side="left", plates={1: "left", 2: "left"})
     assert np.all(np.isnan(left.loads["plate1"].grf[123:221])) and not np.any(left.loads["plate1"].grf[:123])
-    with pytest.raises(DataError, match="item 5=right: expected PLATE=SIDE with PLATE 1–4"):
+    with pytest.raises(DataError, match="item '5'='right': expected PLATE=SIDE with PLATE 1–4"):
         read_c3d(WALK, side="right", plates="5=right")
 
 
