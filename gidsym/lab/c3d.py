@@ -63,6 +63,7 @@ from .forceplate import (DEFAULT_THRESHOLD_N, Assignment, Foot, Plate, PlateData
 from .frames import frame_from_axis_points, lower_limb_from_markers
 from .markerset import MarkerSet, build_leg, load_markerset, nan_note, presets, processing_values
 from .notes import Note, info, warning
+from .plausibility import MAX_JUMP_FRACTION, MAX_SPEED, implausible_samples
 from .trial import BODY_MASS_KG, HEIGHT_M, Load, Trial, real_number
 
 _LENGTH = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
@@ -161,6 +162,16 @@ class C3DFile:
         self.points: Dict[str, np.ndarray] = {}
         for i, lab in enumerate(labels[: xyz.shape[1]]):
             self.points.setdefault(lab, xyz[:, i, :].T)
+        # samples no body point reaches (a jump faster than MAX_SPEED) are missing, before any
+        # filter spreads them (gidsym.lab.plausibility); only positions: POINT:ANGLES, FORCES,
+        # MOMENTS, POWERS, SCALARS, REACTIONS name the quantities a system stores as points
+        others = {str(v).split(":")[-1].strip() for g in ("ANGLES", "FORCES", "MOMENTS", "POWERS", "SCALARS", "REACTIONS")
+                  for v in np.ravel(self.param("POINT", g, []))}
+        self.implausible, self.erratic = implausible_samples({k: v for k, v in self.points.items() if k not in others},
+                                                             self.rate)
+        for k, frames in self.implausible.items():
+            self.points[k] = self.points[k].copy()
+            self.points[k][frames] = np.nan
         an = np.asarray(c["data"]["analogs"], float).astype(np.float32).astype(float)
         self.analogs = an[0] if an.ndim == 3 else np.zeros((0, 0))
         self.analog_rate = float(self.param("ANALOG", "RATE", [0.0])[0])
@@ -732,7 +743,14 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
         raise InputError(f"{path}: measurements {sorted(measurements)} given, but frames={frames!r} uses none "
                          "(subject measurements are for a marker set: frames='plug-in-gait', 'isb' or a FILE.toml)")
     f = C3DFile(path)
-    notes: List[Note] = []
+    notes: List[Note] = [warning(f"point {k!r}: {len(v)} sample(s) ({frame_list(v)}) step faster than {MAX_SPEED:g} m/s "
+                                 "from the rest of its trajectory, which no body point does (a corrupt sample or a "
+                                 "label swap): treated as missing (NaN)") for k, v in f.implausible.items()]
+    if f.erratic:
+        listed = ", ".join(f"{k} ({j} of {n})" for k, (j, n) in list(f.erratic.items())[:8])
+        notes.append(warning(f"{len(f.erratic)} point(s) with more than {MAX_JUMP_FRACTION:.0%} of their steps faster "
+                             f"than {MAX_SPEED:g} m/s: {listed}{'…' if len(f.erratic) > 8 else ''}: not a few corrupt "
+                             "samples, left as they are: check POINT:UNITS and what the points are"))
     legs = {}
     for sd, s in SIDES.items():
         try:

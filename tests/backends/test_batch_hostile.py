@@ -98,7 +98,8 @@ def test_huge_quaternions_are_refused_without_warnings(setup):
     q = inp["q"].copy()
     q[2, 1] = 1e300
     for backend in ("numpy", "casadi"):
-        with pytest.raises(InputError, match=r"input 'q', segment 's1', frame 2: quaternion norm inf"):
+        # |(1e300, 1e300, 1e300, 1e300)| = 2e300, computed without overflow (was: inf)
+        with pytest.raises(InputError, match=r"input 'q', segment 's1', frame 2: quaternion norm 2e\+300;"):
             gidsym.evaluate(chain, backend, **dict(inp, q=q))
 
 

@@ -289,16 +289,26 @@ def test_point_units_m_over_millimetres_is_refused(tmp_path):
 
 
 # -- 6. which foot is on which plate -------------------------------------------------------------------------
-def _patched_walk(tmp_path, name, heel=None, drop=()):
+def _patched_walk(tmp_path, name, heel=None, drop=(), ramp=10):
     """A copy of walk.c3d with ``heel = (label, frames, xyz m)`` moved and the points whose
-    labels start with one of ``drop`` removed."""
+    labels start with one of ``drop`` removed. The heel is moved there and back over ``ramp``
+    frames on each side (linear blends with its own path, ~9 m/s for walk.c3d's 0.9 m), not in
+    one frame: a marker teleported is an implausible sample, made missing (gidsym.lab.plausibility)."""
 
     def edit(c):
         P = c["parameters"]["POINT"]
         labels = [s.split(":")[-1] for s in P["LABELS"]["value"]]
         if heel is not None:
             lab, ks, xyz = heel
-            c["data"]["points"][:3, labels.index(lab), ks] = np.asarray(xyz, float)[:, None] * 1000.0  # mm
+            pts = c["data"]["points"]
+            i, target = labels.index(lab), np.asarray(xyz, float) * 1000.0  # mm
+            pts[:3, i, ks] = target[:, None]
+            T = pts.shape[2]
+            for k in range(1, ramp + 1):
+                w = 1 - k / (ramp + 1)  # the weight of the moved position
+                for f in (ks[0] - k, ks[-1] + k):
+                    if 0 <= f < T:
+                        pts[:3, i, f] = w * target + (1 - w) * pts[:3, i, f]
         if drop:
             keep = [i for i, lab in enumerate(labels) if not lab.startswith(tuple(drop))]
             c["data"]["points"] = c["data"]["points"][:, keep, :]
