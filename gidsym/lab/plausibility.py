@@ -25,7 +25,7 @@ Why a speed and why 40 m/s: a threshold on a step between samples is one compari
 with no model of which markers form a rigid segment (the marker set may be any) and no
 smoothing that real motion could trip. Human body points stay far below it: the feet in
 sprinting reach ~20 m/s, the hand in overarm throwing ~25 m/s; the fastest position of the
-trials in the project's data (``/work/shared/data``: walk.c3d, 4.1 m/s, RTIL; the four c3d.org sample01
+trials in the project's data (``tests.helpers.DATA``: walk.c3d, 4.1 m/s, RTIL; the four c3d.org sample01
 encodings ezc3d reads, 3.7 m/s, RSK1) is ten times slower (tests/lab/test_plausibility.py
 reads every file and flags no sample). The points a system stores that are no positions
 (``POINT:ANGLES``, ``FORCES``, ``MOMENTS``, ``POWERS``: walk.c3d's hip moment steps at 94
