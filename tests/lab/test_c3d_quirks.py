@@ -289,16 +289,26 @@ def test_point_units_m_over_millimetres_is_refused(tmp_path):
 
 
 # -- 6. which foot is on which plate -------------------------------------------------------------------------
-def _patched_walk(tmp_path, name, heel=None, drop=()):
+def _patched_walk(tmp_path, name, heel=None, drop=(), ramp=10):
     """A copy of walk.c3d with ``heel = (label, frames, xyz m)`` moved and the points whose
-    labels start with one of ``drop`` removed."""
+    labels start with one of ``drop`` removed. The heel is moved there and back over ``ramp``
+    frames on each side (linear blends with its own path, ~9 m/s for walk.c3d's 0.9 m), not in
+    one frame: a marker teleported is an implausible sample, made missing (gidsym.lab.plausibility)."""
 
     def edit(c):
         P = c["parameters"]["POINT"]
         labels = [s.split(":")[-1] for s in P["LABELS"]["value"]]
         if heel is not None:
             lab, ks, xyz = heel
-            c["data"]["points"][:3, labels.index(lab), ks] = np.asarray(xyz, float)[:, None] * 1000.0  # mm
+            pts = c["data"]["points"]
+            i, target = labels.index(lab), np.asarray(xyz, float) * 1000.0  # mm
+            pts[:3, i, ks] = target[:, None]
+            T = pts.shape[2]
+            for k in range(1, ramp + 1):
+                w = 1 - k / (ramp + 1)  # the weight of the moved position
+                for f in (ks[0] - k, ks[-1] + k):
+                    if 0 <= f < T:
+                        pts[:3, i, f] = w * target + (1 - w) * pts[:3, i, f]
         if drop:
             keep = [i for i, lab in enumerate(labels) if not lab.startswith(tuple(drop))]
             c["data"]["points"] = c["data"]["points"][:, keep, :]
@@ -356,17 +366,24 @@ def test_other_leg_not_built_but_its_foot_markers_present(tmp_path):
 def test_plates_override_puts_each_plate_on_the_named_foot():
     from gidsym.lab.c3d import read_c3d
     t = read_c3d(WALK, side="right", plates="4=right,2=left")
-    assert sorted(t.loads) == ["plate4", "unmeasured"] or sorted(t.loads) == ["plate4"]
+    assert sorted(t.loads) == ["plate1", "plate4"]
     d = t.loads["plate4"]
     assert np.all(np.isfinite(d.grf)) and np.count_nonzero(np.any(d.grf != 0, axis=1)) == 70
     assert any("plate4: on the right foot" in n.text and "plates= given" in n.text for n in t.notes)
     assert any("plate1: on no foot" in n.text for n in t.notes)
+    # plate 1 (not named) is loaded 123–220 and the right foot stands over it 123–200 (its stance
+    # by the events, 2 frames of slack): its load is not applied, and the right foot's is unknown
+    # there (NaN, noted), never the zero of a swing phase
+    assert not np.any(np.nan_to_num(t.loads["plate1"].grf) != 0)
+    assert np.array_equal(np.flatnonzero(np.isnan(t.loads["plate1"].grf).any(axis=1)), np.arange(123, 201))
+    assert any("plate1: loaded at 78 frame(s) (frames 123–200) while the right foot stands over it" in n.text
+               and "no foot (not named in plates=)" in n.text and n.level == "warning" for n in t.notes)
     left = read_c3d(WALK, side="left", plates={1: "left", 2: "left"}, edge_contacts="keep")
     assert np.count_nonzero(np.any(np.nan_to_num(left.loads["plate1"].grf) != 0, axis=1)) == 98
     # by default plate 1's contact (123–220, cut by the end of the recording) is not used: NaN on the named foot
     left = read_c3d(WALK, side="left", plates={1: "left", 2: "left"})
     assert np.all(np.isnan(left.loads["plate1"].grf[123:221])) and not np.any(left.loads["plate1"].grf[:123])
-    with pytest.raises(DataError, match="item 5=right: expected PLATE=SIDE with PLATE 1–4"):
+    with pytest.raises(DataError, match="item '5'='right': expected PLATE=SIDE with PLATE 1–4"):
         read_c3d(WALK, side="right", plates="5=right")
 
 
