@@ -332,3 +332,47 @@ def test_every_new_file_says_it_is_generated_and_emission_is_deterministic():
         head = "\n".join(a[name].splitlines()[:3])
         assert "GENERATED FILE: DO NOT EDIT" in head and chain.content_hash() in head, name
         assert re.search(r"gidsym/codegen/templates/\S+\.j2", head), name
+
+
+#: Option combinations the other tests of this file do not build on their own (each a few
+#: seconds): `make check` of a folder with only a regressor failed -Werror=unused-const-variable
+#: (gidsym_size, gidsym_per_frame: used by the Jacobian and SIMD checks only; seen failing).
+COMBINATIONS = {
+    "regressor": dict(regressor=True),
+    "regressor-sparse": dict(regressor=True, jacobian_layout="sparse"),
+    "jacobians": dict(jacobians=["loads"]),
+    "jacobians-sparse": dict(jacobians=["bsp"], jacobian_layout="sparse"),
+    "simd": dict(simd=True),
+    "mex": dict(mex=True),
+    "mex-regressor-sparse": dict(mex=True, regressor=True, jacobian_layout="sparse"),
+}
+
+
+@pytest.mark.parametrize("key", sorted(COMBINATIONS))
+def test_every_option_combination_builds_strictly(key, tmp_path):
+    """The folder of each combination builds with the strict flags (every C file: `make all`,
+    `make check` where there is a self-test, which must pass; the MEX gateways compiled against
+    Octave's mex.h with the same flags when Octave's headers are installed)."""
+    opts = COMBINATIONS[key]
+    chain = gidsym.lower_limb()
+    c_folder.write_folder(chain, tmp_path, **opts)
+    res = _make(tmp_path, "all")
+    assert res.returncode == 0 and "warning" not in res.stderr.lower(), res.stdout + res.stderr
+    has_check = (tmp_path / "lower_limb_check.c").is_file()
+    assert has_check == bool(opts.get("regressor") or opts.get("jacobians") or opts.get("simd"))
+    if has_check:
+        out = _check_ok(tmp_path)
+        assert out.strip().endswith("ok: 0 check(s) failed"), out
+        if opts.get("simd"):
+            assert "ok" in _check_ok(tmp_path, STRICT + " -DGIDSYM_SIMD")
+    if opts.get("mex"):
+        mkoct = shutil.which("mkoctfile")
+        if mkoct is None:
+            pytest.skip("mkoctfile (Octave's headers) not installed: the gateways' strict compile is not run")
+        inc = subprocess.run([mkoct, "-p", "INCFLAGS"], capture_output=True, text=True, check=True).stdout.split()
+        gateways = sorted(tmp_path.glob("*_mex.c"))
+        assert len(gateways) == 1 + bool(opts.get("regressor"))
+        for g in gateways:
+            res = subprocess.run(["cc", *STRICT.split(), "-fsyntax-only", *inc, f"-I{tmp_path}", str(g)],
+                                 capture_output=True, text=True)
+            assert res.returncode == 0 and not res.stderr, g.name + res.stderr
