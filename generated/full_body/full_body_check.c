@@ -2,7 +2,7 @@
  * for chain 'full_body' (canonical chain sha256 5e8953f349e9214b5143a5d75de983ae5e173f382d6826135af3d123b39771f8), entry 'quaternion', form 'lean'.
  * Edit the chain file or the template and regenerate (gidsym generate) instead. */
 /* Self-test of this folder (make check): on 4 deterministic frames (example_input.csv's,
- * quaternions normalised) and the BSPs below,
+ * quaternions normalised, their rates made consistent with |q| = 1) and the BSPs below,
  *   full_body_jacobian_bsp: every column against central finite differences of full_body_batch,
  *   full_body_jacobian_kinematics: every column against central finite differences of full_body_batch,
  *   full_body_jacobian_loads: every column against central finite differences of full_body_batch,
@@ -23,7 +23,7 @@
  * max |J - difference| <= GIDSYM_FD_TOL * max(1, max |J|, max |W|) */
 #define GIDSYM_FD_STEP 6.0554544523933395e-06
 #define GIDSYM_FD_TOL 1e-8
-/* W = Y pi + W_loads holds to rounding for unit quaternions */
+/* W = Y pi + W_loads holds to rounding for unit quaternions with consistent rates */
 #define GIDSYM_PI_TOL 1e-12
 
 static const double gidsym_x_p[180] = {
@@ -1013,10 +1013,21 @@ int main(void) {
     printf("check: out of memory\n");
     goto done;
   }
-  for (t = 0; t < GIDSYM_T * 15; ++t) { /* unit quaternions (the example's are rounded) */
+  /* Unit quaternions (the example's are rounded to 9 digits) and rates consistent with |q| = 1:
+   * q.qdot = 0 and q.qddot + |qdot|^2 = 0, the first two derivatives of |q|^2 = 1. Off them (by
+   * the rounding, ~1e-9) the paper form, whose terms hold on that manifold only, departs from
+   * W = Y pi + W_loads by ~1e-12 |W| while the lean form does not. */
+  for (t = 0; t < GIDSYM_T * 15; ++t) {
     double* q = gidsym_in[full_body_IN_q] + 4 * t;
-    double s = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    double* qd = gidsym_in[full_body_IN_qdot] + 4 * t;
+    double* qdd = gidsym_in[full_body_IN_qddot] + 4 * t;
+    double s = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]), a, b;
     for (i = 0; i < 4; ++i) q[i] /= s;
+    a = q[0] * qd[0] + q[1] * qd[1] + q[2] * qd[2] + q[3] * qd[3];
+    for (i = 0; i < 4; ++i) qd[i] -= a * q[i];
+    b = q[0] * qdd[0] + q[1] * qdd[1] + q[2] * qdd[2] + q[3] * qdd[3] + qd[0] * qd[0] + qd[1] * qd[1] + qd[2] * qd[2] +
+        qd[3] * qd[3];
+    for (i = 0; i < 4; ++i) qdd[i] -= b * q[i];
   }
   failures += gidsym_check_full_body_jacobian_bsp(F, M, iw, w);
   failures += gidsym_check_full_body_jacobian_kinematics(F, M, iw, w);

@@ -5,8 +5,12 @@ SIMD drivers, on the example's frames.
   (step ``cbrt(eps) max(1, |x|)``; pass when ``max |J − difference| ≤ 1e-8 max(1, |J|, |W|)``: the rounding of the
   difference is about ``eps |W| / h ≈ 4e-11 |W|``);
 * ``NAME_regressor``: ``Y π + W_loads`` against the wrench of ``NAME_batch``, π from the BSPs
-  (pass within ``1e-12 max(1, |W|)``: the identity is exact up to rounding for unit quaternions,
-  so the check normalises the example's rounded quaternions first);
+  (pass within ``1e-12 max(1, |W|)``, seen ``≤ 4e-16 |W|``: the identity is exact up to rounding
+  on the unit-quaternion manifold, so the check first normalises the example's quaternions and
+  makes their rates consistent with ``|q| = 1``, ``q·q̇ = 0`` and ``q·q̈ + |q̇|² = 0``. The example's
+  rates, rounded to 9 digits, are off that by ~1e-9, which the lean form's identity does not
+  see but the paper form's does (~1e-12 ``|W|``, a real difference of the two forms off the
+  manifold, not rounding: :func:`gidsym.jacobian`);
 * with ``--simd``: ``NAME_batch_lanes`` and ``NAME_scs_batch_lanes`` bitwise equal to the scalar
   drivers on the example's frames repeated (:data:`SIMD_FRAMES`); on an FMA target
   (``__FP_FAST_FMA``), where a GNU C mode or clang may contract ``a*b+c`` differently in the two,
@@ -78,5 +82,6 @@ def check_source(chain: Chain, name: str, origin: str, slot_names: Sequence[str]
             regressor = {"name": d.spec.name, "inputs": inputs}
     work = [d.spec.name for d in derivatives]
     return render("check.c.j2", origin=origin, name=name, n=chain.n, T=T, T_simd=SIMD_FRAMES, slots=slots,
-                  jacobians=jacobians, regressor=regressor, simd=simd, layout=layout, work_functions=work)
+                  jacobians=jacobians, regressor=regressor, simd=simd, layout=layout, work_functions=work,
+                  entry=entry)
 

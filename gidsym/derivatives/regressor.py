@@ -11,7 +11,10 @@ with their derivatives), and the constants are folded, so ``Y`` has no BSP input
 loads carried to each proximal point. Neither evaluates the singular map at ``m = 0``, so ``Y`` and
 ``W_loads`` are exact for any ``π``, massless segments (``π_i = 0``) included. The identity
 needs unit quaternions: for ``|q| = 1 + ε`` (batch validation accepts ``ε ≤ 1e-6``) the model's
-terms quadratic in ``c`` differ from ``Y π`` by a relative ``O(ε)``. It needs the quaternion entry
+terms quadratic in ``c`` differ from ``Y π`` by a relative ``O(ε)``. In the paper form it also
+needs rates consistent with ``|q| = 1`` (``q·q̇ = 0``, ``q·q̈ + |q̇|² = 0``): off them by ``δ`` its
+wrench departs from ``Y π + W_loads`` by ``O(δ)`` (rates rounded to 9 digits: ~1e-12 ``|W|``), the
+lean form's does not (the forms are equal on the manifold only, :func:`gidsym.jacobian`). It needs the quaternion entry
 too: with ``entry="motion"`` the centre-of-mass acceleration is an input, and the wrench is not
 linear in ``π``.
 

@@ -376,3 +376,21 @@ def test_every_option_combination_builds_strictly(key, tmp_path):
             res = subprocess.run(["cc", *STRICT.split(), "-fsyntax-only", *inc, f"-I{tmp_path}", str(g)],
                                  capture_output=True, text=True)
             assert res.returncode == 0 and not res.stderr, g.name + res.stderr
+
+
+@pytest.mark.parametrize("entry", ["quaternion", "motion"])
+@pytest.mark.parametrize("form", ["lean", "paper"])
+@pytest.mark.parametrize("preset", ["lower_limb", "upper_limb", "full_body"])
+def test_fresh_folder_passes_its_self_test_for_every_preset_form_and_entry(preset, form, entry, tmp_path):
+    """`gidsym generate --preset P --form F --entry E --regressor` (quaternion entry) passes its
+    own `make check`. The paper form's regressor identity failed (1.06e-9 > 7.2e-10 for the lower
+    limb: seen failing) because the example's rates, rounded to 9 digits, are off the unit-norm
+    manifold by ~1e-9, where the paper form differs from Y pi + W_loads; the check now makes them
+    consistent (q.qdot = 0, q.qddot + |qdot|^2 = 0) and the identity holds to rounding."""
+    opts = dict(regressor=True) if entry == "quaternion" else dict(jacobians=["gravity"])
+    c_folder.write_folder(gidsym.preset(preset), tmp_path, entry=entry, form=form, **opts)
+    out = _check_ok(tmp_path, "-std=c99 -Wall -Wextra -Werror -pedantic -O0")
+    assert out.strip().endswith("ok: 0 check(s) failed"), out
+    if entry == "quaternion":
+        m = re.search(r"_regressor: max \|Y pi \+ W_loads - W\| = (\S+) at row \d+ \(tolerance (\S+)\): ok", out)
+        assert m and float(m.group(1)) < 1e-3 * float(m.group(2)), out  # rounding, far below the tolerance
