@@ -14,9 +14,9 @@ needs unit quaternions: for ``|q| = 1 + ε`` (batch validation accepts ``ε ≤ 
 terms quadratic in ``c`` differ from ``Y π`` by a relative ``O(ε)``. In the paper form it also
 needs rates consistent with ``|q| = 1`` (``q·q̇ = 0``, ``q·q̈ + |q̇|² = 0``): off them by ``δ`` its
 wrench departs from ``Y π + W_loads`` by ``O(δ)`` (rates rounded to 9 digits: ~1e-12 ``|W|``), the
-lean form's does not (the forms are equal on the manifold only, :func:`gidsym.jacobian`). It needs the quaternion entry
-too: with ``entry="motion"`` the centre-of-mass acceleration is an input, and the wrench is not
-linear in ``π``.
+lean form's does not (the forms are equal on the manifold only, :func:`gidsym.jacobian`). It
+needs the quaternion entry too: with ``entry="motion"`` the centre-of-mass acceleration is an
+input, and the wrench is not linear in ``π``.
 
 Rows of ``Y`` and ``W_loads`` are those of the Jacobians (:mod:`gidsym.derivatives.jacobians`:
 segment by segment, ``F x y z`` then ``M x y z``, ICS); columns of ``Y`` are ``π_i`` segment by
