@@ -24,11 +24,12 @@ import numpy as np
 from .._fs import write_atomic
 from ..core import spatial
 from ..core.signature import Signature
-from ..errors import InputError
+from ..errors import ChainError, InputError
 from ..model.chain import Chain
 from . import folder_check, folder_derivatives, folder_simd
-from .library import chain_context, chain_origin, check_c_name, model_library_sources
+from .library import c_name_field, chain_context, chain_origin, check_c_name, model_library_sources
 from .mex import mex_sources
+from .names import check_folder_name
 from .templates import render
 
 #: Number of frames in the example input of a standalone folder.
@@ -108,7 +109,8 @@ def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
     and the self-test ``NAME_check.c`` (:mod:`gidsym.codegen.folder_check`, ``make check``);
     ``simd``: ``NAME_simd.h/.c`` (:mod:`gidsym.codegen.folder_simd`); ``mex``: the MATLAB/Octave
     gateways (:mod:`gidsym.codegen.mex`)."""
-    name = check_c_name(chain, name)
+    field = c_name_field(chain, name)
+    name = check_folder_name(field, check_c_name(chain, name), mex, error=ChainError)
     functions, files = model_library_sources(chain, entry, form, name)
     origin = chain_origin(chain, entry, form)
     csv, cols = example_csv(chain, entry, origin)

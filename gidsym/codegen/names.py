@@ -114,3 +114,64 @@ def check_identifier(kind: str, name: str, symbol: bool = True, error: type = Va
         if why:
             raise error(f"{kind} {name!r} {why}: the C code would not build; choose another name")
     return name
+
+
+# -- the standalone folder's build files and MEX gateways -------------------------------------------
+#: Target names CMake reserves (``cmGlobalGenerator::IsReservedTarget``, policy CMP0037: the
+#: generators' own targets, CTest's ``test``/``RUN_TESTS`` and CPack's ``package``/``PACKAGE``/
+#: ``package_source`` once enabled, the Makefile and Ninja generators' ``depend``,
+#: ``list_install_components``, ``cmake_check_build_system``, ``cmake_force``, the CTest module's
+#: dashboard targets), compared ignoring case: Visual Studio and Xcode write a project file per
+#: target, ``ZERO_CHECK.vcxproj`` beside ``zero_check.vcxproj`` on a case-insensitive file system.
+CMAKE_RESERVED_TARGETS = frozenset(x.lower() for x in """
+    all ALL_BUILD help install INSTALL preinstall clean edit_cache rebuild_cache ZERO_CHECK test
+    RUN_TESTS package PACKAGE package_source depend list_install_components cmake_check_build_system
+    cmake_force Continuous Experimental Nightly NightlyMemoryCheck
+""".split())
+#: The targets of the folder's own Makefile (``make check`` of a folder without a self-test and
+#: a chain ``check`` would build ``check.c`` as a program by make's implicit rule).
+MAKE_TARGETS = frozenset({"all", "example", "run", "check", "clean"})
+
+#: Identifiers a MEX gateway's ``#include "mex.h"`` brings (MATLAB's mex.h, matrix.h, tmwtypes.h;
+#: GNU Octave's mex.h, mexproto.h, mxarray.h, octave-config.h and the C headers they include:
+#: stdbool.h, stdint.h, inttypes.h), beyond :data:`C_LIBRARY`: the MEX API's ``mx*``, ``mex*``,
+#: ``mw*`` (``mxArray``, ``mwSize``, ``mwIndex``, ``mexFunction``, ``mexErrMsgIdAndTxt``; and
+#: ``mex`` itself, whose ``mex.h`` would shadow the API's header), tmwtypes' ``*_T``
+#: (``real_T``, ``int32_T``), the vendors' macro prefixes, and the C99 integer and boolean names.
+#: Static (generation cannot read MATLAB's headers); a test checks it against Octave's.
+MEX_PATTERN = re.compile(
+    r"^(mx|mex|mw)([A-Z0-9_]|$)"
+    r"|_T$"
+    r"|^(MX|MEX|MW|TMW|LIBMW|MATLAB|OCTAVE|octave|OCTARRAY|OCTINTERP|OCTGUI|OCTGRAPHICS|F77|HAVE_OCTAVE)(_|$)"
+    r"|^u?int(8|16|32|64|ptr|max)_t$|^u?int_(fast|least)(8|16|32|64)_t$"
+    r"|^U?INT(8|16|32|64|MAX|PTR|_FAST(8|16|32|64)|_LEAST(8|16|32|64))_(MAX|MIN|C)$"
+    r"|^(PRI|SCN)[diouxX](8|16|32|64|FAST(8|16|32|64)|LEAST(8|16|32|64)|MAX|PTR)$"
+    r"|^(SIZE|PTRDIFF|SIG_ATOMIC|WCHAR|WINT)_(MAX|MIN)$"
+)
+#: Names of that kind outside :data:`MEX_PATTERN`.
+MEX_NAMES = frozenset("""
+    bool true false TRUE FALSE Matrix REAL COMPLEX EXTERN_C imaxabs imaxdiv imaxdiv_t strtoimax
+    strtoumax wcstoimax wcstoumax
+""".split())
+
+
+def check_folder_name(kind: str, name: str, mex: bool, error: type = ValueError) -> str:
+    """``name`` if it can be the C prefix of a standalone folder (already a valid C name:
+    :func:`check_identifier`): none of its CMake targets (``NAME``, ``NAME_example``,
+    ``NAME_check``) is one CMake reserves (:data:`CMAKE_RESERVED_TARGETS`), it is not a target of
+    the folder's Makefile (:data:`MAKE_TARGETS`), and, with the MEX gateways (``mex``), it is not
+    an identifier ``mex.h`` brings (:data:`MEX_PATTERN`, :data:`MEX_NAMES`); else ``error``
+    naming ``kind`` and why."""
+    for target in (name, f"{name}_example", f"{name}_check"):
+        if target.lower() in CMAKE_RESERVED_TARGETS:
+            raise error(f"{kind} {name!r}: CMakeLists.txt would define the target {target!r}, a name CMake "
+                        "reserves (compared ignoring case: all, clean, help, install, test, package, "
+                        "edit_cache, rebuild_cache, ZERO_CHECK, ...); choose another name")
+    if name in MAKE_TARGETS:
+        raise error(f"{kind} {name!r} is a target of the folder's Makefile ({', '.join(sorted(MAKE_TARGETS))}); "
+                    "choose another name")
+    if mex and (name in MEX_NAMES or MEX_PATTERN.search(name)):
+        raise error(f"{kind} {name!r} is an identifier of the MATLAB / Octave MEX API that the gateways include "
+                    "(mex.h: mx*, mex*, mw*, *_T types, the C99 integer and boolean names; a file mex.h would "
+                    "shadow MATLAB's): the gateway would not build; choose another name")
+    return name

@@ -220,6 +220,38 @@ def test_names_that_would_break_the_c_code_are_refused():
         c_folder.folder_sources(gidsym.lower_limb(), name="casadi_f")
 
 
+@pytest.mark.parametrize("bad", ["test", "all", "help", "install", "clean", "edit_cache", "rebuild_cache", "package",
+                                 "package_source", "preinstall", "list_install_components", "depend", "ZERO_CHECK",
+                                 "RUN_TESTS", "Install", "zero", "check", "run"])
+def test_cmake_and_make_target_names_are_refused(bad):
+    """--name test broke CMakeLists.txt ("The target name "test" is reserved when CTest testing is
+    enabled", seen failing; likewise all, help, install, clean, edit_cache, package): a ChainError
+    at generation naming the target, for the chain name as for --name; NAME_check must not be
+    ZERO_CHECK either (ignoring case: one project file per target on Windows). The Makefile's own
+    targets (check, run; all, clean, example) are refused too."""
+    seg = gidsym.Segment("a", mass=2.0, com=(0, -0.1, 0), inertia=np.eye(3) * 0.01)
+    why = "is a target of the folder's Makefile" if bad in ("check", "run") else "a name CMake reserves"
+    with pytest.raises(gidsym.ChainError, match=rf"C name \(name= / --name\) '{bad}'.*{why}.*choose another name"):
+        c_folder.folder_sources(gidsym.lower_limb(), name=bad)
+    with pytest.raises(gidsym.ChainError, match=rf"chain name \(the chain file's 'name' field.*\) '{bad}'.*{why}"):
+        c_folder.folder_sources(gidsym.Chain([seg], name=bad))
+    if bad == "test":  # the compiled library has no CMakeLists.txt: its names are not refused
+        assert gidsym.compile(gidsym.Chain([seg], name=bad)) is not None
+
+
+def test_names_next_to_reserved_ones_build_with_cmake(tmp_path):
+    """Names close to the reserved ones (tests, checks, zero_) are accepted and configure, build
+    and pass ctest with CMake."""
+    if shutil.which("cmake") is None:
+        pytest.skip("cmake is not installed")
+    c_folder.write_folder(gidsym.lower_limb(), tmp_path / "src", name="tests", regressor=True)
+    build = tmp_path / "build"
+    for cmd in (["cmake", "-S", str(tmp_path / "src"), "-B", str(build), "-DCMAKE_C_FLAGS=-Wall -Wextra -Werror -pedantic"],
+                ["cmake", "--build", str(build)], ["ctest"]):
+        res = subprocess.run(cmd, capture_output=True, text=True, cwd=build if cmd == ["ctest"] else None)
+        assert res.returncode == 0, " ".join(cmd) + "\n" + res.stdout + res.stderr
+
+
 def test_banner_hash_is_the_canonical_chain_hash(tmp_path):
     """The banner's hash is of chain.to_toml(), said so: not the sha256 of the file read."""
     import hashlib

@@ -394,3 +394,28 @@ def test_fresh_folder_passes_its_self_test_for_every_preset_form_and_entry(prese
     if entry == "quaternion":
         m = re.search(r"_regressor: max \|Y pi \+ W_loads - W\| = (\S+) at row \d+ \(tolerance (\S+)\): ok", out)
         assert m and float(m.group(1)) < 1e-3 * float(m.group(2)), out  # rounding, far below the tolerance
+
+
+def _uno(name="uno"):
+    return gidsym.Chain([gidsym.Segment("a", mass=2.0, com=(0, -0.1, 0), inertia=np.eye(3) * 0.01)], name=name)
+
+
+MEX_API_NAMES = ["mex", "mexFunction", "mxArray", "mwSize", "mwIndex", "mexErrMsgIdAndTxt", "mxMalloc",
+                 "mxCreateDoubleMatrix", "real_T", "int32_T", "bool", "true", "int64_t", "uint8_t", "INT32_MAX",
+                 "PRId64", "HAVE_OCTAVE", "MATLAB_MEX_FILE", "Matrix"]
+
+
+def test_mex_api_names_are_refused_with_mex_only():
+    """A chain or --name mex, mexFunction, mxArray... passed --mex generation and the gateway did
+    not compile (NAME.h's declarations against mex.h's; mex.h of the folder shadowing the API's:
+    seen failing). A ChainError at generation now; the same name without --mex is a valid prefix."""
+    for bad in MEX_API_NAMES:
+        with pytest.raises(gidsym.ChainError, match=rf"C name \(name= / --name\) '{bad}' is an identifier of the "
+                                                    r"MATLAB / Octave MEX API.*choose another name"):
+            c_folder.folder_sources(_uno(), name=bad, mex=True)
+        with pytest.raises(gidsym.ChainError, match=rf"chain name \(the chain file's 'name' field.*\) '{bad}' is an "
+                                                    "identifier of the MATLAB"):
+            c_folder.folder_sources(_uno(bad), mex=True)
+    assert "mex.h" in c_folder.folder_sources(_uno(), name="mex") and "bool.h" in c_folder.folder_sources(_uno("bool"))
+    for ok in ("mexproto", "mexican", "mixer", "in", "w", "Mex_leg"):  # not the API's (mexproto.h: found beside mex.h)
+        assert f"{ok}_mex.c" in c_folder.folder_sources(_uno(), name=ok, mex=True)

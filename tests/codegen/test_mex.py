@@ -300,3 +300,39 @@ def test_mex_regressor_pi_of_free_bsps_is_nan_and_bsps_are_checked(tmp_path):
         assert np.array_equal(pi, ref, equal_nan=True), k
         assert np.isnan(pi[20:]).all() and np.isfinite(pi[10:20]).all()
     assert np.isnan(_read(tmp_path, "pi0", (30,))[:10]).all() and np.isfinite(_read(tmp_path, "pi1", (30,))[:10]).all()
+
+
+def test_every_identifier_of_octaves_mex_h_is_refused_as_a_mex_folder_name(tmp_path):
+    """Every macro, typedef and function that `#include "mex.h"` brings (Octave's headers, read
+    with the compiler: -dM, -aux-info, the typedefs of the preprocessed text) is refused as the C
+    prefix of a folder with --mex, by the C name rules or the MEX ones (gidsym.codegen.names:
+    a static list, since generation cannot read MATLAB's headers): a name the gateway's own
+    includes declare would not build."""
+    import re
+
+    from gidsym.codegen import names
+
+    mkoct, cc = shutil.which("mkoctfile"), shutil.which("cc") or shutil.which("gcc")
+    if mkoct is None or cc is None:
+        pytest.skip("mkoctfile or a C compiler is missing")
+    inc = subprocess.run([mkoct, "-p", "INCFLAGS"], capture_output=True, text=True, check=True).stdout.split()
+    (tmp_path / "probe.c").write_text('#include "mex.h"\n')
+    run = dict(cwd=tmp_path, capture_output=True, text=True, check=True)
+    macros = subprocess.run([cc, "-std=c99", "-E", "-dM", *inc, "probe.c"], **run).stdout
+    text = subprocess.run([cc, "-std=c99", "-E", "-P", *inc, "probe.c"], **run).stdout
+    subprocess.run([cc, "-std=c99", "-c", *inc, "-aux-info", "aux.txt", "-o", "probe.o", "probe.c"], **run)
+    found = set(re.findall(r"^#define (\w+)", macros, re.M))
+    found |= set(re.findall(r"\btypedef\s[^;{}]*?\b(\w+)\s*;", text))
+    found |= set(re.findall(r"\btypedef\s+(?:struct|union|enum)\b[^;{}]*\{[^{}]*\}\s*(\w+)\s*;", text))
+    found |= set(re.findall(r"\b(\w+) \(", (tmp_path / "aux.txt").read_text()))
+    found = {x for x in found if not x.startswith("_") and x not in names.NOT_IDENTIFIERS}
+    assert {"mxArray", "mwSize", "mexFunction", "mexErrMsgIdAndTxt", "bool", "int64_t"} <= found, sorted(found)[:50]
+    accepted = []
+    for x in sorted(found):
+        try:
+            names.check_identifier("C name", x)
+            names.check_folder_name("C name", x, mex=True)
+        except ValueError:
+            continue
+        accepted.append(x)
+    assert not accepted, f"identifiers of mex.h accepted as a --mex folder's C prefix: {accepted}"
