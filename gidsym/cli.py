@@ -8,6 +8,7 @@ them. None of these imports breaks a cycle.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Dict, List, Optional, Tuple
@@ -370,9 +371,14 @@ def cmd_generate(args: argparse.Namespace) -> int:
     from .codegen.folder_derivatives import check_layout, parse_jacobians
 
     chain = _chain(args)
-    written = write_folder(chain, args.output, entry=args.entry, form=args.form, name=args.name,
-                           jacobians=parse_jacobians(args.jacobians), regressor=args.regressor,
-                           jacobian_layout=check_layout(args.jacobian_layout), simd=args.simd, mex=args.mex)
+    try:
+        written = write_folder(chain, args.output, entry=args.entry, form=args.form, name=args.name,
+                               jacobians=parse_jacobians(args.jacobians), regressor=args.regressor,
+                               jacobian_layout=check_layout(args.jacobian_layout), simd=args.simd, mex=args.mex)
+    except OSError as e:  # a parent that is a file, a name too long, no permission, a full disk ...
+        where = f" ({e.filename})" if e.filename and str(e.filename) != str(args.output) else ""
+        raise GidsymError(f"output folder {args.output}: cannot write it{where}: {e.strerror or e}; give a folder "
+                          "path that can be created and written") from e
     print(f"gidsym generate: chain {chain.name!r} ({chain.n} segments, entry {args.entry!r}) -> {args.output}/")
     for p in written.paths:
         print(f"  {p.name}")
@@ -495,6 +501,23 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: List[str] | None = None) -> int:
+    """The ``gidsym`` command. Its output piped into a reader that stops early (``gidsym info
+    ... | head``) ends it quietly with exit status 1 (Python's recipe for SIGPIPE: stdout
+    redirected to devnull so that the interpreter's final flush does not fail again)."""
+    try:
+        status = _main(argv)
+        sys.stdout.flush()  # a broken pipe here, not at the interpreter's exit
+        return status
+    except BrokenPipeError:
+        try:
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+        except (OSError, ValueError, AttributeError):  # no real stdout file (captured by a test)
+            pass
+        return 1
+
+
+def _main(argv: List[str] | None) -> int:
     ap = parser()
     args, rest = ap.parse_known_args(argv)
     if args.command == "bench":

@@ -213,3 +213,31 @@ def test_bench_ab_takes_the_library_path_its_docstring_prints(monkeypatch):
         out = bench_ab.load_solver(where, 3)(**inp)
         for k in ("F", "M"):
             assert np.array_equal(out[k], ref[k]), (where, k)
+
+
+def test_generate_output_path_os_errors_are_clear(tmp_path, capsys):
+    """-o under a file (NotADirectoryError) or a 300-character name (ENAMETOOLONG) gave raw
+    tracebacks (seen failing): `gidsym: error: output folder ...`, exit status 2."""
+    (tmp_path / "afile").write_text("mine")
+    for out, why in ((tmp_path / "afile" / "sub", "Not a directory"), (tmp_path / ("x" * 300), "too long")):
+        assert main(["generate", "--preset", "lower_limb", "-o", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith(f"gidsym: error: output folder {out}: cannot write it") and why in err, err
+
+
+def test_output_piped_into_a_reader_that_stops_early_exits_quietly():
+    """`gidsym info --preset lower_limb | head -3` ended in a BrokenPipeError traceback (seen
+    failing): the reader's end closed before gidsym writes, it exits with status 1, stderr empty."""
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    env = dict(os.environ, PYTHONPATH=str(Path(gidsym.__file__).resolve().parents[1]))
+    proc = subprocess.Popen([sys.executable, "-m", "gidsym", "info", "--preset", "lower_limb"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, env=env)
+    assert proc.stdout is not None and proc.stderr is not None
+    proc.stdout.close()  # before gidsym has imported anything: its first write meets a closed pipe
+    with proc.stderr:
+        err = proc.stderr.read().decode()
+    assert proc.wait(timeout=120) == 1 and err == "", err
