@@ -6,8 +6,13 @@
  *   frame,segment,F.x,F.y,F.z,M.x,M.y,M.z      (ICS, N and N*m; %.17g, exact doubles)
  * Input rows: the per-frame inputs in the batch layout of upper_limb.h, then gravity.x/y/z (taken
  * from the first row). Lines starting with '#' are comments. The body segment parameters are
- * the chain file's (upper_limb_default_mass, _com, _inertia). Build: make; run: make run. */
+ * the chain file's (upper_limb_default_mass, _com, _inertia). Build: make; run: make run.
+ * A row whose quaternion of some segment is not of unit norm (| |q| - 1 | > 1e-06, as gidsym
+ * checks it; a NaN passes: a missing frame) is refused, naming its line, frame and segment: the
+ * C functions themselves do not check q (the caller's contract, upper_limb.h). Exit status 0, or
+ * 1 on bad input (2: a chain with free parameters). */
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,6 +24,10 @@
 /* The expected header: these column names, separated by commas (an array, not one string:
  * ISO C99 compilers need not support string literals over 4095 characters). */
 #define GIDSYM_N_COLUMNS 66
+/* The quaternions' columns in a row (segment i: GIDSYM_Q_COLUMN + 4 i ...) and the tolerance of
+ * their norm. */
+#define GIDSYM_Q_COLUMN 18
+#define GIDSYM_QUAT_TOL 1e-06
 static const char* const gidsym_columns[GIDSYM_N_COLUMNS] = {
   "hand.p.x", "hand.p.y", "hand.p.z", "forearm.p.x", "forearm.p.y", "forearm.p.z",
   "arm.p.x", "arm.p.y", "arm.p.z", "hand.pddot.x", "hand.pddot.y", "hand.pddot.z",
@@ -171,6 +180,16 @@ int main(int argc, char** argv) {
         fprintf(stderr, "example: %s: line %ld, column %d: not a number (expected %d numbers)\n", path,
                 line_no, bad, GIDSYM_N_COLUMNS);
       goto done;
+    }
+    for (i = 0; i < 3; ++i) { /* unit quaternions, as gidsym checks them in Python */
+      const double* q = rows + T * GIDSYM_N_COLUMNS + GIDSYM_Q_COLUMN + 4 * i;
+      double nq = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      if (fabs(nq - 1.0) > GIDSYM_QUAT_TOL) {
+        fprintf(stderr, "example: %s: line %ld (frame %lld), segment '%s': quaternion norm %.9g; expected a unit "
+                "quaternion (| |q| - 1 | <= %g)\n", path, line_no, (long long)T, gidsym_segment_names[i], nq,
+                GIDSYM_QUAT_TOL);
+        goto done;
+      }
     }
     T++;
   }

@@ -21,6 +21,11 @@
  * evaluated by any thread, so splitting frames over threads needs no other change.
  * NaN inputs of a frame give NaN only in that frame's outputs.
  *
+ * Quaternions: the q inputs must be of unit norm (the model uses R(q) as given, not normalised).
+ * The C functions do not check them: that is the caller's contract. gidsym's Python functions,
+ * its MEX gateways and the standalone folder's example program refuse a frame with
+ * | |q| - 1 | > 1e-06 (a NaN passes: a missing frame).
+ *
  * The "canonical chain sha256" of the banners identifies the chain, not its file: it is the
  * SHA-256 of the chain's canonical text (gidsym's Chain.to_toml(), Chain.content_hash()), the
  * same for two files that differ only in comments, layout or number formatting.

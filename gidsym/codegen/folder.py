@@ -116,6 +116,7 @@ def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
     csv, cols = example_csv(chain, entry, origin)
     sig = Signature(chain, entry=entry)
     per_frame = [{"name": s.name, "size": s.size(chain.n)} for s in sig.inputs if s.per_frame]
+    q_column = cols.index(sig.input("q").component_names(chain)[0])
     sources = [f"{name}.c", f"{name}_batch.c"]
     derivatives = folder_derivatives.derivative_functions(chain, entry, form, name, jacobians, regressor,
                                                           jacobian_layout)
@@ -138,7 +139,7 @@ def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
     documented = [{"name": fn.name, "doc": fn.doc} for fn in functions]
     derived = [{"name": d.spec.name, "doc": d.c.doc} for d in derivatives]
     ctx = dict(origin=origin, name=name, chain=chain_context(chain), entry=entry,
-               column_rows=_c_string_rows(cols), n_columns=len(cols), per_frame=per_frame,
+               column_rows=_c_string_rows(cols), n_columns=len(cols), per_frame=per_frame, q_column=q_column,
                inputs=[p.name for p in functions[0].inputs], sources=sources, check=check, simd=simd, mex=mex,
                derivatives=derived)
     files["example.c"] = render("example.c.j2", **ctx)

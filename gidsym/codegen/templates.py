@@ -31,7 +31,11 @@ def templates_dir() -> Path:
 
 @lru_cache(maxsize=1)
 def environment() -> jinja2.Environment:
-    return jinja2.Environment(
+    """The templates' environment; its global ``quat_tol`` is gidsym's quaternion norm tolerance
+    (:data:`gidsym.backends.batch.QUAT_NORM_TOL`, as C text), the one the emitted checks use."""
+    from ..backends.batch import QUAT_NORM_TOL
+
+    env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(templates_dir())),
         undefined=jinja2.StrictUndefined,
         keep_trailing_newline=True,
@@ -39,6 +43,8 @@ def environment() -> jinja2.Environment:
         lstrip_blocks=True,
         autoescape=False,
     )
+    env.globals["quat_tol"] = repr(QUAT_NORM_TOL)
+    return env
 
 
 def render(template: str, **context: Any) -> str:

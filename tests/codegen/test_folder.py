@@ -291,6 +291,45 @@ def _asan_works(folder):
     return ok
 
 
+@pytest.mark.parametrize("entry", ["quaternion", "motion"])
+def test_example_refuses_quaternions_that_are_not_of_unit_norm(entry, tmp_path):
+    """The example printed wrong wrenches for a non-unit quaternion (exit 0; Python and the MEX
+    refuse it: seen failing). Now it refuses the row naming its line, frame and segment (exit 1),
+    with Python's tolerance (QUAT_NORM_TOL); a row within it, and a NaN (a missing frame), pass.
+    The header says the C functions themselves do not check q."""
+    from gidsym.backends.batch import QUAT_NORM_TOL
+
+    chain = gidsym.lower_limb()
+    c_folder.write_folder(chain, tmp_path, entry=entry)
+    _make(tmp_path, STRICT)
+    lines = (tmp_path / "example_input.csv").read_text().splitlines()
+    header_at = next(i for i, ln in enumerate(lines) if not ln.startswith("#"))
+    cols = lines[header_at].split(",")
+    row = header_at + 3  # frame 2, line row + 1
+
+    def case(key, edits):
+        out = [ln.split(",") for ln in lines]
+        for col, value in edits.items():
+            out[row][cols.index(col)] = value(float(out[row][cols.index(col)]))
+        (tmp_path / f"{key}.csv").write_text("\n".join(",".join(r) for r in out) + "\n")
+        return subprocess.run(["./example", f"{key}.csv"], cwd=tmp_path, capture_output=True, text=True)
+
+    quat = [f"shank.q.{c}" for c in "sxyz"]
+    bad = {"off": {"shank.q.x": lambda x: repr(1.01 * x)}, "huge": {"shank.q.y": lambda x: "1e200"},
+           "zero": {c: (lambda x: "0") for c in quat}}
+    for key, edits in bad.items():
+        res = case(key, edits)
+        assert res.returncode == 1 and res.stdout == "", (key, res.returncode, res.stdout[:200])
+        assert re.search(rf"^example: {key}.csv: line {row + 1} \(frame 2\), segment 'shank': quaternion norm \S+; "
+                         rf"expected a unit quaternion \(\| \|q\| - 1 \| <= {QUAT_NORM_TOL:g}\)$", res.stderr), res.stderr
+    res = case("within", {c: (lambda x: repr(x * (1 + 0.5 * QUAT_NORM_TOL))) for c in quat})
+    assert res.returncode == 0 and res.stderr == "", res.stderr
+    res = case("nan", {"shank.q.s": lambda x: "nan"})  # a missing frame: NaN wrenches in that frame only
+    assert res.returncode == 0 and "nan" in res.stdout.lower(), res.stderr
+    header = (tmp_path / "lower_limb.h").read_text()
+    assert "The C functions do not check them: that is the caller's contract." in header
+
+
 def test_example_refuses_rows_of_the_wrong_length_and_frees_on_every_exit(tmp_path):
     """issue 10 item 9: rows with 67 or 68 numbers, or a NUL after a full row, were read as if
     they had the expected count (columns shifted, exit 0); 10 of 13 error exits leaked. Now each
