@@ -140,6 +140,12 @@ BAD = [  # (Octave statements making in2 from in, identifier, part of the messag
     ("in2 = in; in2.gravity = [0; -9.81];", "badSize", "in.gravity: expected 3 values"),
     ("in2 = in; in2.mass = [1 2];", "badSize", "in.mass: expected 3 values"),
     ("in2 = in; in2.mass = [1 -2 3];", "badValue", "segment 'shank': negative mass"),
+    # a NaN BSP names its segment, as Python does (it did not)
+    ("in2 = in; in2.mass = [1 NaN 3];", "badValue", "in.mass, segment 'shank': expected finite values (kg)"),
+    ("in2 = in; in2.com = zeros(3, 3); in2.com(2, 3) = Inf;", "badValue",
+     "in.com, segment 'thigh': expected finite values (m, SCS from P_i)"),
+    ("in2 = in; in2.inertia = repmat(eye(3), [1 1 3]); in2.inertia(3, 3, 1) = NaN;", "badValue",
+     "in.inertia, segment 'foot': expected finite values"),
     ("in2 = in; I = repmat(eye(3), [1 1 3]); I(1, 2, 3) = 0.5; in2.inertia = I;", "badValue",
      "in.inertia, segment 'thigh': not symmetric"),
     ("in2 = in; in2.cop = in.cop_ground;", "badValue", "in.cop_ground given twice"),
