@@ -122,8 +122,11 @@
  *            146:pelvis.inertia.zz 147:pelvis.inertia.xy 148:pelvis.inertia.xz
  *            149:pelvis.inertia.yz
  *   inertia.xy etc.: the independent tensor elements (a change of I_xy moves I[0][1] and
- *   I[1][0]); q.s etc.: the quaternion as a free 4-vector (project on the tangent space
- *   for a perturbation that keeps |q| = 1).
+ *   I[1][0]); q.s etc.: the quaternion as a free 4-vector, qdot and qddot likewise. A
+ *   physical perturbation (dq, dqdot, dqddot) keeps |q| = 1, q.qdot = 0 and
+ *   q.qddot + |qdot|^2 = 0: q.dq = 0, dq.qdot + q.dqdot = 0 and
+ *   dq.qddot + q.dqddot + 2 qdot.dqdot = 0 (projecting dq alone is not enough: off those
+ *   directions the lean and paper forms, equal on the manifold, differ).
  */
 enum {
   full_body_jacobian_bsp_N_IN = 15,
@@ -280,8 +283,11 @@ enum {
  *            262:pelvis.qdot.s 263:pelvis.qdot.x 264:pelvis.qdot.y 265:pelvis.qdot.z
  *            266:pelvis.qddot.s 267:pelvis.qddot.x 268:pelvis.qddot.y 269:pelvis.qddot.z
  *   inertia.xy etc.: the independent tensor elements (a change of I_xy moves I[0][1] and
- *   I[1][0]); q.s etc.: the quaternion as a free 4-vector (project on the tangent space
- *   for a perturbation that keeps |q| = 1).
+ *   I[1][0]); q.s etc.: the quaternion as a free 4-vector, qdot and qddot likewise. A
+ *   physical perturbation (dq, dqdot, dqddot) keeps |q| = 1, q.qdot = 0 and
+ *   q.qddot + |qdot|^2 = 0: q.dq = 0, dq.qdot + q.dqdot = 0 and
+ *   dq.qddot + q.dqddot + 2 qdot.dqdot = 0 (projecting dq alone is not enough: off those
+ *   directions the lean and paper forms, equal on the manifold, differ).
  */
 enum {
   full_body_jacobian_kinematics_N_IN = 15,
@@ -381,8 +387,11 @@ enum {
  *            10:plate_l.cop.y 11:plate_l.cop.z 12:plate_l.grf.x 13:plate_l.grf.y
  *            14:plate_l.grf.z 15:plate_l.grm.x 16:plate_l.grm.y 17:plate_l.grm.z
  *   inertia.xy etc.: the independent tensor elements (a change of I_xy moves I[0][1] and
- *   I[1][0]); q.s etc.: the quaternion as a free 4-vector (project on the tangent space
- *   for a perturbation that keeps |q| = 1).
+ *   I[1][0]); q.s etc.: the quaternion as a free 4-vector, qdot and qddot likewise. A
+ *   physical perturbation (dq, dqdot, dqddot) keeps |q| = 1, q.qdot = 0 and
+ *   q.qddot + |qdot|^2 = 0: q.dq = 0, dq.qdot + q.dqdot = 0 and
+ *   dq.qddot + q.dqddot + 2 qdot.dqdot = 0 (projecting dq alone is not enough: off those
+ *   directions the lean and paper forms, equal on the manifold, differ).
  */
 enum {
   full_body_jacobian_loads_N_IN = 15,

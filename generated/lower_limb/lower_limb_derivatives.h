@@ -74,8 +74,11 @@
  *            23:thigh.com.z 24:thigh.inertia.xx 25:thigh.inertia.yy 26:thigh.inertia.zz
  *            27:thigh.inertia.xy 28:thigh.inertia.xz 29:thigh.inertia.yz
  *   inertia.xy etc.: the independent tensor elements (a change of I_xy moves I[0][1] and
- *   I[1][0]); q.s etc.: the quaternion as a free 4-vector (project on the tangent space
- *   for a perturbation that keeps |q| = 1).
+ *   I[1][0]); q.s etc.: the quaternion as a free 4-vector, qdot and qddot likewise. A
+ *   physical perturbation (dq, dqdot, dqddot) keeps |q| = 1, q.qdot = 0 and
+ *   q.qddot + |qdot|^2 = 0: q.dq = 0, dq.qdot + q.dqdot = 0 and
+ *   dq.qddot + q.dqddot + 2 qdot.dqdot = 0 (projecting dq alone is not enough: off those
+ *   directions the lean and paper forms, equal on the manifold, differ).
  */
 enum {
   lower_limb_jacobian_bsp_N_IN = 12,
@@ -157,8 +160,11 @@ enum {
  *            48:thigh.qdot.y 49:thigh.qdot.z 50:thigh.qddot.s 51:thigh.qddot.x 52:thigh.qddot.y
  *            53:thigh.qddot.z
  *   inertia.xy etc.: the independent tensor elements (a change of I_xy moves I[0][1] and
- *   I[1][0]); q.s etc.: the quaternion as a free 4-vector (project on the tangent space
- *   for a perturbation that keeps |q| = 1).
+ *   I[1][0]); q.s etc.: the quaternion as a free 4-vector, qdot and qddot likewise. A
+ *   physical perturbation (dq, dqdot, dqddot) keeps |q| = 1, q.qdot = 0 and
+ *   q.qddot + |qdot|^2 = 0: q.dq = 0, dq.qdot + q.dqdot = 0 and
+ *   dq.qddot + q.dqddot + 2 qdot.dqdot = 0 (projecting dq alone is not enough: off those
+ *   directions the lean and paper forms, equal on the manifold, differ).
  */
 enum {
   lower_limb_jacobian_kinematics_N_IN = 12,
@@ -231,8 +237,11 @@ enum {
  *   Columns: 0:ground.cop.x 1:ground.cop.y 2:ground.cop.z 3:ground.grf.x 4:ground.grf.y
  *            5:ground.grf.z 6:ground.grm.x 7:ground.grm.y 8:ground.grm.z
  *   inertia.xy etc.: the independent tensor elements (a change of I_xy moves I[0][1] and
- *   I[1][0]); q.s etc.: the quaternion as a free 4-vector (project on the tangent space
- *   for a perturbation that keeps |q| = 1).
+ *   I[1][0]); q.s etc.: the quaternion as a free 4-vector, qdot and qddot likewise. A
+ *   physical perturbation (dq, dqdot, dqddot) keeps |q| = 1, q.qdot = 0 and
+ *   q.qddot + |qdot|^2 = 0: q.dq = 0, dq.qdot + q.dqdot = 0 and
+ *   dq.qddot + q.dqddot + 2 qdot.dqdot = 0 (projecting dq alone is not enough: off those
+ *   directions the lean and paper forms, equal on the manifold, differ).
  */
 enum {
   lower_limb_jacobian_loads_N_IN = 12,

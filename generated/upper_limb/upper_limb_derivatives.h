@@ -74,8 +74,11 @@
  *            21:arm.com.x 22:arm.com.y 23:arm.com.z 24:arm.inertia.xx 25:arm.inertia.yy
  *            26:arm.inertia.zz 27:arm.inertia.xy 28:arm.inertia.xz 29:arm.inertia.yz
  *   inertia.xy etc.: the independent tensor elements (a change of I_xy moves I[0][1] and
- *   I[1][0]); q.s etc.: the quaternion as a free 4-vector (project on the tangent space
- *   for a perturbation that keeps |q| = 1).
+ *   I[1][0]); q.s etc.: the quaternion as a free 4-vector, qdot and qddot likewise. A
+ *   physical perturbation (dq, dqdot, dqddot) keeps |q| = 1, q.qdot = 0 and
+ *   q.qddot + |qdot|^2 = 0: q.dq = 0, dq.qdot + q.dqdot = 0 and
+ *   dq.qddot + q.dqddot + 2 qdot.dqdot = 0 (projecting dq alone is not enough: off those
+ *   directions the lean and paper forms, equal on the manifold, differ).
  */
 enum {
   upper_limb_jacobian_bsp_N_IN = 12,
@@ -157,8 +160,11 @@ enum {
  *            47:arm.qdot.x 48:arm.qdot.y 49:arm.qdot.z 50:arm.qddot.s 51:arm.qddot.x
  *            52:arm.qddot.y 53:arm.qddot.z
  *   inertia.xy etc.: the independent tensor elements (a change of I_xy moves I[0][1] and
- *   I[1][0]); q.s etc.: the quaternion as a free 4-vector (project on the tangent space
- *   for a perturbation that keeps |q| = 1).
+ *   I[1][0]); q.s etc.: the quaternion as a free 4-vector, qdot and qddot likewise. A
+ *   physical perturbation (dq, dqdot, dqddot) keeps |q| = 1, q.qdot = 0 and
+ *   q.qddot + |qdot|^2 = 0: q.dq = 0, dq.qdot + q.dqdot = 0 and
+ *   dq.qddot + q.dqddot + 2 qdot.dqdot = 0 (projecting dq alone is not enough: off those
+ *   directions the lean and paper forms, equal on the manifold, differ).
  */
 enum {
   upper_limb_jacobian_kinematics_N_IN = 12,
@@ -231,8 +237,11 @@ enum {
  *   Columns: 0:handrim.cop.x 1:handrim.cop.y 2:handrim.cop.z 3:handrim.grf.x 4:handrim.grf.y
  *            5:handrim.grf.z 6:handrim.grm.x 7:handrim.grm.y 8:handrim.grm.z
  *   inertia.xy etc.: the independent tensor elements (a change of I_xy moves I[0][1] and
- *   I[1][0]); q.s etc.: the quaternion as a free 4-vector (project on the tangent space
- *   for a perturbation that keeps |q| = 1).
+ *   I[1][0]); q.s etc.: the quaternion as a free 4-vector, qdot and qddot likewise. A
+ *   physical perturbation (dq, dqdot, dqddot) keeps |q| = 1, q.qdot = 0 and
+ *   q.qddot + |qdot|^2 = 0: q.dq = 0, dq.qdot + q.dqdot = 0 and
+ *   dq.qddot + q.dqddot + 2 qdot.dqdot = 0 (projecting dq alone is not enough: off those
+ *   directions the lean and paper forms, equal on the manifold, differ).
  */
 enum {
   upper_limb_jacobian_loads_N_IN = 12,

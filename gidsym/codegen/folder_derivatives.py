@@ -194,8 +194,11 @@ def _layout_lines(d: Derivative, layout: str) -> List[str]:
     if spec.kind == "jacobian":
         lines += wrap_names("Columns:", spec.columns)
         lines += ["inertia.xy etc.: the independent tensor elements (a change of I_xy moves I[0][1] and",
-                  "I[1][0]); q.s etc.: the quaternion as a free 4-vector (project on the tangent space",
-                  "for a perturbation that keeps |q| = 1)."]
+                  "I[1][0]); q.s etc.: the quaternion as a free 4-vector, qdot and qddot likewise. A",
+                  "physical perturbation (dq, dqdot, dqddot) keeps |q| = 1, q.qdot = 0 and",
+                  "q.qddot + |qdot|^2 = 0: q.dq = 0, dq.qdot + q.dqdot = 0 and",
+                  "dq.qddot + q.dqddot + 2 qdot.dqdot = 0 (projecting dq alone is not enough: off those",
+                  "directions the lean and paper forms, equal on the manifold, differ)."]
     else:
         lines += wrap_names("Columns of Y (pi_i per segment):", spec.columns)
         lines += ["pi_i = (m, m c, I_P): I_P the inertia about P_i in the SCS, tensor elements; exact for",

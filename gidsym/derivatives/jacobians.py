@@ -20,8 +20,20 @@ Layout of a Jacobian, per frame (``J`` of shape ``(T, 6n, k)``):
   ``I[0, 1]`` and ``I[1, 0]``, so the ``.inertia.xy`` column is the sum of the two partial
   derivatives with respect to the matrix entries.
 * **quaternion columns** are derivatives with respect to the four components of ``q`` taken as a
-  free 4-vector (the model is polynomial in them); a physical perturbation stays on the unit
-  sphere, i.e. uses the projection of these columns on the tangent space.
+  free 4-vector (the model is polynomial in them), and likewise those of ``qdot`` and ``qddot``.
+  A physically consistent perturbation ``(dq, dqdot, dqddot)`` of a segment keeps the whole
+  state on the unit-norm manifold: the derivatives of ``|q|² = 1``, ``q·qdot = 0`` and
+  ``q·qddot + |qdot|² = 0`` vanish along it,
+
+  - ``q·dq = 0`` (``dq`` in the tangent space of the unit sphere),
+  - ``dq·qdot + q·dqdot = 0``,
+  - ``dq·qddot + q·dqddot + 2 qdot·dqdot = 0``.
+
+  Projecting the ``q`` columns alone on the sphere's tangent space is not enough. The lean and
+  paper forms (``form=``) are equal on the manifold, so their ``J v`` agree to rounding along a
+  consistent direction (seen: 1e-15 relative on the lower limb), but they are different
+  functions off it: along ``dq`` tangent with ``dqdot = dqddot = 0`` (``qdot ≠ 0``) they differ by
+  40-50 % of ``|J v|`` there, and neither is then the derivative along a motion.
 
 Structure: segment ``i``'s wrench depends only on the inputs of the segments of its subtree
 (itself and the segments distal to it) and on the loads they carry. In a serial chain listed
@@ -341,7 +353,9 @@ def jacobian_description(chain: Chain, cols: Sequence[Column], entry: str, form:
     lines.append(line)
     lines += [
         "inertia.xy etc.: the independent tensor elements xx yy zz xy xz yz (SCS, at the CoM): a",
-        "change of I_xy moves both I[0][1] and I[1][0]. q.s etc.: the quaternion as a free 4-vector.",
+        "change of I_xy moves both I[0][1] and I[1][0]. q.s etc.: the quaternion as a free 4-vector",
+        "(a physical perturbation keeps |q| = 1, q.qdot = 0 and q.qddot + |qdot|^2 = 0: their",
+        "derivatives vanish along it; off those directions the lean and paper forms differ).",
         "J is sparse with a fixed per-frame pattern (segment i depends only on its subtree): each",
         "frame stores its structural nonzeros in CasADi's compressed-column order (column by",
         "column, rows increasing); <function>_sparsity_out gives the pattern.",

@@ -20,7 +20,8 @@ expressions differentiated by automatic differentiation and shared with the nomi
 
 Columns keep :func:`gidsym.jacobian`'s meaning: inertia columns are the six independent tensor
 elements, quaternion columns ``q`` as a free 4-vector (a tangent ``v`` along ``q`` off the unit
-sphere is allowed and differentiated as such).
+sphere is allowed and differentiated as such; a physical one also moves ``qdot``, ``qddot``
+consistently: :mod:`gidsym.derivatives.jacobians`).
 
 Frames. ``jvp`` and ``vjp`` are per frame: the tangent ``v`` is ``(T, k)`` (or ``(k,)``, the
 same tangent in every frame), the cotangent ``r`` ``(T, 6n)`` (or ``(6n,)``); results are

@@ -165,3 +165,51 @@ def test_wrt_type_errors_and_full_names(rng):
     assert one["columns"] == ["foot.mass", "ground.grf.z"] and np.array_equal(one["J"], full["J"][:, :, idx])
     with pytest.raises(InputError, match=r"wrt 'foot.masss'.*or an input entry's name"):
         dv.columns(ch, "foot.masss")
+
+
+def test_lean_and_paper_forms_agree_along_a_consistent_direction_only():
+    """The docstring said projecting the q columns on the unit sphere's tangent space gives a
+    physical perturbation; the lean and paper forms then differed by 52 % (seen). Along a
+    direction that keeps the whole state on the manifold (q.dq = 0, dq.qdot + q.dqdot = 0,
+    dq.qddot + q.dqddot + 2 qdot.dqdot = 0) at a state on it, the forms' J v agree to rounding;
+    along dq tangent only they differ (the forms are equal on the manifold only)."""
+    from gidsym.codegen.folder import example_inputs
+
+    chain = gidsym.lower_limb()
+    a = example_inputs(chain, T=4)
+    q, qd, qdd = a["q"], a["qdot"], a["qddot"]
+    q /= np.linalg.norm(q, axis=-1, keepdims=True)  # the state on the manifold (rounded example)
+    qd -= (q * qd).sum(-1, keepdims=True) * q
+    qdd -= ((q * qdd).sum(-1, keepdims=True) + (qd * qd).sum(-1, keepdims=True)) * q
+    lean, paper = (gidsym.jacobian(chain, "kinematics", form=f, **a) for f in ("lean", "paper"))
+    cols = lean["columns"]
+    rng = np.random.default_rng(5)
+
+    def dot(x, y):
+        return (x * y).sum(-1, keepdims=True)
+
+    def direction(consistent):
+        v = np.zeros((4, len(cols)))
+        for i, seg in enumerate(chain.names):
+            Q, Qd, Qdd = q[:, i], qd[:, i], qdd[:, i]
+            dq, dqd, dqdd = rng.normal(size=(3, 4, 4))
+            dq -= dot(dq, Q) * Q  # tangent to the unit sphere
+            if consistent:
+                dqd -= (dot(Q, dqd) + dot(dq, Qd)) * Q
+                dqdd -= (dot(Q, dqdd) + dot(dq, Qdd) + 2 * dot(Qd, dqd)) * Q
+                assert np.abs(dot(dq, Qd) + dot(Q, dqd)).max() < 1e-12
+                assert np.abs(dot(dq, Qdd) + dot(Q, dqdd) + 2 * dot(Qd, dqd)).max() < 1e-10
+            else:
+                dqd[:] = dqdd[:] = 0.0
+            for slot, d in (("q", dq), ("qdot", dqd), ("qddot", dqdd)):
+                v[:, [cols.index(f"{seg}.{slot}.{c}") for c in "sxyz"]] = d
+        return v
+
+    for consistent in (True, False):
+        v = direction(consistent)
+        x, y = (np.einsum("tij,tj->ti", r["J"], v) for r in (lean, paper))
+        rel = np.abs(x - y).max() / np.abs(x).max()
+        if consistent:
+            assert rel < 1e-9, rel
+        else:
+            assert rel > 1e-2, rel  # seen 0.4-0.5
