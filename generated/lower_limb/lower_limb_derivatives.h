@@ -23,6 +23,11 @@
  * evaluated by any thread, so splitting frames over threads needs no other change.
  * NaN inputs of a frame give NaN only in that frame's outputs.
  *
+ * Quaternions: the q inputs must be of unit norm (the model uses R(q) as given, not normalised).
+ * The C functions do not check them: that is the caller's contract. gidsym's Python functions,
+ * its MEX gateways and the standalone folder's example program refuse a frame with
+ * | |q| - 1 | > 1e-06 (a NaN passes: a missing frame).
+ *
  * The "canonical chain sha256" of the banners identifies the chain, not its file: it is the
  * SHA-256 of the chain's canonical text (gidsym's Chain.to_toml(), Chain.content_hash()), the
  * same for two files that differ only in comments, layout or number formatting.
@@ -69,8 +74,11 @@
  *            23:thigh.com.z 24:thigh.inertia.xx 25:thigh.inertia.yy 26:thigh.inertia.zz
  *            27:thigh.inertia.xy 28:thigh.inertia.xz 29:thigh.inertia.yz
  *   inertia.xy etc.: the independent tensor elements (a change of I_xy moves I[0][1] and
- *   I[1][0]); q.s etc.: the quaternion as a free 4-vector (project on the tangent space
- *   for a perturbation that keeps |q| = 1).
+ *   I[1][0]); q.s etc.: the quaternion as a free 4-vector, qdot and qddot likewise. A
+ *   physical perturbation (dq, dqdot, dqddot) keeps |q| = 1, q.qdot = 0 and
+ *   q.qddot + |qdot|^2 = 0: q.dq = 0, dq.qdot + q.dqdot = 0 and
+ *   dq.qddot + q.dqddot + 2 qdot.dqdot = 0 (projecting dq alone is not enough: off those
+ *   directions the lean and paper forms, equal on the manifold, differ).
  */
 enum {
   lower_limb_jacobian_bsp_N_IN = 12,
@@ -152,8 +160,11 @@ enum {
  *            48:thigh.qdot.y 49:thigh.qdot.z 50:thigh.qddot.s 51:thigh.qddot.x 52:thigh.qddot.y
  *            53:thigh.qddot.z
  *   inertia.xy etc.: the independent tensor elements (a change of I_xy moves I[0][1] and
- *   I[1][0]); q.s etc.: the quaternion as a free 4-vector (project on the tangent space
- *   for a perturbation that keeps |q| = 1).
+ *   I[1][0]); q.s etc.: the quaternion as a free 4-vector, qdot and qddot likewise. A
+ *   physical perturbation (dq, dqdot, dqddot) keeps |q| = 1, q.qdot = 0 and
+ *   q.qddot + |qdot|^2 = 0: q.dq = 0, dq.qdot + q.dqdot = 0 and
+ *   dq.qddot + q.dqddot + 2 qdot.dqdot = 0 (projecting dq alone is not enough: off those
+ *   directions the lean and paper forms, equal on the manifold, differ).
  */
 enum {
   lower_limb_jacobian_kinematics_N_IN = 12,
@@ -226,8 +237,11 @@ enum {
  *   Columns: 0:ground.cop.x 1:ground.cop.y 2:ground.cop.z 3:ground.grf.x 4:ground.grf.y
  *            5:ground.grf.z 6:ground.grm.x 7:ground.grm.y 8:ground.grm.z
  *   inertia.xy etc.: the independent tensor elements (a change of I_xy moves I[0][1] and
- *   I[1][0]); q.s etc.: the quaternion as a free 4-vector (project on the tangent space
- *   for a perturbation that keeps |q| = 1).
+ *   I[1][0]); q.s etc.: the quaternion as a free 4-vector, qdot and qddot likewise. A
+ *   physical perturbation (dq, dqdot, dqddot) keeps |q| = 1, q.qdot = 0 and
+ *   q.qddot + |qdot|^2 = 0: q.dq = 0, dq.qdot + q.dqdot = 0 and
+ *   dq.qddot + q.dqddot + 2 qdot.dqdot = 0 (projecting dq alone is not enough: off those
+ *   directions the lean and paper forms, equal on the manifold, differ).
  */
 enum {
   lower_limb_jacobian_loads_N_IN = 12,

@@ -24,11 +24,12 @@ import numpy as np
 from .._fs import write_atomic
 from ..core import spatial
 from ..core.signature import Signature
-from ..errors import InputError
+from ..errors import ChainError, InputError
 from ..model.chain import Chain
 from . import folder_check, folder_derivatives, folder_simd
-from .library import chain_context, chain_origin, check_c_name, model_library_sources
+from .library import c_name_field, chain_context, chain_origin, check_c_name, model_library_sources
 from .mex import mex_sources
+from .names import check_folder_name
 from .templates import render
 
 #: Number of frames in the example input of a standalone folder.
@@ -108,12 +109,14 @@ def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
     and the self-test ``NAME_check.c`` (:mod:`gidsym.codegen.folder_check`, ``make check``);
     ``simd``: ``NAME_simd.h/.c`` (:mod:`gidsym.codegen.folder_simd`); ``mex``: the MATLAB/Octave
     gateways (:mod:`gidsym.codegen.mex`)."""
-    name = check_c_name(chain, name)
+    field = c_name_field(chain, name)
+    name = check_folder_name(field, check_c_name(chain, name), mex, error=ChainError)
     functions, files = model_library_sources(chain, entry, form, name)
     origin = chain_origin(chain, entry, form)
     csv, cols = example_csv(chain, entry, origin)
     sig = Signature(chain, entry=entry)
     per_frame = [{"name": s.name, "size": s.size(chain.n)} for s in sig.inputs if s.per_frame]
+    q_column = cols.index(sig.input("q").component_names(chain)[0])
     sources = [f"{name}.c", f"{name}_batch.c"]
     derivatives = folder_derivatives.derivative_functions(chain, entry, form, name, jacobians, regressor,
                                                           jacobian_layout)
@@ -136,7 +139,7 @@ def folder_sources(chain: Chain, entry: str = "quaternion", form: str = "lean",
     documented = [{"name": fn.name, "doc": fn.doc} for fn in functions]
     derived = [{"name": d.spec.name, "doc": d.c.doc} for d in derivatives]
     ctx = dict(origin=origin, name=name, chain=chain_context(chain), entry=entry,
-               column_rows=_c_string_rows(cols), n_columns=len(cols), per_frame=per_frame,
+               column_rows=_c_string_rows(cols), n_columns=len(cols), per_frame=per_frame, q_column=q_column,
                inputs=[p.name for p in functions[0].inputs], sources=sources, check=check, simd=simd, mex=mex,
                derivatives=derived)
     files["example.c"] = render("example.c.j2", **ctx)

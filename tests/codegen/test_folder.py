@@ -220,6 +220,38 @@ def test_names_that_would_break_the_c_code_are_refused():
         c_folder.folder_sources(gidsym.lower_limb(), name="casadi_f")
 
 
+@pytest.mark.parametrize("bad", ["test", "all", "help", "install", "clean", "edit_cache", "rebuild_cache", "package",
+                                 "package_source", "preinstall", "list_install_components", "depend", "ZERO_CHECK",
+                                 "RUN_TESTS", "Install", "zero", "check", "run"])
+def test_cmake_and_make_target_names_are_refused(bad):
+    """--name test broke CMakeLists.txt ("The target name "test" is reserved when CTest testing is
+    enabled", seen failing; likewise all, help, install, clean, edit_cache, package): a ChainError
+    at generation naming the target, for the chain name as for --name; NAME_check must not be
+    ZERO_CHECK either (ignoring case: one project file per target on Windows). The Makefile's own
+    targets (check, run; all, clean, example) are refused too."""
+    seg = gidsym.Segment("a", mass=2.0, com=(0, -0.1, 0), inertia=np.eye(3) * 0.01)
+    why = "is a target of the folder's Makefile" if bad in ("check", "run") else "a name CMake reserves"
+    with pytest.raises(gidsym.ChainError, match=rf"C name \(name= / --name\) '{bad}'.*{why}.*choose another name"):
+        c_folder.folder_sources(gidsym.lower_limb(), name=bad)
+    with pytest.raises(gidsym.ChainError, match=rf"chain name \(the chain file's 'name' field.*\) '{bad}'.*{why}"):
+        c_folder.folder_sources(gidsym.Chain([seg], name=bad))
+    if bad == "test":  # the compiled library has no CMakeLists.txt: its names are not refused
+        assert gidsym.compile(gidsym.Chain([seg], name=bad)) is not None
+
+
+def test_names_next_to_reserved_ones_build_with_cmake(tmp_path):
+    """Names close to the reserved ones (tests, checks, zero_) are accepted and configure, build
+    and pass ctest with CMake."""
+    if shutil.which("cmake") is None:
+        pytest.skip("cmake is not installed")
+    c_folder.write_folder(gidsym.lower_limb(), tmp_path / "src", name="tests", regressor=True)
+    build = tmp_path / "build"
+    for cmd in (["cmake", "-S", str(tmp_path / "src"), "-B", str(build), "-DCMAKE_C_FLAGS=-Wall -Wextra -Werror -pedantic"],
+                ["cmake", "--build", str(build)], ["ctest"]):
+        res = subprocess.run(cmd, capture_output=True, text=True, cwd=build if cmd == ["ctest"] else None)
+        assert res.returncode == 0, " ".join(cmd) + "\n" + res.stdout + res.stderr
+
+
 def test_banner_hash_is_the_canonical_chain_hash(tmp_path):
     """The banner's hash is of chain.to_toml(), said so: not the sha256 of the file read."""
     import hashlib
@@ -257,6 +289,45 @@ def _asan_works(folder):
     for p in ("asan_probe.c", "asan_probe"):
         (folder / p).unlink(missing_ok=True)
     return ok
+
+
+@pytest.mark.parametrize("entry", ["quaternion", "motion"])
+def test_example_refuses_quaternions_that_are_not_of_unit_norm(entry, tmp_path):
+    """The example printed wrong wrenches for a non-unit quaternion (exit 0; Python and the MEX
+    refuse it: seen failing). Now it refuses the row naming its line, frame and segment (exit 1),
+    with Python's tolerance (QUAT_NORM_TOL); a row within it, and a NaN (a missing frame), pass.
+    The header says the C functions themselves do not check q."""
+    from gidsym.backends.batch import QUAT_NORM_TOL
+
+    chain = gidsym.lower_limb()
+    c_folder.write_folder(chain, tmp_path, entry=entry)
+    _make(tmp_path, STRICT)
+    lines = (tmp_path / "example_input.csv").read_text().splitlines()
+    header_at = next(i for i, ln in enumerate(lines) if not ln.startswith("#"))
+    cols = lines[header_at].split(",")
+    row = header_at + 3  # frame 2, line row + 1
+
+    def case(key, edits):
+        out = [ln.split(",") for ln in lines]
+        for col, value in edits.items():
+            out[row][cols.index(col)] = value(float(out[row][cols.index(col)]))
+        (tmp_path / f"{key}.csv").write_text("\n".join(",".join(r) for r in out) + "\n")
+        return subprocess.run(["./example", f"{key}.csv"], cwd=tmp_path, capture_output=True, text=True)
+
+    quat = [f"shank.q.{c}" for c in "sxyz"]
+    bad = {"off": {"shank.q.x": lambda x: repr(1.01 * x)}, "huge": {"shank.q.y": lambda x: "1e200"},
+           "zero": {c: (lambda x: "0") for c in quat}}
+    for key, edits in bad.items():
+        res = case(key, edits)
+        assert res.returncode == 1 and res.stdout == "", (key, res.returncode, res.stdout[:200])
+        assert re.search(rf"^example: {key}.csv: line {row + 1} \(frame 2\), segment 'shank': quaternion norm \S+; "
+                         rf"expected a unit quaternion \(\| \|q\| - 1 \| <= {QUAT_NORM_TOL:g}\)$", res.stderr), res.stderr
+    res = case("within", {c: (lambda x: repr(x * (1 + 0.5 * QUAT_NORM_TOL))) for c in quat})
+    assert res.returncode == 0 and res.stderr == "", res.stderr
+    res = case("nan", {"shank.q.s": lambda x: "nan"})  # a missing frame: NaN wrenches in that frame only
+    assert res.returncode == 0 and "nan" in res.stdout.lower(), res.stderr
+    header = (tmp_path / "lower_limb.h").read_text()
+    assert "The C functions do not check them: that is the caller's contract." in header
 
 
 def test_example_refuses_rows_of_the_wrong_length_and_frees_on_every_exit(tmp_path):

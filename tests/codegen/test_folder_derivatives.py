@@ -332,3 +332,90 @@ def test_every_new_file_says_it_is_generated_and_emission_is_deterministic():
         head = "\n".join(a[name].splitlines()[:3])
         assert "GENERATED FILE: DO NOT EDIT" in head and chain.content_hash() in head, name
         assert re.search(r"gidsym/codegen/templates/\S+\.j2", head), name
+
+
+#: Option combinations the other tests of this file do not build on their own (each a few
+#: seconds): `make check` of a folder with only a regressor failed -Werror=unused-const-variable
+#: (gidsym_size, gidsym_per_frame: used by the Jacobian and SIMD checks only; seen failing).
+COMBINATIONS = {
+    "regressor": dict(regressor=True),
+    "regressor-sparse": dict(regressor=True, jacobian_layout="sparse"),
+    "jacobians": dict(jacobians=["loads"]),
+    "jacobians-sparse": dict(jacobians=["bsp"], jacobian_layout="sparse"),
+    "simd": dict(simd=True),
+    "mex": dict(mex=True),
+    "mex-regressor-sparse": dict(mex=True, regressor=True, jacobian_layout="sparse"),
+}
+
+
+@pytest.mark.parametrize("key", sorted(COMBINATIONS))
+def test_every_option_combination_builds_strictly(key, tmp_path):
+    """The folder of each combination builds with the strict flags (every C file: `make all`,
+    `make check` where there is a self-test, which must pass; the MEX gateways compiled against
+    Octave's mex.h with the same flags when Octave's headers are installed)."""
+    opts = COMBINATIONS[key]
+    chain = gidsym.lower_limb()
+    c_folder.write_folder(chain, tmp_path, **opts)
+    res = _make(tmp_path, "all")
+    assert res.returncode == 0 and "warning" not in res.stderr.lower(), res.stdout + res.stderr
+    has_check = (tmp_path / "lower_limb_check.c").is_file()
+    assert has_check == bool(opts.get("regressor") or opts.get("jacobians") or opts.get("simd"))
+    if has_check:
+        out = _check_ok(tmp_path)
+        assert out.strip().endswith("ok: 0 check(s) failed"), out
+        if opts.get("simd"):
+            assert "ok" in _check_ok(tmp_path, STRICT + " -DGIDSYM_SIMD")
+    if opts.get("mex"):
+        mkoct = shutil.which("mkoctfile")
+        if mkoct is None:
+            pytest.skip("mkoctfile (Octave's headers) not installed: the gateways' strict compile is not run")
+        inc = subprocess.run([mkoct, "-p", "INCFLAGS"], capture_output=True, text=True, check=True).stdout.split()
+        gateways = sorted(tmp_path.glob("*_mex.c"))
+        assert len(gateways) == 1 + bool(opts.get("regressor"))
+        for g in gateways:
+            res = subprocess.run(["cc", *STRICT.split(), "-fsyntax-only", *inc, f"-I{tmp_path}", str(g)],
+                                 capture_output=True, text=True)
+            assert res.returncode == 0 and not res.stderr, g.name + res.stderr
+
+
+@pytest.mark.parametrize("entry", ["quaternion", "motion"])
+@pytest.mark.parametrize("form", ["lean", "paper"])
+@pytest.mark.parametrize("preset", ["lower_limb", "upper_limb", "full_body"])
+def test_fresh_folder_passes_its_self_test_for_every_preset_form_and_entry(preset, form, entry, tmp_path):
+    """`gidsym generate --preset P --form F --entry E --regressor` (quaternion entry) passes its
+    own `make check`. The paper form's regressor identity failed (1.06e-9 > 7.2e-10 for the lower
+    limb: seen failing) because the example's rates, rounded to 9 digits, are off the unit-norm
+    manifold by ~1e-9, where the paper form differs from Y pi + W_loads; the check now makes them
+    consistent (q.qdot = 0, q.qddot + |qdot|^2 = 0) and the identity holds to rounding."""
+    opts = dict(regressor=True) if entry == "quaternion" else dict(jacobians=["gravity"])
+    c_folder.write_folder(gidsym.preset(preset), tmp_path, entry=entry, form=form, **opts)
+    out = _check_ok(tmp_path, "-std=c99 -Wall -Wextra -Werror -pedantic -O0")
+    assert out.strip().endswith("ok: 0 check(s) failed"), out
+    if entry == "quaternion":
+        m = re.search(r"_regressor: max \|Y pi \+ W_loads - W\| = (\S+) at row \d+ \(tolerance (\S+)\): ok", out)
+        assert m and float(m.group(1)) < 1e-3 * float(m.group(2)), out  # rounding, far below the tolerance
+
+
+def _uno(name="uno"):
+    return gidsym.Chain([gidsym.Segment("a", mass=2.0, com=(0, -0.1, 0), inertia=np.eye(3) * 0.01)], name=name)
+
+
+MEX_API_NAMES = ["mex", "mexFunction", "mxArray", "mwSize", "mwIndex", "mexErrMsgIdAndTxt", "mxMalloc",
+                 "mxCreateDoubleMatrix", "real_T", "int32_T", "bool", "true", "int64_t", "uint8_t", "INT32_MAX",
+                 "PRId64", "HAVE_OCTAVE", "MATLAB_MEX_FILE", "Matrix"]
+
+
+def test_mex_api_names_are_refused_with_mex_only():
+    """A chain or --name mex, mexFunction, mxArray... passed --mex generation and the gateway did
+    not compile (NAME.h's declarations against mex.h's; mex.h of the folder shadowing the API's:
+    seen failing). A ChainError at generation now; the same name without --mex is a valid prefix."""
+    for bad in MEX_API_NAMES:
+        with pytest.raises(gidsym.ChainError, match=rf"C name \(name= / --name\) '{bad}' is an identifier of the "
+                                                    r"MATLAB / Octave MEX API.*choose another name"):
+            c_folder.folder_sources(_uno(), name=bad, mex=True)
+        with pytest.raises(gidsym.ChainError, match=rf"chain name \(the chain file's 'name' field.*\) '{bad}' is an "
+                                                    "identifier of the MATLAB"):
+            c_folder.folder_sources(_uno(bad), mex=True)
+    assert "mex.h" in c_folder.folder_sources(_uno(), name="mex") and "bool.h" in c_folder.folder_sources(_uno("bool"))
+    for ok in ("mexproto", "mexican", "mixer", "in", "w", "Mex_leg"):  # not the API's (mexproto.h: found beside mex.h)
+        assert f"{ok}_mex.c" in c_folder.folder_sources(_uno(), name=ok, mex=True)
