@@ -47,16 +47,17 @@ default build picks at run time; bitwise the scalar compiled code).
 
 Cost per frame (benchmarks/RESULTS.md, "Reduced kernels"; ``python benchmarks/bench_derivatives.py
 --reduced``), compiled over SIMD lanes against the solver's own SIMD plain call, the median of
-ratios of the two timed back to back, T = 2000, n = 3 and 15 (2026-12-24 07:08-07:14, against
-the plain call's whole-chain kernel, :func:`gidsym.codegen.function_lanes.whole_chain_walk`):
-derivative only (``J v``, ``Jᵀ r``) 1.1-1.2× for BSPs, 1.8-1.9× (lower limb) and 1.7-2.1×
-(full body) for kinematics, 0.4-0.6× for loads and gravity (the wrench is linear in them);
-with the wrench (``value=True``) or the objective (``value_and_gradient``) 1.5-1.8× for BSPs,
-1.0-1.3× for loads and gravity, and 2.0-2.2× (lower limb) and 2.1-2.3× (full body) for
-kinematics, whose kernels do 2.6-2.9× the model's operations (the primal wrench and the adjoint
-sweep through ``R(q)``, ω and α). The kinematics kernels with the wrench are above the 2× goal:
-the plain call they are measured against got 8-11 % faster that day (its whole-chain kernel),
-and about 20 % faster in the two sessions before.
+ratios of the two timed back to back, T = 2000, n = 3 and 15 (2026-12-24 09:40, a loaded run,
+against the plain call's whole-chain kernel in chunks, :func:`gidsym.codegen.function_lanes.whole_chain_walk`;
+the forward-mode kernels are printed in chunks too, :func:`gidsym.codegen.function_lanes.row_schedule`):
+derivative only (``J v``, ``Jᵀ r``) 1.1-1.3× for BSPs, 1.7-1.8× (lower limb) and 2.0-2.2×
+(full body) for kinematics, 0.5-0.7× for loads and gravity (the wrench is linear in them);
+with the wrench (``value=True``) or the objective (``value_and_gradient``) 1.4-1.8× for BSPs,
+1.1-1.4× for loads and gravity, and 2.0-2.2× (lower limb) and 2.0-2.4× (full body) for
+kinematics, whose kernels do 2.6-2.9× the model's operations (the primal wrench and the
+tangent or adjoint sweep through ``R(q)``, ω and α). The kinematics kernels are at or above
+the 2× goal: the plain call they are measured against got 10 % faster that day (its chunks),
+8-11 % the session before (its whole-chain kernel), about 20 % in the two before that.
 """
 
 from __future__ import annotations
