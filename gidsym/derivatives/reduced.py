@@ -51,7 +51,7 @@ ratios of the two timed back to back, T = 2000, n = 3 and 15 (2026-12-24 09:40, 
 against the plain call's whole-chain kernel in chunks, :func:`gidsym.codegen.function_lanes.whole_chain_walk`;
 the forward-mode kernels are printed in chunks too, :func:`gidsym.codegen.function_lanes.row_schedule`):
 derivative only (``J v``, ``Jᵀ r``) 1.1-1.3× for BSPs, 1.7-1.8× (lower limb) and 2.0-2.2×
-(full body) for kinematics, 0.5-0.7× for loads and gravity (the wrench is linear in them);
+(full body) for kinematics, 0.4-0.7× for loads and gravity (the wrench is linear in them);
 with the wrench (``value=True``) or the objective (``value_and_gradient``) 1.4-1.8× for BSPs,
 1.1-1.4× for loads and gravity, and 2.0-2.2× (lower limb) and 2.0-2.4× (full body) for
 kinematics, whose kernels do 2.6-2.9× the model's operations (the primal wrench and the
