@@ -107,6 +107,7 @@ def tile_frames(values_per_frame: int) -> int:
     return TILE_FRAMES if 8 * TILE_FRAMES * values_per_frame <= TILE_L1_BYTES else TILE_FRAMES // 2
 
 _BINARY = {ca.OP_ADD: "+", ca.OP_SUB: "-", ca.OP_MUL: "*", ca.OP_DIV: "/"}
+_UNARY = {ca.OP_NEG: "-{0}", ca.OP_SQ: "{0} * {0}", ca.OP_TWICE: "{0} + {0}"}  # twice: exact 2x
 
 
 #: the vector widths (frames per vector) a lanes build may have (GIDSYM_LANES)
@@ -227,17 +228,10 @@ def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
             code.append(f"  {wr(o[0])} = {src};")
         elif op == ca.OP_OUTPUT:
             code.append(f"  r[{off_out[o[0]] + o[1]}] = {rd(i[0])};")
-        elif op == ca.OP_CONST:
-            code.append(f"  {wr(o[0])} = GIDSYM_SPLAT({float(f.instruction_constant(k))!r});")
-        elif op in _BINARY:
-            x, y = rd(i[0]), rd(i[1])
-            code.append(f"  {wr(o[0])} = {x} {_BINARY[op]} {y};")
-        elif op in (ca.OP_NEG, ca.OP_SQ, ca.OP_TWICE):
-            x = rd(i[0])
-            expr = {ca.OP_NEG: f"-{x}", ca.OP_SQ: f"{x} * {x}", ca.OP_TWICE: f"{x} + {x}"}[op]  # twice: exact 2x
-            code.append(f"  {wr(o[0])} = {expr};")
         else:
-            raise NotImplementedError(f"{f.name()}: CasADi operation {op} is not printed over lanes")
+            template, operands, _ = _operation(f, k)
+            expr = template.format(*(rd(j) for j in operands))  # read before the write: w1 = w1 + w2
+            code.append(f"  {wr(o[0])} = {expr};")
     if reload:
         code = [x for j, line in enumerate(code)
                 for x in ([line, '  __asm__("" : "+r"(a));'] if j % reload == reload - 1 else [line])]
@@ -259,6 +253,22 @@ def lane_code(f: ca.Function, cname: str, vector_type: str = "gidsym_v",
             lines.append("  (void)pf;")
     lines.append("}")
     return "\n".join(lines)
+
+
+def _operation(f: ca.Function, k: int) -> Tuple[str, Tuple[int, ...], int]:
+    """Instruction ``k`` of SX function ``f`` (not an input or output) as C over vectors:
+    ``(template, operands, operations)``, the template's ``{0}``, ``{1}`` standing for the
+    operands (CasADi work values); a constant is splatted, square and twice are exact
+    (``x * x``, ``x + x``). ``NotImplementedError`` for any other operation."""
+    op = f.instruction_id(k)
+    i = f.instruction_input(k)
+    if op == ca.OP_CONST:
+        return f"GIDSYM_SPLAT({float(f.instruction_constant(k))!r})", (), 0
+    if op in _BINARY:
+        return f"{{0}} {_BINARY[op]} {{1}}", (i[0], i[1]), 1
+    if op in _UNARY:
+        return _UNARY[op], (i[0],), 1
+    raise NotImplementedError(f"{f.name()}: CasADi operation {op} is not printed over lanes")
 
 
 def _scheduled_lane_code(f: ca.Function, cname: str, vector_type: str,
@@ -290,15 +300,9 @@ def _scheduled_lane_code(f: ca.Function, cname: str, vector_type: str,
             cur[o[0]] = node(f"a[{off_in[i[0]] + i[1]}]", (), 0, bool(reload))
         elif op == ca.OP_OUTPUT:
             out_node[off_out[o[0]] + o[1]] = cur[i[0]]
-        elif op == ca.OP_CONST:
-            cur[o[0]] = node(f"GIDSYM_SPLAT({float(f.instruction_constant(k))!r})", (), 0)
-        elif op in _BINARY:
-            cur[o[0]] = node(f"{{0}} {_BINARY[op]} {{1}}", (cur[i[0]], cur[i[1]]), 1)
-        elif op in (ca.OP_NEG, ca.OP_SQ, ca.OP_TWICE):
-            e = {ca.OP_NEG: "-{0}", ca.OP_SQ: "{0} * {0}", ca.OP_TWICE: "{0} + {0}"}[op]  # twice: exact 2x
-            cur[o[0]] = node(e, (cur[i[0]],), 1)
         else:
-            raise NotImplementedError(f"{f.name()}: CasADi operation {op} is not printed over lanes")
+            template, operands, n_ops = _operation(f, k)
+            cur[o[0]] = node(template, tuple(cur[j] for j in operands), n_ops)
     if -1 in out_node:
         raise NotImplementedError(f"{f.name()}: output position {out_node.index(-1)} is not written by the algorithm")
     seq, ends = depth_first(deps, inline, schedule, out_node)

@@ -169,8 +169,7 @@ def compiled(
     origin = f"{chain_origin(chain, sig.entry, form)}, function {name}"
     # a forward-mode kernel (outputs Jv and W, each the 6n wrench rows) printed segment by
     # segment in chunks, as the plain call's (the full body's jvp + W of its kinematics 7 % faster)
-    rows = set(f.name_out()) <= {"Jv", "W"} and all(f.size1_out(j) * f.size2_out(j) == 6 * chain.n
-                                                    for j in range(f.n_out()))
+    rows = set(f.name_out()) <= {"Jv", "W"} and all(f.nnz_out(j) == 6 * chain.n for j in range(f.n_out()))
     schedules = {name: row_schedule(chain, f.n_out())} if rows else None
     library = build_functions([described], lib_name, origin, BuildOptions(level, march), cache_dir,
                               chain=chain_context(chain), title=f"{lib_name}: {name} over batches of frames",
