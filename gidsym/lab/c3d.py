@@ -63,7 +63,7 @@ from .forceplate import (DEFAULT_THRESHOLD_N, Assignment, Foot, Plate, PlateData
 from .frames import frame_from_axis_points, lower_limb_from_markers
 from .markerset import MarkerSet, build_leg, load_markerset, nan_note, presets, processing_values
 from .notes import Note, info, warning
-from .plausibility import MAX_JUMP_FRACTION, MAX_SPEED, implausible_samples
+from .plausibility import MAX_PIECE_FRACTION, MAX_SPEED, implausible_samples
 from .trial import BODY_MASS_KG, HEIGHT_M, Load, Trial, real_number
 
 _LENGTH = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
@@ -167,8 +167,8 @@ class C3DFile:
         # MOMENTS, POWERS, SCALARS, REACTIONS name the quantities a system stores as points
         others = {str(v).split(":")[-1].strip() for g in ("ANGLES", "FORCES", "MOMENTS", "POWERS", "SCALARS", "REACTIONS")
                   for v in np.ravel(self.param("POINT", g, []))}
-        self.implausible, self.erratic = implausible_samples({k: v for k, v in self.points.items() if k not in others},
-                                                             self.rate)
+        positions = {k: v for k, v in self.points.items() if k not in others}
+        self.implausible, self.erratic, self.fast_steps = implausible_samples(positions, self.rate)
         for k, frames in self.implausible.items():
             self.points[k] = self.points[k].copy()
             self.points[k][frames] = np.nan
@@ -747,10 +747,13 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
                                  "from the rest of its trajectory, which no body point does (a corrupt sample or a "
                                  "label swap): treated as missing (NaN)") for k, v in f.implausible.items()]
     if f.erratic:
-        listed = ", ".join(f"{k} ({j} of {n})" for k, (j, n) in list(f.erratic.items())[:8])
-        notes.append(warning(f"{len(f.erratic)} point(s) with more than {MAX_JUMP_FRACTION:.0%} of their steps faster "
-                             f"than {MAX_SPEED:g} m/s: {listed}{'…' if len(f.erratic) > 8 else ''}: not a few corrupt "
-                             "samples, left as they are: check POINT:UNITS and what the points are"))
+        listed = ", ".join(f"{k} ({v:.3g} m/s)" for k, v in list(f.erratic.items())[:8])
+        notes.append(warning(f"{len(f.erratic)} point(s) whose median step speed is above {MAX_SPEED:g} m/s: "
+                             f"{listed}{'…' if len(f.erratic) > 8 else ''}: not a few corrupt samples but a wrong "
+                             "scale or no position, left as they are: check POINT:UNITS and what the points are"))
+    notes += [warning(f"point {k!r}: step(s) faster than {MAX_SPEED:g} m/s into {frame_list(v)} between "
+                      f"stretches too long to be corrupt samples (more than {MAX_PIECE_FRACTION:.0%} of the longest): "
+                      "left as they are (a fast object, a long label swap?)") for k, v in f.fast_steps.items()]
     legs = {}
     for sd, s in SIDES.items():
         try:
