@@ -64,7 +64,7 @@ from .frames import frame_from_axis_points, lower_limb_from_markers
 from .markerset import MarkerSet, build_leg, load_markerset, nan_note, presets, processing_values
 from .notes import Note, info, warning
 from .plausibility import MAX_PIECE_FRACTION, MAX_SPEED, implausible_samples
-from .trial import BODY_MASS_KG, HEIGHT_M, Load, Trial, real_number
+from .trial import BODY_MASS_KG, HEIGHT_M, IGNORED_SUBJECT, Load, Trial, real_number
 
 _LENGTH = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
 SIDES = {"right": "R", "left": "L"}
@@ -663,11 +663,30 @@ def _other_foot_doubt(d: PlateData, other: str, events: Dict[str, List[float]], 
     return doubt
 
 
+def _in_range(f: C3DFile, value: Tuple[float, str] | None, what: str, unit: str, arg: str,
+              bounds: Tuple[float, float], notes: List[Note]) -> Tuple[float, str] | None:
+    """A file's ``(value, "GROUP:NAME")`` if within ``bounds`` (a person's), else None with a
+    warning naming the parameter, the value and the range (topic
+    :data:`gidsym.lab.trial.IGNORED_SUBJECT`): as if the file had none, so that a value the
+    trial does not need stops nothing; where it is needed, the error repeats the warning."""
+    if value is None or bounds[0] <= value[0] <= bounds[1]:
+        return value
+    mm = " (a stored value above 3 is read as mm)" if arg == "height" else ""
+    notes.append(warning(f"{f.path.name}: {value[1]} {value[0]:g} {unit}{mm} is outside {bounds[0]:g}–{bounds[1]:g} "
+                         f"{unit} (a person's {what}): ignored, as if absent; give {arg}= if it is needed",
+                         IGNORED_SUBJECT[arg]))
+    return None
+
+
 def subject_data(f: C3DFile, body_mass: float | None = None, height: float | None = None,
                  static: Union[str, Path, None] = None) -> Tuple[float | None, float | None, List[Note]]:
     """Body mass (kg) and height (m) of a trial and notes saying where they came from: the
     values given, else the trial's own parameters (:meth:`C3DFile.body_mass_source`), else the
-    static trial ``static`` (a C3D file of the same session)."""
+    static trial ``static`` (a C3D file of the same session). A value given outside a person's
+    range (:data:`gidsym.lab.trial.BODY_MASS_KG`, :data:`~gidsym.lab.trial.HEIGHT_M`) is a
+    :class:`DataError` naming the argument; a file's is ignored, as if absent, with a warning
+    naming the parameter, the value and the range (:func:`_in_range`), repeated by the error
+    of whatever then needs the value (:func:`gidsym.lab.process.scaled_preset`)."""
     notes: List[Note] = []
     st = C3DFile(static) if static is not None else None
     out: List[float | None] = []
@@ -681,13 +700,10 @@ def subject_data(f: C3DFile, body_mass: float | None = None, height: float | Non
             notes.append(info(f"{what} {given:g} {unit}: given{extra}"))
             out.append(float(given))
             continue
-        own = getattr(f, src)()
-        if own is not None:  # a file's value out of a person's range: refused, naming the parameter
-            real_number(str(f.path), f"{own[1]} ({what}; give {arg}= to override)", own[0], unit, bounds)
+        own = _in_range(f, getattr(f, src)(), what, unit, arg, bounds, notes)
         if own is None and st is not None:
-            v = getattr(st, src)()
+            v = _in_range(st, getattr(st, src)(), what, unit, arg, bounds, notes)
             if v is not None:
-                real_number(str(st.path), f"{v[1]} ({what}; give {arg}= to override)", v[0], unit, bounds)
                 notes.append(info(f"{what} {v[0]:g} {unit}: from the static trial {st.path.name} ({v[1]})"))
                 out.append(v[0])
                 continue
@@ -697,8 +713,7 @@ def subject_data(f: C3DFile, body_mass: float | None = None, height: float | Non
         else:
             where = f"nor in the static trial {st.path.name}" if st is not None else "(no static trial given)"
             notes.append(warning(f"no {what} in the file (PROCESSING, SUBJECTS, SUBJECT) {where}: give it "
-                                 f"({'body_mass' if what == 'body mass' else 'height'}=, gidsym run "
-                                 f"--{'body-mass' if what == 'body mass' else 'height'})"))
+                                 f"({arg}=, gidsym run --{arg.replace('_', '-')})"))
             out.append(None)
     return out[0], out[1], notes
 

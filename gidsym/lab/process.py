@@ -38,7 +38,7 @@ from .kinematics import (DERIVATIVES, Differentiator, check_quaternion_residual,
                          quaternion_from_matrix, quaternion_residual)
 from .notes import WRENCH_NAN, Note, info, warning
 from .outputs import CycleSpec, cycle_curves, joint_power, joint_wrench
-from .trial import Load, Trial
+from .trial import Load, Trial, ignored_value
 
 log = logging.getLogger("gidsym")
 
@@ -230,7 +230,8 @@ def scaled_preset(trial: Trial, name: str | None = None) -> Chain:
     if trial.body_mass is None:
         raise DataError(f"trial {trial.name!r}: no body mass in the trial to scale the "
                         f"{maker.__name__} preset: give it (read_c3d(..., body_mass=KG), gidsym run --body-mass KG, "
-                        "or a static trial that has it: --static FILE), set trial.body_mass, or give a chain")
+                        "or a static trial that has it: --static FILE), set trial.body_mass, or give a chain"
+                        f"{ignored_value(trial.notes, 'body_mass')}")
     lengths = {k: v for k, v in segment_lengths(trial).items() if k in trial.segments}
     return _preset(maker, trial.body_mass, tuple(lengths.items()), trial.side or "right")
 

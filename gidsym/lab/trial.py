@@ -38,6 +38,18 @@ BODY_MASS_KG = (1.0, 500.0)
 HEIGHT_M = (0.3, 3.0)
 
 
+#: ``Note.topic`` of the warning on a body mass / height read from a file outside
+#: :data:`BODY_MASS_KG` / :data:`HEIGHT_M`, ignored (:func:`gidsym.lab.c3d.subject_data`).
+IGNORED_SUBJECT = {"body_mass": "ignored-body-mass", "height": "ignored-height"}
+
+
+def ignored_value(notes: Sequence[Note], field_name: str) -> str:
+    """``" (TEXT)"`` with the warning of ``notes`` on a file's ``field_name`` (``"body_mass"``,
+    ``"height"``) ignored as out of range, else ``""``: for the error where the value is needed."""
+    got = [n.text for n in notes if isinstance(n, Note) and n.topic == IGNORED_SUBJECT[field_name]]
+    return f" ({'; '.join(got)})" if got else ""
+
+
 def real_number(where: str, name: str, value: object, unit: str, bounds: Tuple[float, float] | None = None) -> float:
     """``value`` as a float: a real number (Python or numpy; not a bool, a string, a sequence
     or a complex number), finite and > 0, within ``bounds`` (inclusive) when given; else one

@@ -87,18 +87,44 @@ def test_order_73_is_the_longest_padding_the_trial_takes(walk):
 
 # -- implausible body mass -----------------------------------------------------------------------------------------
 @needs_walk
-def test_an_implausible_body_mass_in_the_file_is_refused_naming_the_parameter(tmp_path, walk):
+def test_an_implausible_body_mass_in_the_file_is_ignored_with_a_warning(tmp_path, walk):
+    # PROCESSING:Bodymass 1e6 (a placeholder) and a height of 175 (cm, read as 0.175 m): each
+    # ignored with a warning naming the parameter, the value and the range, the trial read as
+    # one without them (reference: the same file with both parameters removed, as absent)
     from tests.lab.test_c3d_quirks import rewrite
 
     def heavy(c):
         c["parameters"]["PROCESSING"]["Bodymass"]["value"] = np.array([1e6])
+        c["parameters"]["PROCESSING"]["Height"]["value"] = np.array([175.0])
 
     p = rewrite(tmp_path, "heavy.c3d", heavy)
-    with pytest.raises(DataError, match=r"PROCESSING:Bodymass \(body mass; give body_mass= to override\) 1e\+06 kg: "
-                                        r"expected within 1–500 kg"):
-        gidsym.read_c3d(p)
-    t = gidsym.read_c3d(p, body_mass=73.4)  # the override is the way out, and it is noted
+    t = gidsym.read_c3d(p, require_plates=False)
+    assert t.body_mass is None and t.height is None
+    texts = [n.text for n in t.notes if n.level == "warning"]
+    assert any("heavy.c3d: PROCESSING:Bodymass 1e+06 kg is outside 1–500 kg (a person's body mass): ignored" in x
+               for x in texts), texts
+    assert any("PROCESSING:Height 0.175 m (a stored value above 3 is read as mm) is outside 0.3–3 m" in x for x in texts)
+    assert any(x.startswith("no body mass in the file") for x in texts)
+    from tests.lab.test_c3d_quirks import _no_subject
+
+    absent = gidsym.read_c3d(rewrite(tmp_path, "absent.c3d", _no_subject), require_plates=False)
+    assert absent.body_mass is None and np.array_equal(absent.p, t.p, equal_nan=True)
+    assert [n.text for n in absent.notes if n.text.startswith("no ")] == [x for x in texts if x.startswith("no ")]
+    # the mass is needed to scale the preset: the error says so and repeats the ignored value
+    with pytest.raises(DataError, match=r"no body mass in the trial to scale .*PROCESSING:Bodymass 1e\+06 kg is outside "
+                                        r"1–500 kg"):
+        gidsym.process(t)
+    t = gidsym.read_c3d(p, body_mass=73.4, height=1.8)  # given values are used, the file's noted
     assert t.body_mass == 73.4 and any("the file's PROCESSING:Bodymass says 1e+06 kg" in n.text for n in t.notes)
+    assert np.isfinite(gidsym.process(t).M).any()
+
+
+@needs_walk
+def test_an_implausible_body_mass_given_is_refused(walk):
+    with pytest.raises(DataError, match=r"body_mass \(body mass\) 73400 kg: expected within 1–500 kg"):
+        gidsym.read_c3d(WALK, body_mass=73400.0)
+    with pytest.raises(DataError, match=r"height 175 m: expected within 0.3–3 m"):
+        gidsym.read_c3d(WALK, height=175.0)
 
 
 def test_a_trial_with_an_implausible_body_mass_or_height_is_refused():
