@@ -21,8 +21,11 @@ Named processing choices (docs/method.md §6):
   form loses its accuracy as the order grows and the normalised cut-off falls (its poles
   crowd at ``z = 1``): order 16 at 2 Hz and 100 Hz gave moments of 10²⁵ N·m, order 12 at
   1 Hz was already wrong, silently; the sections stay exact. For order 4 at 6 Hz (the
-  default) the two forms agree to 5e-14 of the signal (tests/lab/test_kinematics.py), so the
-  toolbox's numbers are unchanged.
+  default) the two forms agree, relative to the signal's largest value, to 5e-14 at 100 Hz
+  (the toolbox's rate: its numbers are unchanged, tests/lab/test_kinematics.py), ~1e-12 at
+  200 Hz, ~2e-11 at 500 Hz, ~2e-10 at 1 kHz and ~1e-9 at 2 kHz for positions (differentiated
+  signals filtered, up to ~10 times more: ~1e-8 at 2 kHz); the sections are the accurate
+  form (at 1 kHz they match the analytic response to 4e-14, the transfer function to 6e-11).
 * Two orders, by name: ``"differentiate-then-filter"`` (the Dumas toolbox:
   ``q̇ = gradient(q)``, ``q̈ = gradient(q̇)``, ``p̈ = gradient(gradient(p))``, then ω, α and the
   centre-of-mass acceleration of Eqs. 21–23 formed, and only those filtered; they feed the
@@ -215,7 +218,7 @@ def by_runs_columns(fn: Callable[[np.ndarray], np.ndarray], X: np.ndarray, width
     ``masks``: those, when known), without notes (:func:`short_run_notes`): each block keeps
     its own runs of finite frames, and the blocks that share them go through ``fn`` together,
     one call per run (all of ``X`` in one call when nothing is missing). ``fn`` must work
-    column by column along axis 0 and keep the widths (``filtfilt``, ``gradient``): the
+    column by column along axis 0 and keep the widths (:func:`butterworth`, :func:`gradient`): the
     numbers are then those of block-by-block calls, bit for bit. Returns (T, Σ widths)."""
     X = np.asarray(X, dtype=float)
     m = block_masks(X, widths) if masks is None else masks
@@ -323,14 +326,10 @@ def _butter_sos(order: int, wn: float) -> np.ndarray:
     return signal.butter(order, wn, output="sos")
 
 
-def padlen(b: np.ndarray, a: np.ndarray) -> int:
-    """MATLAB ``filtfilt``'s edge padding: ``3 (max(len(a), len(b)) − 1)`` samples."""
-    return 3 * (max(len(a), len(b)) - 1)
-
-
 def filter_padlen(order: int) -> int:
     """MATLAB ``filtfilt``'s edge padding for a Butterworth low-pass of ``order``: ``3 order``
-    samples (:func:`padlen` of its ``order + 1`` coefficients); a run of frames must be longer."""
+    samples (``3 (max(len(a), len(b)) − 1)`` of its ``order + 1`` coefficients); a run of frames
+    must be longer."""
     return 3 * int(order)
 
 
@@ -398,8 +397,8 @@ class Differentiator:
 
     def filter_blocks(self, blocks: Sequence[np.ndarray], whats: Sequence[str] | None = None) -> List[np.ndarray]:
         """:meth:`filter` of each block (T, ...), each with its own runs of finite frames, the
-        blocks sharing their runs filtered in one ``filtfilt`` call per run
-        (:func:`by_runs_blocks`: the same numbers). ``whats``: the blocks' names for the
+        blocks sharing their runs filtered in one ``sosfiltfilt`` call per run (:func:`butterworth`;
+        :func:`by_runs_blocks`: the same numbers). ``whats``: the blocks' names for the
         notes on runs too short (in block order), ``None``: no notes."""
         if self.cutoff_hz is None:
             return [np.array(x, dtype=float) for x in blocks]

@@ -104,6 +104,27 @@ def test_sections_equal_the_transfer_function_at_the_default_order(rng):
     assert np.max(np.abs(kin.butterworth(x, 100.0, 6.0, 4) - ref)) < 1e-12 * np.max(np.abs(x))
 
 
+def test_default_filter_at_1khz_has_the_analytic_response():
+    """Order 4 at 6 Hz, 1 kHz (a normalised cut-off of 0.012, where the transfer-function form
+    loses digits). Independent reference: each sinusoid of the input times the analytic gain
+    ``|H|² = 1 / (1 + (tan(π f / fs) / tan(π fc / fs))^(2 n))`` with no phase (forward and
+    backward), sample by sample over 5–15 s of a 20 s signal (the edge transients, ~0.1 s, have
+    died out). Tolerance 1e-12 of max |x| (measured: 4e-14); the (b, a) filtfilt misses it
+    (5.7e-11, asserted, so the test tells the two forms apart)."""
+    rate, fc, order = 1000.0, 6.0, 4
+    t = np.arange(20000) / rate
+    fs = np.array([1.5, 3.0, 4.5, 6.0, 7.5, 9.0, 12.0])
+    x = sum(np.sin(2 * np.pi * f * t + k) for k, f in enumerate(fs))
+    H2 = 1 / (1 + (np.tan(np.pi * fs / rate) / np.tan(np.pi * fc / rate)) ** (2 * order))
+    ref = sum(h * np.sin(2 * np.pi * f * t + k) for k, (f, h) in enumerate(zip(fs, H2)))
+    w, scale = slice(5000, 15000), np.max(np.abs(x))
+    y = kin.butterworth(x[:, None], rate, fc, order)[:, 0]
+    assert np.max(np.abs(y[w] - ref[w])) < 1e-12 * scale
+    b, a = signal.butter(order, fc / (rate / 2))
+    old = signal.filtfilt(b, a, x, padtype="odd", padlen=3 * order)
+    assert np.max(np.abs(old[w] - ref[w])) > 1e-11 * scale
+
+
 @pytest.mark.parametrize("order, fc", [(12, 1.0), (12, 2.0), (16, 1.0), (16, 2.0)])
 def test_high_order_filter_has_the_analytic_butterworth_response(order, fc):
     """Independent reference: the digital Butterworth's magnitude (bilinear transform, cut-off
