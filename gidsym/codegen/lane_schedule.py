@@ -16,7 +16,8 @@ Why (benchmarks/RESULTS.md, 2026-12-24 08:40-09:30; ``benchmarks/bench_kernels.p
 the lower limb's kernel (about 1000 instructions) called five times ran 0.122 ns an operation,
 the full body's whole-chain kernel (5063 instructions, as many operations) 0.175, with the same
 mix of instructions; in chunks of three segments it runs 0.164, and the full body's plain call
-ran 10 % faster in cache, 4 % at 1e6 frames. The operations and their operands are those of
+ran 10 % faster in cache, 4 % at 1e6 frames. (What remains is the code size per vector: five
+distinct chunks in turn are slower than each alone; RESULTS.md.) The operations and their operands are those of
 CasADi's algorithm, only their order changes: the results are bitwise the same.
 
 Pure bookkeeping on node indices: nothing here knows C or CasADi.
