@@ -10,12 +10,20 @@ pointing into the same block), in 40 rounds alternating the three, best of each:
 of 4 frames and ns per operation (CasADi's operation count). What it tells: how fast the
 kernel's instructions run once the driver's transposes and memory are taken away, and whether
 one long straight-line function costs more per operation than short ones
-(benchmarks/RESULTS.md, "Kernels in chunks").
+(benchmarks/RESULTS.md, 2026-12-24 08:40-09:30).
+
+Then the full body's chunks (five functions of three segments: the right leg, the left leg,
+the right arm, the left arm, head-trunk-pelvis), each called again and again, the five in
+turn, and chunks 0, 0, 2, 2, 4 in turn (what sharing one function between the two legs and one
+between the two arms would run: the library does not do it), per chunk call, on one block of
+inputs and one array of the values passed between chunks: how much the amount of distinct
+straight-line code executed per vector costs.
 """
 
 from __future__ import annotations
 
 import platform
+import re
 import subprocess
 import sys
 import tempfile
@@ -35,6 +43,7 @@ MAIN = r"""
 void bench_fb_chunked(const double* a, double* r, const double* const* pf);
 void bench_fb_mono(const double* a, double* r, const double* const* pf);
 void bench_ll(const double* a, double* r, const double* const* pf);
+void bench_chunk(int c, const double* a, double* r, const double* const* pf, double* s);
 static double now(void) { struct timespec t; clock_gettime(CLOCK_MONOTONIC, &t); return t.tv_sec + 1e-9 * t.tv_nsec; }
 static double a15[%(in15)d * 4] __attribute__((aligned(64))), r15[%(out15)d * 4] __attribute__((aligned(64)));
 static double a3[5][%(in3)d * 4] __attribute__((aligned(64))), r3[5][%(out3)d * 4] __attribute__((aligned(64)));
@@ -59,6 +68,22 @@ int main(void) {
          1e9 * b[2], 1e9 * b[2] / (5.0 * %(ops3)d));
   printf("chunked / one function: %%.2f; one function / lower limb x 5, per operation: %%.2f\n",
          b[0] / b[1], (b[1] / %(ops15)d) / (b[2] / (5.0 * %(ops3)d)));
+  if (%(chunks)d == 5) {
+    static double s[256 * 4] __attribute__((aligned(64)));
+    const char* seq[] = {"0", "1", "2", "3", "4", "01234", "00224"};
+    double c[7] = {1e9, 1e9, 1e9, 1e9, 1e9, 1e9, 1e9};
+    int q, L;
+    for (k = 0; k < 25; ++k)
+      for (q = 0; q < 7; ++q) {
+        for (L = 0; seq[q][L]; ++L) {}
+        t0 = now();
+        for (i = 0; i < R; ++i) for (j = 0; j < L; ++j) bench_chunk(seq[q][j] - '0', a15, r15, pf, s);
+        d = (now() - t0) / R / L; if (d < c[q]) c[q] = d;
+      }
+    printf("full body chunks, ns a call: each alone %%.0f %%.0f %%.0f %%.0f %%.0f; the five in turn %%.0f; "
+           "0 0 2 2 4 in turn (legs and arms sharing code) %%.0f\n",
+           1e9 * c[0], 1e9 * c[1], 1e9 * c[2], 1e9 * c[3], 1e9 * c[4], 1e9 * c[5], 1e9 * c[6]);
+  }
   return 0;
 }
 """
@@ -70,6 +95,7 @@ void bench_%(tag)s(const double* a, double* r, const double* const* pf) {
   gidsym_kernel_0((const gidsym_va*)a, (gidsym_va*)r, (const double* volatile const*)pf);
 }
 %(mono_wrap)s
+%(chunk_wrap)s
 """
 
 
@@ -80,6 +106,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory(prefix="gidsym-kernels-") as tmp:
         work = Path(tmp)
         info = {}
+        n_chunks = 0
         for tag, chain in (("fb", gidsym.full_body()), ("ll", gidsym.lower_limb())):
             solver = gidsym.compile(chain, cache_dir=str(work / "cache"))
             folder = Path(solver.library.built.folder)
@@ -90,15 +117,25 @@ def main() -> None:
             mono_wrap = ("void bench_fb_mono(const double* a, double* r, const double* const* pf) {\n"
                          "  gidsym_kernel_mono((const gidsym_va*)a, (gidsym_va*)r, (const double* volatile const*)pf);\n}"
                          if tag == "fb" else "")
+            chunks = len(re.findall(r"static void gidsym_kernel_0_c\d+\(", lanes.read_text()))
+            chunk_wrap = ""
+            if tag == "fb" and chunks:
+                calls = "\n".join(f"  case {c}: gidsym_kernel_0_c{c}((const gidsym_va*)a, (gidsym_va*)r, "
+                                  f"(const double* volatile const*)pf, (gidsym_v*)s); break;" for c in range(chunks))
+                chunk_wrap = ("void bench_chunk(int c, const double* a, double* r, const double* const* pf, double* s) {\n"
+                              f"  switch (c) {{\n{calls}\n  default: break;\n  }}\n}}")
+            if tag == "fb":
+                n_chunks = chunks
             src = work / f"wrap_{tag}.c"
             src.write_text(WRAP % {"lanes": lanes, "mono": mono, "tag": "fb_chunked" if tag == "fb" else "ll",
-                                   "mono_wrap": mono_wrap})
+                                   "mono_wrap": mono_wrap, "chunk_wrap": chunk_wrap})
             objs = [str(p) for p in folder.glob("*.o") if "lanes" not in p.name and "threads" not in p.name]
             subprocess.run(["gcc", "-std=gnu99", "-O3", "-fno-math-errno", "-c", str(src), "-o", str(work / f"{tag}.o")],
                            check=True)
             info[tag] = (int(ctx["in_size"]), int(ctx["out_size"]), count_operations(fn.function), objs)
         (work / "main.c").write_text(MAIN % {"in15": info["fb"][0], "out15": info["fb"][1], "ops15": info["fb"][2],
-                                             "in3": info["ll"][0], "out3": info["ll"][1], "ops3": info["ll"][2]})
+                                             "in3": info["ll"][0], "out3": info["ll"][1], "ops3": info["ll"][2],
+                                             "chunks": n_chunks})
         exe = work / "bench"
         subprocess.run(["gcc", "-O2", str(work / "main.c"), str(work / "fb.o"), str(work / "ll.o"),
                         *info["fb"][3], *info["ll"][3], "-o", str(exe), "-lm", "-pthread"], check=True)
