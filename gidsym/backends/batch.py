@@ -9,6 +9,7 @@ gidsym applies the sign of docs/method.md §2 itself.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Dict, Mapping, Tuple
 
@@ -209,20 +210,11 @@ def _check_quaternions(chain: Chain, q: np.ndarray) -> None:
     if np.any(bad):
         t, i = np.argwhere(bad)[0]
         raise InputError(
-            f"input 'q', segment {chain.names[i]!r}, frame {t}: quaternion norm {_safe_norm(q[t, i]):.9g}; "
+            f"input 'q', segment {chain.names[i]!r}, frame {t}: quaternion norm {math.hypot(*q[t, i]):.9g}; "
             f"expected a unit quaternion (| |q| − 1 | ≤ {QUAT_NORM_TOL:g}); "
             f"{int(bad.sum())} such entries in all"
         )
 
-
-def _safe_norm(v: np.ndarray) -> float:
-    """The Euclidean norm of ``v`` without overflow (scaled by its largest entry: a component of
-    1e155 gives 1e155, not the inf of squaring it); inf or NaN only if an entry is."""
-    v = np.asarray(v, dtype=float)
-    s = float(np.max(np.abs(v)))
-    if not np.isfinite(s) or s == 0:
-        return s if not np.isnan(v).any() else float("nan")
-    return s * float(np.sqrt(np.sum((v / s) ** 2)))
 
 
 def _bsp(chain: Chain, arrays: Mapping[str, object]) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
