@@ -59,11 +59,19 @@ def main() -> None:
     ap.add_argument("--segments", type=int, default=3, help="3: lower limb, 15: full body (common.chain_for)")
     ap.add_argument("--frames", type=float, default=1e6)
     ap.add_argument("--rounds", type=int, default=3, help="alternating rounds (best of 3 calls each)")
+    ap.add_argument("--parts", action="store_true",
+                    help="also the floor's parts (reads; fresh writes; writes into reused arrays) and each "
+                         "library's call with out= (reused outputs: no fresh pages)")
     args = ap.parse_args()
     n, N = args.segments, int(args.frames)
     chain = chain_for(n)
     arrays = tiled(batch_inputs(smooth_motion(chain, min(N, 20000), np.random.default_rng(100 + n))), N)
     fns: Dict[str, Callable[[], object]] = {"numpy floor": memory_floor(arrays, n)}
+    reused = {k: np.zeros((N, n, 3)) for k in ("F", "M")}
+    if args.parts:
+        fns["floor: the reads"] = lambda: [a.sum() for k, a in arrays.items() if k != "gravity"]
+        fns["floor: the fresh writes"] = lambda: [np.empty((N, n, 3)).fill(1.0) for _ in range(2)]
+        fns["floor: the writes, reused arrays"] = lambda: [a.fill(1.0) for a in reused.values()]
     ref = None
     for folder in args.folders:
         solver = load_solver(folder, n)
@@ -73,12 +81,15 @@ def main() -> None:
         elif not all(np.array_equal(ref[k], out[k], equal_nan=True) for k in ("F", "M")):
             raise SystemExit(f"{folder}: results differ from {args.folders[0]}'s")
         fns[str(folder)] = lambda s=solver: s(**arrays)
+        if args.parts:
+            fns[f"{folder}, out="] = lambda s=solver: s(out=reused, **arrays)
     times: Dict[str, float] = {}
     for _ in range(args.rounds):
         for k, fn in fns.items():
             times[k] = min(times.get(k, np.inf), best(fn, 3, warmup=True))
     unit = 1e9 / (N * n)
-    print(f"# {chain.name}, {N} frames, solver(**arrays), fresh outputs, one thread; best of {args.rounds} rounds")
+    print(f"# {chain.name}, {N} frames, solver(**arrays), fresh outputs (out=: reused), one thread; "
+          f"best of {args.rounds} rounds")
     for k, t in times.items():
         print(f"{t * unit:7.1f} ns/seg/frame  {t / times['numpy floor']:5.2f}x the floor  {k}")
 

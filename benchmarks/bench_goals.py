@@ -27,6 +27,9 @@ Rows (one thread; ratios are gidsym / floor or peer of the same run; best of ``-
 * ``T = 1 plain call``: ``solver(**arrays)`` on one frame (arrays ready: float64, C-contiguous);
   *peer*: Pinocchio's ``pin.rnea(model, data, q, v, a, fext)`` from Python on the same chain
   (states and external forces precomputed). Goal: <= 10 us.
+* ``T = 1 plain call, out=``: the same writing into two (1, n, 3) arrays allocated once
+  (``solver(out={"F": F, "M": M}, **arrays)``: the Python fast path, :mod:`gidsym.compiled.calls`).
+  Goal: <= 10 us.
 * ``bound call``: ``call = solver.bind(**arrays)``, then ``call()`` (gidsym.compiled.calls);
   the same peer. Goal: <= 2x ``pin.rnea``.
 * ``gidsym.process`` of the toolbox gait sample (``DATA/dumas_sample/Lower_Limb_Gait``, read once by
@@ -164,16 +167,19 @@ def single_rows(repeat: int, calls: int) -> List[Row]:
               for k, v in batch_inputs(case).items()}
     solver = gidsym.compile(chain)
     call = solver.bind(**arrays)
+    out = {k: np.empty((1, chain.n, 3)) for k in ("F", "M")}
     rnea = pinocchio_single(chain, case)
     t: Dict[str, float] = {}
     for _ in range(2):
         t["plain"] = min(t.get("plain", np.inf), per_call(lambda: solver(**arrays), repeat, calls))
+        t["out"] = min(t.get("out", np.inf), per_call(lambda: solver(out=out, **arrays), repeat, calls))
         t["bound"] = min(t.get("bound", np.inf), per_call(call, repeat, calls))
         if rnea is not None:
             t["pin"] = min(t.get("pin", np.inf), per_call(rnea, repeat, calls))
     peer = f"pin.rnea {t['pin'] * 1e6:.2f} us" if rnea is not None else "pin.rnea: skipped (pinocchio not installed)"
     ratio = (lambda k: f"{t[k] / t['pin']:.2f}x") if rnea is not None else (lambda k: "-")
     return [(f"T = 1 plain call, n = {chain.n}", f"{t['plain'] * 1e6:.2f} us", peer, ratio("plain"), "<= 10 us"),
+            (f"T = 1 plain call, out=, n = {chain.n}", f"{t['out'] * 1e6:.2f} us", peer, ratio("out"), "<= 10 us"),
             (f"bound call (solver.bind), n = {chain.n}", f"{t['bound'] * 1e6:.2f} us", peer, ratio("bound"),
              "<= 2x pin.rnea")]
 

@@ -14,7 +14,13 @@ shape, all with the same ``T >= 1`` frames), no BSP override is given (``mass``,
 ``inertia``) and ``gravity`` is 3 finite numbers, the solver skips
 :func:`gidsym.backends.batch.prepare` (whose checks cost ~100 µs per call): the swing-phase cop
 rule and the quaternion check run in C as for every call, and a bad quaternion raises the batch
-interface's own message. Anything else takes the validating path (same errors as before).
+interface's own message. With ``out=`` the fast paths (both) write into the given arrays when
+each is an exact writeable C-contiguous aligned float64 ``numpy.ndarray`` of shape ``(T, n,
+3)`` whose bytes overlap no other output's, no per-frame input's and not gravity's
+(:meth:`CallSpec.outputs`; in C, ``NAME_run_objects``); through the validating path such a
+call cost ~210 µs for the lower limb, ~290 µs for the full body, more than a fresh call up to
+~20000 frames (benchmarks/RESULTS.md). Anything else takes the validating path (same errors as
+before).
 
 *C object path* (:meth:`CallSpec.call`, tried first): the same checks made in C. The per-frame
 arrays go to ``NAME_run_objects`` as one tuple of the numpy array objects themselves (and one
@@ -104,8 +110,9 @@ def _probe_offset() -> Optional[int]:
 _OFFSET = _probe_offset()
 _from_address = _VOID_P.from_address
 
-#: numpy's flags of a C-contiguous (NPY_ARRAY_C_CONTIGUOUS) and aligned (NPY_ARRAY_ALIGNED) array
-_C_CONTIGUOUS, _ALIGNED = 0x1, 0x100
+#: numpy's flags of a C-contiguous (NPY_ARRAY_C_CONTIGUOUS), aligned (NPY_ARRAY_ALIGNED) and
+#: writeable (NPY_ARRAY_WRITEABLE) array
+_C_CONTIGUOUS, _ALIGNED, _WRITEABLE = 0x1, 0x100, 0x400
 
 
 def _probe_layout() -> Optional[Tuple[int, int, int, int, int, int]]:
@@ -122,8 +129,10 @@ def _probe_layout() -> Optional[Tuple[int, int, int, int, int, int]]:
     layout = (data - word, data, data + word, data + 2 * word, data + 5 * word, data + 6 * word)
     off_type, off_data, off_nd, off_dims, off_descr, off_flags = layout
     raw = np.zeros(8 * 9 + 1, dtype=np.uint8)
+    read_only = np.zeros(3)
+    read_only.flags.writeable = False
     samples: List[np.ndarray] = [np.zeros((2, 3, 4)), np.zeros((5, 3))[:, :2], np.zeros((4, 3)).T, raw[1:].view(np.float64),
-               np.zeros((3, 2), dtype=np.float32), np.zeros(3).view(np.recarray), np.zeros(0)]
+               np.zeros((3, 2), dtype=np.float32), np.zeros(3).view(np.recarray), np.zeros(0), read_only]
     try:
         for a in samples:
             addr = id(a)
@@ -136,7 +145,8 @@ def _probe_layout() -> Optional[Tuple[int, int, int, int, int, int]]:
                 ok = ok and dims is not None and tuple(
                     ctypes.c_longlong.from_address(dims + 8 * k).value for k in range(a.ndim)) == a.shape
             flags = ctypes.c_int.from_address(addr + off_flags).value
-            ok = ok and bool(flags & _C_CONTIGUOUS) == a.flags.c_contiguous and bool(flags & _ALIGNED) == a.flags.aligned
+            ok = (ok and bool(flags & _C_CONTIGUOUS) == a.flags.c_contiguous and bool(flags & _ALIGNED) == a.flags.aligned
+                  and bool(flags & _WRITEABLE) == a.flags.writeable)
             if not ok:
                 return None
     except (ValueError, OverflowError, TypeError):  # pragma: no cover - exotic builds
@@ -215,6 +225,8 @@ class CallSpec:
             for i, c in self.constants.items():
                 self.template[i] = data_pointer(c)
         self.n_frame = len(self.frame_inputs)
+        #: (slot index, values per frame) of every per-frame input
+        self.frame_sizes: List[Tuple[int, int]] = [(i, int(np.prod(tail))) for i, tail in self.frame_inputs.values()]
         self.fn = solver.library.function_index(solver.name)
         self.fn_scs = solver.library.function_index(solver.name + "_scs")
         self._objects_setup(solver)
@@ -238,7 +250,7 @@ class CallSpec:
         for scs, fn, n_out in ((False, self.fn, 2), (True, self.fn_scs, 4)):
             spec = array.array("q", [self.n_in, len(names), self.q_index, 4 * self.n, *LAYOUT, id(np.ndarray),
                                      id(_F8), _C_CONTIGUOUS | _ALIGNED, self.gravity_index, fn, n_out, id(tuple),
-                                     *TUPLE_LAYOUT, *self.template, *per])
+                                     *TUPLE_LAYOUT, _WRITEABLE, *self.template, *per])
             self._specs[scs] = (spec, spec.buffer_info()[0])  # read only from now on (concurrent calls share it)
         self._get = operator.itemgetter(*names)
         alias_of = {v: k for k, v in self.aliases.items()}  # cop_ground -> cop
@@ -249,11 +261,13 @@ class CallSpec:
         self._address = {scs: a for scs, (_, a) in self._specs.items()}
         self._run_objects = c
 
-    def call(self, arrays: Mapping[str, object], threads: int, scs: bool) -> Optional[Dict[str, np.ndarray]]:
+    def call(self, arrays: Mapping[str, object], threads: int, scs: bool,
+             out: Optional[Mapping[str, object]] = None) -> Optional[Dict[str, np.ndarray]]:
         """The plain call on ``arrays`` checked and evaluated in C (``NAME_run_objects``): the
         results, or None when the arrays are not what the C code reads as they are (module
-        docstring; the caller then validates with the batch interface). Same results and
-        errors as the validating path."""
+        docstring; the caller then validates with the batch interface). ``out``: the arrays to
+        write into (the other outputs fresh), checked in C as :meth:`outputs` checks them in
+        Python. Same results and errors as the validating path."""
         c = self._run_objects
         if c is None or len(arrays) != self.n_frame + 1:
             return None
@@ -278,16 +292,15 @@ class CallSpec:
         T = q.shape[0]
         n = self.n
         th = threads if threads < 1 << 16 else 1 << 16
+        names = _NAMES[bool(scs)]
+        given = [out.get(k) for k in names] if out else [None] * len(names)
+        if out and len(out) != sum(a is not None for a in given):
+            return None  # an unknown output name: the validating path says so
         try:  # q's T, not yet checked (a broadcast view may claim any number of frames)
-            F, M = np.empty((T, n, 3)), np.empty((T, n, 3))
-            if scs:
-                Fs, Ms = np.empty((T, n, 3)), np.empty((T, n, 3))
+            outs = tuple(np.empty((T, n, 3)) if a is None else a for a in given)
         except MemoryError:
             return None  # the validating path names the input (or runs out of memory itself)
-        if scs:
-            r = c(self._address[True], th, QUAT_NORM_TOL, vals, (g, F, M, Fs, Ms))
-        else:
-            r = c(self._address[False], th, QUAT_NORM_TOL, vals, (g, F, M))
+        r = c(self._address[bool(scs)], th, QUAT_NORM_TOL, vals, (g, *outs))
         if r == -1:
             return None
         if r <= -1000:  # a quaternion not of unit norm, after -1000 - r threads ran
@@ -297,7 +310,7 @@ class CallSpec:
             self._lib._status_error(-100 - r, self.solver.name + ("_scs" if scs else ""))
         else:
             self._lib.last_threads = r
-        return {"F": F, "M": M, "F_scs": Fs, "M_scs": Ms} if scs else {"F": F, "M": M}
+        return dict(zip(names, outs))  # type: ignore[arg-type]
 
     def _gravity_array(self, g: object) -> Optional[np.ndarray]:
         """``g`` as the cached validated (3,) float64 array of :meth:`_gravity_entry`, or None."""
@@ -376,14 +389,57 @@ class CallSpec:
         return T, ptrs, q
 
 
-def run(solver: "Solver", T: int, ptrs: List[int], q: np.ndarray, threads: int, scs: bool
-        ) -> Dict[str, np.ndarray]:
-    """Evaluate on validated input pointers (:meth:`CallSpec.ready`), fresh outputs."""
+    def outputs(self, out: Mapping[str, object], T: int, ptrs: List[int], gravity: object, scs: bool
+                ) -> Optional[List[np.ndarray]]:
+        """The output arrays of a fast-path call with ``out=``, in the order of the outputs, a
+        fresh array for each output ``out`` does not give; ``T``, ``ptrs``: :meth:`ready`'s
+        frames and input addresses, ``gravity``: the call's. None when ``out`` is not plainly
+        what the C code writes (an unknown name, an array that is not an exact writeable
+        C-contiguous aligned float64 numpy array of shape ``(T, n, 3)``) or an output's bytes
+        overlap another output's or a per-frame input's (the fast path's inputs and these
+        outputs are C-contiguous: each is the interval of its bytes from its first value, an
+        exact test) or may overlap a gravity array (numpy's bounds): the validating path then
+        decides, with its errors."""
+        names = _NAMES[bool(scs)]
+        for k in out:
+            if k not in names:
+                return None
+        shape = (T, self.n, 3)
+        spans = [(ptrs[i], ptrs[i] + 8 * T * size) for i, size in self.frame_sizes]
+        outs: List[np.ndarray] = []
+        for nm in names:
+            a = out.get(nm)
+            if a is None:
+                outs.append(np.empty(shape))
+                continue
+            if type(a) is not np.ndarray or a.dtype != _F8 or a.shape != shape:
+                return None
+            flags = a.flags
+            if not (flags.c_contiguous and flags.aligned and flags.writeable):
+                return None
+            p = data_pointer(a)
+            e = p + a.nbytes
+            for s0, s1 in spans:
+                if p < s1 and s0 < e:
+                    return None
+            if type(gravity) is np.ndarray and np.may_share_memory(a, gravity):
+                return None
+            spans.append((p, e))
+            outs.append(a)
+        return outs
+
+
+def run(solver: "Solver", T: int, ptrs: List[int], q: np.ndarray, threads: int, scs: bool,
+        outs: Optional[List[np.ndarray]] = None) -> Dict[str, np.ndarray]:
+    """Evaluate on validated input pointers (:meth:`CallSpec.ready`) into ``outs``
+    (:meth:`CallSpec.outputs`, in the order of the outputs), fresh outputs when None."""
     spec = solver._spec
     assert spec is not None
     n = spec.n
     names = _NAMES[bool(scs)]
-    outs = [np.empty((T, n, 3)) for _ in names]
+    fresh = outs is None
+    if outs is None:
+        outs = [np.empty((T, n, 3)) for _ in names]
     off = _OFFSET
     if off is not None:
         out_ptrs: List[int] = [_from_address(id(o) + off).value or 0 for o in outs]
@@ -391,7 +447,7 @@ def run(solver: "Solver", T: int, ptrs: List[int], q: np.ndarray, threads: int, 
     else:  # pragma: no cover - another array layout
         out_ptrs = [o.ctypes.data for o in outs]
         q_ptr = q.ctypes.data
-    stream = STREAM_FRAMES is not None and T >= STREAM_FRAMES
+    stream = fresh and STREAM_FRAMES is not None and T >= STREAM_FRAMES
     # threads: an upper bound, more than T never run (a huge count fits the block)
     block = array.array("q", [spec.fn_scs if scs else spec.fn, T, min(threads, T), stream, q_ptr, 4 * n,
                               spec.n_in, len(outs), -1, 0, 0, *ptrs, *out_ptrs])

@@ -148,18 +148,22 @@ class Solver:
         operating system's zeroing of fresh memory); results not in ``out`` are allocated. An
         ``out`` array that shares memory with another output or with an input raises
         :class:`~gidsym.errors.InputError` naming both. Arrays that are already what the C
-        code reads skip the Python validation (:mod:`gidsym.compiled.calls`: same results and
-        errors, microseconds for one frame)."""
+        code reads skip the Python validation, ``out=`` arrays included (:mod:`gidsym.compiled.calls`:
+        same results and errors, microseconds for one frame)."""
         if out is not None:
             check_out(out, scs)
-        if out is None and type(threads) is int and threads >= 1:
+        if type(threads) is int and threads >= 1:
             spec = self._calls()
-            done = spec.call(arrays, threads, scs)  # checked in C (gidsym.compiled.calls)
+            done = spec.call(arrays, threads, scs, out)  # checked in C (gidsym.compiled.calls)
             if done is not None:
                 return done
             ready = spec.ready(arrays)
             if ready is not None:
-                return calls.run(self, ready[0], ready[1], ready[2], threads, scs)
+                if not out:
+                    return calls.run(self, ready[0], ready[1], ready[2], threads, scs)
+                outs = spec.outputs(out, ready[0], ready[1], arrays.get("gravity"), scs)
+                if outs is not None:
+                    return calls.run(self, ready[0], ready[1], ready[2], threads, scs, outs)
         check_threads(threads)
         # the swing-phase cop rule and the quaternion check run in C, frame by frame
         batch = prepare(self.chain, arrays, entry=self.entry, check_quaternions=False, place_unloaded_cops=False)

@@ -77,6 +77,141 @@ def test_fast_path_is_taken_and_bitwise_the_validating_path(setup, T, monkeypatc
     assert taken == ["c"] * 3
 
 
+def _spy_paths(monkeypatch):
+    """Record which path each plain call takes: "c" (the C object path), "python" (the Python
+    fast path), "validating" (gidsym.backends.batch.prepare)."""
+    import gidsym.compiled.solver as solver_module
+
+    taken = []
+    real_run, real_call, real_prepare = calls.run, calls.CallSpec.call, solver_module.prepare
+
+    def call(self, *a):
+        res = real_call(self, *a)
+        if res is not None:
+            taken.append("c")
+        return res
+
+    def prepare_(*a, **kw):
+        taken.append("validating")
+        return real_prepare(*a, **kw)
+
+    monkeypatch.setattr(calls, "run", lambda *a: taken.append("python") or real_run(*a))
+    monkeypatch.setattr(calls.CallSpec, "call", call)
+    monkeypatch.setattr(solver_module, "prepare", prepare_)
+    return taken
+
+
+@pytest.mark.parametrize("path", ["c", "python"])
+@pytest.mark.parametrize("T", [1, 40])
+def test_out_arrays_take_a_fast_path(setup, T, path, monkeypatch):
+    """solver(out=..., **arrays) on ready arrays skips the validation (it cost ~210 us a call for
+    the lower limb, ~290 us for the full body, more than a fresh call up to ~20000 frames), in C
+    (the object path) or, where that steps aside, in Python: the given arrays are written in
+    place, bitwise the validating path's results, fresh arrays for the outputs not given; a NaN
+    frame stays local; a bad quaternion raises the batch interface's message."""
+    chain, solver, inp = setup
+    n = chain.n
+    sub = {k: v if k == "gravity" else v[:T].copy() for k, v in inp.items()}
+    spec = solver._calls()
+    if path == "python":
+        monkeypatch.setattr(spec, "_run_objects", None)
+    elif spec._run_objects is None:
+        pytest.fail("the C object path is not available on this build (see test_the_c_object_path_is_available...)")
+    cases = ((False, ("F",)), (False, ("F", "M")), (True, ("M", "F_scs")), (True, ("F", "M", "F_scs", "M_scs")))
+    refs = [_slow(solver, sub, scs) for scs, _ in cases]
+    ref_plain = _slow(solver, sub)
+    taken = _spy_paths(monkeypatch)
+    for (scs, names), ref in zip(cases, refs):
+        out = {k: np.full((T, n, 3), -7.0) for k in names}
+        res = solver(scs=scs, out=out, **sub)
+        assert sorted(res) == sorted(ref)
+        for k in ref:
+            assert np.array_equal(res[k], ref[k]), (scs, names, k)
+            if k in out:
+                assert res[k] is out[k]
+    assert taken == [path] * 4
+    # a NaN frame: NaN in that frame's outputs only
+    nan = dict(sub, p=sub["p"].copy())
+    nan["p"][T // 2, 1, 0] = np.nan
+    res = solver(out={k: np.zeros((T, n, 3)) for k in ("F", "M")}, **nan)
+    bad = np.isnan(res["M"]).any(axis=(1, 2))
+    assert bad[T // 2] and bad.sum() == 1
+    keep = np.arange(T) != T // 2
+    assert np.array_equal(res["F"][keep], ref_plain["F"][keep])
+    q = sub["q"].copy()
+    q[0, 1] *= 1.01
+    with pytest.raises(InputError) as fast_err:
+        solver(out={k: np.zeros((T, n, 3)) for k in ("F", "M")}, **dict(sub, q=q))
+    assert set(taken) == {path}  # the bad quaternion: the fast path ran, then raised
+    with pytest.raises(InputError) as np_err:
+        gidsym.evaluate(chain, "numpy", **dict(sub, q=q))
+    assert str(fast_err.value) == str(np_err.value)
+
+
+@pytest.mark.parametrize("path", ["c", "python"])
+def test_out_arrays_the_fast_paths_cannot_take_get_the_validating_path(setup, path, monkeypatch):
+    """Outputs that overlap each other or an input (gravity too), of another shape, dtype or
+    order, read-only, or misaligned, and unknown names: neither fast path runs; the validating
+    path's errors, or its results (bitwise)."""
+    chain, solver, inp = setup
+    n, T = chain.n, 12
+    sub = {k: v if k == "gravity" else v[:T].copy() for k, v in inp.items()}
+    spec = solver._calls()
+    if path == "python":
+        monkeypatch.setattr(spec, "_run_objects", None)
+    ref = _slow(solver, sub, True)
+    taken = _spy_paths(monkeypatch)
+    A = np.empty((T, n, 3))
+    with pytest.raises(InputError, match=r"out\['M'\] and out\['F'\] share memory"):
+        solver(out={"F": A, "M": A}, **sub)
+    big = np.empty((T + 1, n, 3))
+    with pytest.raises(InputError, match=r"out\['M'\] and out\['F'\] share memory"):
+        solver(out={"F": big[:T], "M": big[1:]}, **sub)
+    with pytest.raises(InputError, match=r"out\['F_scs'\] and out\['M'\] share memory"):
+        solver(scs=True, out={"M": big[:T], "F_scs": big[1:]}, **sub)
+    with pytest.raises(InputError, match=r"out\['F'\] shares memory with input 'p'"):
+        solver(out={"F": sub["p"]}, **sub)
+    both = np.empty(4 * n * T + 3 * n * T)  # an output whose first value is qddot's last
+    qddot = both[:4 * n * T].reshape(T, n, 4)
+    qddot[...] = sub["qddot"]
+    with pytest.raises(InputError, match=r"out\['M'\] shares memory with input 'qddot'"):
+        solver(out={"M": both[4 * n * T - 1:][:3 * n * T].reshape(T, n, 3)}, **dict(sub, qddot=qddot))
+    g = np.empty(3 * n * T)  # gravity is the output's first three values
+    g[:3] = np.asarray(sub["gravity"], dtype=float)
+    with pytest.raises(InputError, match=r"out\['F'\] shares memory with input 'gravity'"):
+        solver(out={"F": g.reshape(T, n, 3)}, **dict(sub, gravity=g[:3]))
+    with pytest.raises(InputError, match=r"out\['M'\]: expected a writeable C-contiguous float64 array of shape"):
+        solver(out={"M": np.empty((T, n, 4))}, **sub)
+    with pytest.raises(InputError, match=r"out\['M'\]: expected a writeable C-contiguous float64 array of shape"):
+        solver(out={"M": np.empty((T + 1, n, 3))}, **sub)
+    with pytest.raises(InputError, match=r"out\['M'\]: expected a writeable C-contiguous float64"):
+        solver(out={"M": np.empty((T, n, 3), dtype=np.float32)}, **sub)
+    with pytest.raises(InputError, match=r"out\['M'\]: expected a writeable C-contiguous float64"):
+        solver(out={"M": np.asfortranarray(np.empty((T, n, 3)))}, **sub)
+    ro = np.empty((T, n, 3))
+    ro.flags.writeable = False
+    with pytest.raises(InputError, match=r"out\['F'\]: expected a writeable C-contiguous float64"):
+        solver(out={"F": ro}, **sub)
+    with pytest.raises(InputError, match=r"out: unknown output\(s\) \['F_scs'\]"):
+        solver(out={"F_scs": np.empty((T, n, 3))}, **sub)
+    assert "c" not in taken and "python" not in taken
+    del taken[:]
+    # disjoint halves of one buffer: a fast path; a misaligned output: the validating path,
+    # written through an aligned buffer; the same bits
+    buf = np.empty((2, T, n, 3))
+    F, M = buf[0], buf[1]
+    res = solver(scs=True, out={"F": F, "M": M}, **sub)
+    assert res["F"] is F and res["M"] is M
+    assert all(np.array_equal(res[k], ref[k]) for k in ref)
+    assert taken == [path]
+    raw = bytearray(8 * 3 * n * T + 1)
+    mis = np.frombuffer(raw, dtype=np.float64, offset=1, count=3 * n * T).reshape(T, n, 3)
+    assert not mis.flags.aligned and mis.flags.writeable
+    res = solver(scs=True, out={"M_scs": mis}, **sub)
+    assert res["M_scs"] is mis and all(np.array_equal(res[k], ref[k]) for k in ref)
+    assert taken == [path, "validating"]
+
+
 def test_the_c_object_path_is_available_and_checks_every_array(setup):
     """On 64-bit CPython with numpy's usual layout the probes succeed and the plain call checks
     its arrays in C (NAME_run_objects): each array not as the C code reads it makes it step aside
