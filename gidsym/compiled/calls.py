@@ -71,6 +71,7 @@ from __future__ import annotations
 import array
 import ctypes
 import operator
+import struct
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Dict, List, Mapping, Optional, Tuple
 
@@ -90,6 +91,9 @@ if TYPE_CHECKING:  # pragma: no cover
 STREAM_FRAMES: Optional[int] = None
 
 _F8 = np.dtype(np.float64)
+#: 3 floats as the bytes of a (3,) float64 array (the key of a cached gravity: exact, unlike
+#: a tuple's, for which 0.0 == -0.0)
+_PACK3 = struct.Struct("=3d").pack
 _dtype = operator.attrgetter("dtype")
 _VOID_P = ctypes.c_void_p
 
@@ -325,7 +329,8 @@ class CallSpec:
     def _gravity_entry(self, g: object) -> Optional[Tuple[np.ndarray, int]]:
         """``(array, address)`` of ``g`` as a cached validated (3,) float64 array when it is
         plainly 3 finite floats (a float64 array or a tuple or list of Python floats), else
-        None (the validating path decides)."""
+        None (the validating path decides). Keyed by the values' bytes: -0.0 is not 0.0 (the
+        sign of a zero can show in the results)."""
         if type(g) is np.ndarray:
             if g.dtype != _F8 or g.shape != (3,):
                 return None
@@ -333,7 +338,7 @@ class CallSpec:
         elif type(g) in (tuple, list) and len(g) == 3:  # type: ignore[arg-type]
             if not (type(g[0]) is float and type(g[1]) is float and type(g[2]) is float):  # type: ignore[index]
                 return None  # integers, bools, strings...: the validating path decides
-            key = tuple(g)  # type: ignore[arg-type]
+            key = _PACK3(*g)  # type: ignore[misc]
         else:
             return None
         hit = self._gravity.get(key)

@@ -212,6 +212,36 @@ def test_out_arrays_the_fast_paths_cannot_take_get_the_validating_path(setup, pa
     assert taken == [path, "validating"]
 
 
+@pytest.mark.parametrize("path", ["c", "python"])
+def test_a_gravity_differing_only_in_the_sign_of_a_zero_is_not_taken_for_the_cached_one(setup, path, monkeypatch):
+    """Both fast paths cache gravity given as 3 floats (a tuple or a list); 0.0 == -0.0 (and
+    hash alike) but they are different inputs, whose results can differ in the sign of a zero:
+    each call gets bitwise the validating path's results for the gravity it passes, whichever
+    of the two was cached first, with fresh outputs or out=."""
+    chain, solver, _ = setup
+    n, T = chain.n, 16
+    q = np.tile([1.0, 0.0, 0.0, 0.0], (T, n, 1))
+    q[:, 0] = [0.6, -0.8, 0.0, 0.0]  # a static pose, one zero acceleration of sign -
+    arrays = {"p": np.zeros((T, n, 3)), "pddot": np.zeros((T, n, 3)), "q": q, "qdot": np.zeros((T, n, 4)),
+              "qddot": np.zeros((T, n, 4)), "cop": np.zeros((T, 3)), "grf": np.zeros((T, 3)), "grm": np.zeros((T, 3))}
+    arrays["pddot"][:, 0, 2] = -0.0
+    plus, minus = (0.0, -9.81, 0.0), (-0.0, -9.81, -0.0)
+    assert plus == minus and hash(plus) == hash(minus)  # one key of a dict
+    ref = [_slow(solver, dict(arrays, gravity=g)) for g in (plus, minus)]
+    assert ref[0]["F"].tobytes() != ref[1]["F"].tobytes()  # the sign of the zero shows in F
+    monkeypatch.setattr(solver, "_spec", None)  # a fresh cache of gravities
+    spec = solver._calls()
+    if path == "python":
+        monkeypatch.setattr(spec, "_run_objects", None)
+    taken = _spy_paths(monkeypatch)
+    for g, want in ((plus, ref[0]), (minus, ref[1]), (list(plus), ref[0]), (list(minus), ref[1]), (minus, ref[1]),
+                    (plus, ref[0])):
+        for out in (None, {"F": np.empty((T, n, 3))}):
+            res = solver(out=out, gravity=g, **arrays)
+            assert res["F"].tobytes() == want["F"].tobytes() and res["M"].tobytes() == want["M"].tobytes(), (g, out)
+    assert set(taken) == {path}
+
+
 def test_the_c_object_path_is_available_and_checks_every_array(setup):
     """On 64-bit CPython with numpy's usual layout the probes succeed and the plain call checks
     its arrays in C (NAME_run_objects): each array not as the C code reads it makes it step aside
