@@ -3,7 +3,9 @@
 What is read, and how (docs/method.md §6):
 
 * points in ``POINT:UNITS`` (mm, cm or m) → m; a point at exactly (0, 0, 0) or with a negative
-  residual is missing (NaN); subject prefixes (``"Name:RASI"``) are dropped;
+  residual is missing (NaN); subject prefixes (``"Name:RASI"``) are dropped; labels and units
+  beyond the 255 a parameter holds are read on from ``POINT:LABELS2``, ``ANALOG:LABELS2``,
+  ``ANALOG:UNITS2``… (:meth:`C3DFile.param_list`);
 * time: frame ``k`` is at ``(first_frame + k) / POINT:RATE`` (the events' clock);
 * force plates (``FORCE_PLATFORM``, types 1–4): channels in their ``ANALOG:UNITS`` → SI
   (type 4: ``CAL_MATRIX`` applied to the raw channels, giving N and N × the point unit, as
@@ -153,7 +155,7 @@ class C3DFile:
         if units not in _LENGTH:
             raise DataError(f"{self.path}: POINT:UNITS {units!r}: expected one of {sorted(_LENGTH)}")
         self.scale = _LENGTH[units]
-        labels = [str(s).split(":")[-1].strip() for s in self.param("POINT", "LABELS", [])]
+        labels = [str(s).split(":")[-1].strip() for s in self.param_list("POINT", "LABELS", [])]
         xyz = pts[:3] * self.scale
         if pts.shape[0] > 3:
             xyz[:, pts[3] < 0] = np.nan
@@ -186,6 +188,21 @@ class C3DFile:
             return default
         v = g[name]["value"]
         return v if len(np.atleast_1d(v)) else default
+
+    def param_list(self, group: str, name: str, default: Any = None) -> Any:
+        """A list parameter with its continuations: ``group:name`` then ``name2``, ``name3``…
+        (a parameter holds at most 255 strings, so a file with more points or analog channels
+        puts the next ones in ``POINT:LABELS2``, ``ANALOG:UNITS2``…, as the C3D format
+        specifies and Vicon writes), else ``default``."""
+        first = self.param(group, name)
+        if first is None:
+            return default
+        out = list(first)
+        k = 2
+        while isinstance(self.params.get(group), dict) and f"{name}{k}" in self.params[group]:
+            out += list(self.param(group, f"{name}{k}", []))
+            k += 1
+        return out
 
     # -- subject, events --------------------------------------------------------------------------
     def _subject_value(self, keys: Tuple[Tuple[str, str], ...]) -> Tuple[float, str] | None:
@@ -317,8 +334,8 @@ class C3DFile:
         if not self.analog_rate > 0 or self.analogs.size == 0:
             raise DataError(f"{self.path}: FORCE_PLATFORM describes {len(plates)} plate(s) but the file has no analog data")
         chan = np.asarray(self.param("FORCE_PLATFORM", "CHANNEL", []), int)
-        labels = list(self.param("ANALOG", "LABELS", []))
-        units = list(self.param("ANALOG", "UNITS", [""] * len(labels)))
+        labels = list(self.param_list("ANALOG", "LABELS", []))
+        units = list(self.param_list("ANALOG", "UNITS", [""] * len(labels)))
         override = parse_plate_units(plate_units, self.scale) if plate_units else None
         out = []
         judge: List[Tuple[PlateData, List[str]]] = []

@@ -1,0 +1,97 @@
+"""C3D files as other labs write them, beyond the repository's samples: each quirk built with
+ezc3d (from walk.c3d, or patched in its bytes where ezc3d cannot write it) and checked against
+walk.c3d's own reading, a hand computation or ezc3d's values."""
+
+
+import numpy as np
+import pytest
+from tests.lab.test_c3d_quirks import WALK, needs_walk, rewrite
+
+import gidsym
+from gidsym.lab.c3d import C3DFile
+
+LOADS = ("cop", "grf", "grm")
+
+
+@pytest.fixture(scope="module")
+def walk_right():
+    return gidsym.read_c3d(WALK, side="right")
+
+
+def same_loads(a, b, rel=1e-6):
+    """The same loads, to ``rel`` of each array's largest value (the channels are float32)."""
+    assert sorted(a.loads) == sorted(b.loads)
+    for k in a.loads:
+        for f in LOADS:
+            x, y = getattr(a.loads[k], f), getattr(b.loads[k], f)
+            assert np.array_equal(np.isnan(x), np.isnan(y)), (k, f)
+            assert np.allclose(x, y, rtol=0, atol=rel * np.nanmax(np.abs(y)), equal_nan=True), (k, f)
+
+
+def _reorder(c, order, extra=0):
+    """walk.c3d's analog channels in ``order`` (old indices; its plate channels, 0–23, last),
+    ``extra`` channels of zeros inserted before the plates', FORCE_PLATFORM:CHANNEL renumbered.
+    Beyond 255 channels the lists go on in LABELS2, UNITS2, SCALE2, DESCRIPTIONS2 (ezc3d
+    splits LABELS itself, writes the others' first 255 blank, so they are given split here)."""
+    a = np.asarray(c["data"]["analogs"], float)
+    P = c["parameters"]["ANALOG"]
+    n = a.shape[1]
+    P.pop("GAIN", None)  # a numeric list ezc3d does not split at 255
+    pad = np.zeros((1, extra, a.shape[2]))
+    c["data"]["analogs"] = np.concatenate([a[:, order[:-24]], pad, a[:, order[-24:]]], axis=1)
+    total = n + extra
+    for k in ("LABELS", "UNITS", "DESCRIPTIONS", "SCALE"):
+        v = list(P[k]["value"])
+        filler = {"LABELS": [f"Extra{i}" for i in range(extra)], "UNITS": ["V"] * extra,
+                  "DESCRIPTIONS": [""] * extra, "SCALE": [1.0] * extra}[k]
+        new = [v[i] for i in order[:-24]] + filler + [v[i] for i in order[-24:]]
+        if k == "SCALE":
+            new = np.asarray(new, float)
+        if k == "LABELS" or total <= 255:
+            P[k]["value"] = new
+        else:
+            P[k]["value"] = new[:255]
+            c.add_parameter("ANALOG", f"{k}2", new[255:])
+    where = {old: j for j, old in enumerate(list(order[:-24]) + [None] * extra + list(order[-24:])) if old is not None}
+    ch = np.asarray(c["parameters"]["FORCE_PLATFORM"]["CHANNEL"]["value"])
+    c["parameters"]["FORCE_PLATFORM"]["CHANNEL"]["value"] = np.vectorize(lambda x: where[x - 1] + 1)(ch)
+
+
+# -- more than 255 points or analog channels: LABELS2, UNITS2 -------------------------------------------------
+@needs_walk
+def test_points_and_plate_channels_beyond_255_are_read_from_labels2_and_units2(tmp_path, walk_right):
+    """Points 256… are named in POINT:LABELS2, channels 256… in ANALOG:LABELS2 / UNITS2 (a
+    parameter holds 255 strings). walk.c3d with 200 extra points before its own and its plate
+    channels moved to 267–290 with the moments in N·m (UNITS2 'Nm', values / 1000): the same
+    loads and moments as walk.c3d."""
+
+    def edit(c):
+        pts = c["data"]["points"]
+        P = c["parameters"]["POINT"]
+        extra = 200
+        c["data"]["points"] = np.concatenate([np.full((4, extra, pts.shape[2]), 1.0), pts], axis=1)
+        P["LABELS"]["value"] = [f"X{i}" for i in range(extra)] + list(P["LABELS"]["value"])
+        P["DESCRIPTIONS"]["value"] = [""] * extra + list(P["DESCRIPTIONS"]["value"])
+        for k in ("residuals", "camera_masks"):
+            m = c["data"]["meta_points"][k]
+            c["data"]["meta_points"][k] = np.concatenate([np.zeros((m.shape[0], extra, m.shape[2]), m.dtype), m], axis=1)
+        n = c["data"]["analogs"].shape[1]
+        units = c["parameters"]["ANALOG"]["UNITS"]["value"]
+        a = np.asarray(c["data"]["analogs"], float)
+        for j, u in enumerate(units):
+            if u == "Nmm":
+                units[j] = "Nm"
+                a[0, j] /= 1000.0
+        c["data"]["analogs"] = a
+        _reorder(c, list(range(24, n)) + list(range(24)), extra=42)
+
+    p = rewrite(tmp_path, "many.c3d", edit)
+    import ezc3d
+
+    P = ezc3d.c3d(str(p))["parameters"]
+    assert "LABELS2" in P["POINT"] and "UNITS2" in P["ANALOG"]  # what the test is about
+    assert list(np.asarray(C3DFile(p).param("FORCE_PLATFORM", "CHANNEL"))[:, 0]) == list(range(267, 273))
+    t = gidsym.read_c3d(p, side="right")
+    same_loads(t, walk_right)
+    r, r0 = gidsym.process(t), gidsym.process(walk_right)
+    assert np.allclose(r.M, r0.M, rtol=0, atol=1e-6 * np.nanmax(np.abs(r0.M)), equal_nan=True)
