@@ -7,7 +7,9 @@ What is read, and how (docs/method.md §6):
   beyond the 255 a parameter holds are read on from ``POINT:LABELS2``, ``ANALOG:LABELS2``,
   ``ANALOG:UNITS2``… (:meth:`C3DFile.param_list`);
 * time: frame ``k`` is at ``(first_frame + k) / POINT:RATE`` (the events' clock);
-* force plates (``FORCE_PLATFORM``, types 1–4): channels in their ``ANALOG:UNITS`` → SI
+* force plates (``FORCE_PLATFORM``, types 1–4; ``CHANNEL``, ``CORNERS``, ``ORIGIN``,
+  ``CAL_MATRIX`` also with their last dimension, the plate, left out for a single plate, as
+  some writers store them): channels in their ``ANALOG:UNITS`` → SI
   (type 4: ``CAL_MATRIX`` applied to the raw channels, giving N and N × the point unit, as
   ezc3d and BTK read it), moments moved to the surface centre with the plate origin's
   depth, resampled to the kinematic rate with anti-aliasing, CoP where ``|F_z| ≥
@@ -294,6 +296,8 @@ class C3DFile:
             C = None
             if int(types[k]) == 4:
                 calm = np.asarray(cal, float) if cal is not None else np.zeros(0)
+                if calm.ndim < 3 and calm.size and calm.size % 36 == 0:  # [6, 6] for one plate, or flat
+                    calm = calm.reshape(6, 6, -1, order="F")
                 if calm.ndim != 3 or calm.shape[2] <= k:
                     raise DataError(f"{self.path}: force plate {k + 1} is type 4 but FORCE_PLATFORM:CAL_MATRIX "
                                     f"holds no 6 × 6 matrix for it (shape {calm.shape})")
@@ -334,6 +338,8 @@ class C3DFile:
         if not self.analog_rate > 0 or self.analogs.size == 0:
             raise DataError(f"{self.path}: FORCE_PLATFORM describes {len(plates)} plate(s) but the file has no analog data")
         chan = np.asarray(self.param("FORCE_PLATFORM", "CHANNEL", []), int)
+        if chan.ndim == 1 and chan.size and chan.size % self.n_plates == 0:
+            chan = chan.reshape(-1, self.n_plates, order="F")  # [6] for one plate (or flat): the 2-D array's columns
         labels = list(self.param_list("ANALOG", "LABELS", []))
         units = list(self.param_list("ANALOG", "UNITS", [""] * len(labels)))
         override = parse_plate_units(plate_units, self.scale) if plate_units else None

@@ -95,3 +95,42 @@ def test_points_and_plate_channels_beyond_255_are_read_from_labels2_and_units2(t
     same_loads(t, walk_right)
     r, r0 = gidsym.process(t), gidsym.process(walk_right)
     assert np.allclose(r.M, r0.M, rtol=0, atol=1e-6 * np.nanmax(np.abs(r0.M)), equal_nan=True)
+
+
+# -- one plate: its parameters without the plate dimension ------------------------------------------------------
+def _one_plate(c, collapse, type4=False):
+    """walk.c3d with only its plate 4 (the right foot's first stance), the FORCE_PLATFORM
+    arrays with the plate dimension ([6, 1], [3, 4, 1]…) or without it ([6], [3, 4]…);
+    ``type4``: as a type-4 plate with a calibration matrix (its channels C⁻¹ × walk's)."""
+    F = c["parameters"]["FORCE_PLATFORM"]
+    F["USED"]["value"] = np.array([1])
+    F["TYPE"]["value"] = np.array([4 if type4 else 2])
+    ch = np.asarray(F["CHANNEL"]["value"])[:, 3]
+    cut = (lambda v: v[..., 3]) if collapse else (lambda v: v[..., 3:4])
+    F["CHANNEL"]["value"] = cut(np.asarray(F["CHANNEL"]["value"]))
+    F["CORNERS"]["value"] = cut(np.asarray(F["CORNERS"]["value"], float))
+    F["ORIGIN"]["value"] = cut(np.asarray(F["ORIGIN"]["value"], float))
+    if type4:
+        C = np.eye(6) + 0.1 * np.tri(6, 6, -1)
+        c.add_parameter("FORCE_PLATFORM", "CAL_MATRIX", C if collapse else C[:, :, None])
+        a = np.asarray(c["data"]["analogs"], float)
+        a[0, ch - 1] = np.linalg.solve(C, a[0, ch - 1])
+        c["data"]["analogs"] = a
+
+
+@needs_walk
+@pytest.mark.parametrize("type4", [False, True])
+def test_single_plate_parameters_without_the_plate_dimension(tmp_path, walk_right, type4):
+    import ezc3d
+
+    flat = rewrite(tmp_path, "flat.c3d", lambda c: _one_plate(c, True, type4))
+    full = rewrite(tmp_path, "full.c3d", lambda c: _one_plate(c, False, type4))
+    P = ezc3d.c3d(str(flat))["parameters"]["FORCE_PLATFORM"]
+    assert np.shape(P["CHANNEL"]["value"]) == (6,)  # what the test is about
+    assert np.shape(P["CAL_MATRIX"]["value"] if type4 else np.zeros((6, 6))) == (6, 6)
+    a, b = gidsym.read_c3d(flat, side="right"), gidsym.read_c3d(full, side="right")
+    same_loads(a, b, rel=0)
+    ref = walk_right.loads["plate4"]
+    for f in LOADS:  # the one plate is walk.c3d's plate 4
+        x, y = getattr(a.loads["plate1"], f), getattr(ref, f)
+        assert np.allclose(x, y, rtol=0, atol=1e-6 * np.nanmax(np.abs(y)), equal_nan=True), f
