@@ -6,7 +6,8 @@ What is read, and how (docs/method.md §6):
   residual is missing (NaN); subject prefixes (``"Name:RASI"``) are dropped; labels and units
   beyond the 255 a parameter holds are read on from ``POINT:LABELS2``, ``ANALOG:LABELS2``,
   ``ANALOG:UNITS2``… (:meth:`C3DFile.param_list`);
-* time: frame ``k`` is at ``(first_frame + k) / POINT:RATE`` (the events' clock);
+* time: frame ``k`` is at ``(first_frame + k) / POINT:RATE`` (the events' clock; a first
+  frame beyond the header's 16 bits from ``TRIAL:ACTUAL_START_FIELD``);
 * force plates (``FORCE_PLATFORM``, types 1–4; ``CHANNEL``, ``CORNERS``, ``ORIGIN``,
   ``CAL_MATRIX`` also with their last dimension, the plate, left out for a single plate, as
   some writers store them): channels in their ``ANALOG:UNITS`` → SI
@@ -152,7 +153,7 @@ class C3DFile:
         self.rate = float(self.param("POINT", "RATE", [c["header"]["points"]["frame_rate"]])[0])
         if not self.rate > 0:
             raise DataError(f"{self.path}: POINT:RATE {self.rate}: expected a positive frame rate")
-        self.t0 = int(h["first_frame"]) / self.rate
+        self.t0 = self._first_frame(int(h["first_frame"])) / self.rate
         units = str(self.param("POINT", "UNITS", ["mm"])[0]).strip()
         if units not in _LENGTH:
             raise DataError(f"{self.path}: POINT:UNITS {units!r}: expected one of {sorted(_LENGTH)}")
@@ -182,6 +183,19 @@ class C3DFile:
         if self.analogs.size and self.analogs.shape[1] != round(self.T * self.analog_rate / self.rate):
             raise DataError(f"{self.path}: truncated or damaged: {self.analogs.shape[1]} analog samples at "
                             f"{self.analog_rate:g} Hz for {self.T} frames at {self.rate:g} Hz")
+
+    def _first_frame(self, header_first: int) -> int:
+        """The first frame's number (0-based): the header's, a 16-bit word (ezc3d gives it
+        0-based); a header word at its largest (65535) means a later first frame, kept as two
+        16-bit words (low, high; 1-based) in ``TRIAL:ACTUAL_START_FIELD`` (Vicon; c3d.org "The
+        C3D frame count"), read as unsigned."""
+        if header_first != 65534:
+            return header_first
+        v = np.ravel(self.param("TRIAL", "ACTUAL_START_FIELD", []))
+        if len(v) < 2:
+            return header_first
+        start = (int(v[0]) & 0xFFFF) | (int(v[1]) & 0xFFFF) << 16
+        return start - 1 if start >= 65535 else header_first
 
     def param(self, group: str, name: str, default: Any = None) -> Any:
         """The value of parameter ``group:name``, else ``default`` (absent or empty)."""

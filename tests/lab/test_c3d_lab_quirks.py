@@ -3,6 +3,8 @@ ezc3d (from walk.c3d, or patched in its bytes where ezc3d cannot write it) and c
 walk.c3d's own reading, a hand computation or ezc3d's values."""
 
 
+import struct
+
 import numpy as np
 import pytest
 from tests.lab.test_c3d_quirks import WALK, needs_walk, rewrite
@@ -134,3 +136,42 @@ def test_single_plate_parameters_without_the_plate_dimension(tmp_path, walk_righ
     for f in LOADS:  # the one plate is walk.c3d's plate 4
         x, y = getattr(a.loads["plate1"], f), getattr(ref, f)
         assert np.allclose(x, y, rtol=0, atol=1e-6 * np.nanmax(np.abs(y)), equal_nan=True), f
+
+
+# -- a first frame beyond 65535 -----------------------------------------------------------------------------
+@needs_walk
+@pytest.mark.parametrize("first", [70001, 100001])  # 100001: a low word above 32767 (stored as a signed int16)
+def test_first_frame_beyond_the_header_word_from_trial_actual_start_field(tmp_path, walk_right, first):
+    """A trial starting at frame ``first`` (1-based) of a long capture: the header's first and
+    last frame words are 65535 (16 bits), TRIAL:ACTUAL_START_FIELD holds the frame as (low,
+    high) words, the events are on that clock. The trial starts at (first − 1) / rate, its
+    events and loads are walk.c3d's moved by the same time."""
+    shift = (first - 1 - 152) / 100.0  # walk.c3d: first frame 153 (1-based) at 100 Hz
+
+    def edit(c):
+        T = c["data"]["points"].shape[2]
+        for k, v in (("ACTUAL_START_FIELD", first), ("ACTUAL_END_FIELD", first + T - 1)):
+            lo, hi = v & 0xFFFF, v >> 16
+            c["parameters"]["TRIAL"][k]["value"] = np.array([lo - 65536 if lo > 32767 else lo, hi])
+        t = np.asarray(c["parameters"]["EVENT"]["TIMES"]["value"], float)
+        sec = t[0] * 60 + t[1] + shift
+        # (minutes, seconds) as Vicon stores them: float32 seconds below 60 keep 10⁻⁵ s
+        c["parameters"]["EVENT"]["TIMES"]["value"] = np.stack([np.floor(sec / 60), sec - 60 * np.floor(sec / 60)])
+
+    p = rewrite(tmp_path, "long.c3d", edit)
+    raw = bytearray(p.read_bytes())
+    raw[6:10] = struct.pack("<2H", 65535, 65535)  # the header's first and last frame words, saturated
+    p.write_bytes(bytes(raw))
+    t = gidsym.read_c3d(p, side="right")
+    assert t.t0 == pytest.approx((first - 1) / 100.0, abs=1e-9)
+    assert sorted(t.events) == sorted(walk_right.events)
+    for k, v in walk_right.events.items():
+        assert np.allclose(t.events[k], np.asarray(v) + shift, atol=1e-4), k
+    assert not any("events" in n.text and "shifted" in n.text for n in t.notes)
+    # the same loads but at an event that falls on a frame: stored in float32 (701.98 s) it
+    # lands a hair before or after the frame's time, one frame of the stance margin apart
+    assert sorted(t.loads) == sorted(walk_right.loads)
+    for k, ld in walk_right.loads.items():
+        for f in LOADS:
+            x, y = getattr(t.loads[k], f), getattr(ld, f)
+            assert (~((x == y) | (np.isnan(x) & np.isnan(y))).all(axis=1)).sum() <= 1, (k, f)
