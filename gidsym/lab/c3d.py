@@ -3,7 +3,9 @@
 What is read, and how (docs/method.md §6):
 
 * points in ``POINT:UNITS`` (mm, cm or m) → m; a point at exactly (0, 0, 0) or with a negative
-  residual is missing (NaN); subject prefixes (``"Name:RASI"``) are dropped; labels and units
+  residual is missing (NaN); subject prefixes (``"Name:RASI"``) are dropped (two points with
+  data under one label then, ``"A:LASI"`` and ``"B:LASI"``, two subjects: a :class:`DataError`
+  naming them, never one picked; :func:`_same_label`); labels and units
   beyond the 255 a parameter holds are read on from ``POINT:LABELS2``, ``ANALOG:LABELS2``,
   ``ANALOG:UNITS2``… (:meth:`C3DFile.param_list`);
 * time: frame ``k`` is at ``(first_frame + k) / POINT:RATE`` (the events' clock; a first
@@ -158,15 +160,16 @@ class C3DFile:
         if units not in _LENGTH:
             raise DataError(f"{self.path}: POINT:UNITS {units!r}: expected one of {sorted(_LENGTH)}")
         self.scale = _LENGTH[units]
-        labels = [str(s).split(":")[-1].strip() for s in self.param_list("POINT", "LABELS", [])]
+        full = [str(s).strip() for s in self.param_list("POINT", "LABELS", [])][: pts.shape[1]]
+        labels = [s.split(":")[-1].strip() for s in full]
         xyz = pts[:3] * self.scale
         if pts.shape[0] > 3:
             xyz[:, pts[3] < 0] = np.nan
         zero = np.all(pts[:3] == 0, axis=0)
         xyz[:, zero] = np.nan
         self.points: Dict[str, np.ndarray] = {}
-        for i, lab in enumerate(labels[: xyz.shape[1]]):
-            self.points.setdefault(lab, xyz[:, i, :].T)
+        for lab, idx in _same_label(labels, full, xyz, self.path).items():
+            self.points[lab] = xyz[:, idx, :].T
         # samples no body point reaches (a jump faster than MAX_SPEED) are missing, before any
         # filter spreads them (gidsym.lab.plausibility); only positions: POINT:ANGLES, FORCES,
         # MOMENTS, POWERS, SCALARS, REACTIONS name the quantities a system stores as points
@@ -521,6 +524,34 @@ def check_size(path: Path) -> None:
         have = (size - (data_start - 1) * 512) // max((n_points * 4 + n_analog) * width, 1)
         raise DataError(f"{path}: truncated or damaged: the header announces {frames} frames "
                         f"({need} bytes), the file has {size} bytes ({max(have, 0)} whole frames)")
+
+
+def _same_label(labels: List[str], full: List[str], xyz: np.ndarray, path: Path) -> Dict[str, int]:
+    """Label (subject prefix dropped) → the index of its point in ``xyz`` (3, n, T). A label
+    several points share is the one of them that has data (the others never seen); two with
+    data (``"A:LASI"`` and ``"B:LASI"``: two subjects in the capture, or a label given twice)
+    are a :class:`DataError` naming them: which one is the trial's is unknown, and taking
+    either would build a leg from another subject's markers."""
+    where: Dict[str, List[int]] = {}
+    for i, lab in enumerate(labels):
+        where.setdefault(lab, []).append(i)
+    out: Dict[str, int] = {}
+    clash: Dict[str, List[int]] = {}
+    for lab, idx in where.items():
+        seen = [i for i in idx if np.isfinite(xyz[:, i, :]).any()]
+        if len(seen) > 1:
+            clash[lab] = seen
+        out[lab] = seen[0] if seen else idx[0]
+    if clash:
+        prefixes = sorted({full[i].rsplit(":", 1)[0] for v in clash.values() for i in v if ":" in full[i]})
+        named = "; ".join(f"{lab!r} is {' and '.join(repr(full[i]) for i in v)}" for lab, v in list(clash.items())[:4])
+        more = f" (and {len(clash) - 4} more)" if len(clash) > 4 else ""
+        why = (f"the file holds the points of {len(prefixes)} subjects ({', '.join(prefixes)}), gidsym reads one: "
+               "export the trial with one subject's points, or remove the other's labels"
+               if len(prefixes) > 1 else "which of them is the marker is unknown: rename or remove the others")
+        raise DataError(f"{path}: POINT:LABELS: {len(clash)} label(s) name several points with data once the "
+                        f"subject prefixes are dropped: {named}{more}: {why}")
+    return out
 
 
 def _need(f: C3DFile, names: List[str], what: str) -> Dict[str, np.ndarray]:

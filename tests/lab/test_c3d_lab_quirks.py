@@ -10,6 +10,7 @@ import pytest
 from tests.lab.test_c3d_quirks import WALK, needs_walk, rewrite
 
 import gidsym
+from gidsym import DataError
 from gidsym.lab.c3d import C3DFile
 
 LOADS = ("cop", "grf", "grm")
@@ -175,3 +176,38 @@ def test_first_frame_beyond_the_header_word_from_trial_actual_start_field(tmp_pa
         for f in LOADS:
             x, y = getattr(t.loads[k], f), getattr(ld, f)
             assert (~((x == y) | (np.isnan(x) & np.isnan(y))).all(axis=1)).sum() <= 1, (k, f)
+
+
+# -- two subjects: one label, two points --------------------------------------------------------------------
+def _two_subjects(c, second_seen=True):
+    """walk.c3d's points twice, as subjects ``B:`` (first in the file, 5 m away along x) and
+    ``A:``; ``second_seen=False``: B's points never seen (all zero: missing)."""
+    pts = c["data"]["points"]
+    P = c["parameters"]["POINT"]
+    labels = list(P["LABELS"]["value"])
+    other = pts.copy()
+    other[0] += 5000.0
+    if not second_seen:
+        other[:3] = 0.0
+    c["data"]["points"] = np.concatenate([other, pts], axis=1)
+    P["LABELS"]["value"] = ["B:" + s for s in labels] + ["A:" + s for s in labels]
+    P["DESCRIPTIONS"]["value"] = list(P["DESCRIPTIONS"]["value"]) * 2
+    for k in ("residuals", "camera_masks"):
+        m = c["data"]["meta_points"][k]
+        c["data"]["meta_points"][k] = np.concatenate([m, m], axis=1)
+
+
+@needs_walk
+def test_two_subjects_with_the_same_labels_are_refused_naming_them(tmp_path):
+    p = rewrite(tmp_path, "two.c3d", _two_subjects)
+    with pytest.raises(DataError, match=r"POINT:LABELS: 96 label\(s\) name several points with data once the subject "
+                                        r"prefixes are dropped: 'PELO' is 'B:PELO' and 'A:PELO'.*2 subjects \(A, B\)"):
+        gidsym.read_c3d(p, side="right")
+
+
+@needs_walk
+def test_a_label_shared_with_a_point_never_seen_is_the_point_with_data(tmp_path, walk_right):
+    p = rewrite(tmp_path, "two_unseen.c3d", lambda c: _two_subjects(c, second_seen=False))
+    t = gidsym.read_c3d(p, side="right")
+    same_loads(t, walk_right, rel=0)
+    assert np.array_equal(t.p, walk_right.p, equal_nan=True)
