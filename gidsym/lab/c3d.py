@@ -12,7 +12,8 @@ What is read, and how (docs/method.md §6):
   frame beyond the header's 16 bits from ``TRIAL:ACTUAL_START_FIELD``);
 * force plates (``FORCE_PLATFORM``, types 1–4; ``CHANNEL``, ``CORNERS``, ``ORIGIN``,
   ``CAL_MATRIX`` also with their last dimension, the plate, left out for a single plate, as
-  some writers store them): channels in their ``ANALOG:UNITS`` → SI
+  some writers store them; ``CORNERS`` in the point unit, a plate whose side is not 0.1–5 m
+  refused, :func:`check_plate_size`): channels in their ``ANALOG:UNITS`` → SI
   (type 4: ``CAL_MATRIX`` applied to the raw channels, giving N and N × the point unit, as
   ezc3d and BTK read it), moments moved to the surface centre with the plate origin's
   depth, resampled to the kinematic rate with anti-aliasing, CoP where ``|F_z| ≥
@@ -319,6 +320,7 @@ class C3DFile:
                     raise DataError(f"{self.path}: force plate {k + 1} is type 4 but FORCE_PLATFORM:CAL_MATRIX "
                                     f"holds no 6 × 6 matrix for it (shape {calm.shape})")
                 C = calm[:, :, k]
+            check_plate_size(self, k + 1, corners[:, :, k].T * self.scale)
             try:
                 out.append(Plate(k + 1, int(types[k]), corners[:, :, k].T * self.scale,
                                  origin[:, k] * self.scale, C, moment_scale=self.scale))
@@ -552,6 +554,30 @@ def _same_label(labels: List[str], full: List[str], xyz: np.ndarray, path: Path)
         raise DataError(f"{path}: POINT:LABELS: {len(clash)} label(s) name several points with data once the "
                         f"subject prefixes are dropped: {named}{more}: {why}")
     return out
+
+
+#: The sides (m) a force plate's working surface has (a 0.2 m plate to a 3 m walkway or
+#: treadmill): outside, its CORNERS are in another unit than the points.
+PLATE_SIDES = (0.1, 5.0)
+
+
+def check_plate_size(f: C3DFile, index: int, corners: np.ndarray) -> None:
+    """Plate ``index``'s ``FORCE_PLATFORM:CORNERS`` (4, 3, m, read in ``POINT:UNITS`` as the
+    format says) must span a plate (its longest side within :data:`PLATE_SIDES`): corners in
+    metres in a millimetre file make a plate of half a millimetre, on which no foot ever
+    stands; a :class:`DataError` names the plate, its size and the unit the corners look like."""
+    c = np.asarray(corners, float)
+    if c.shape != (4, 3) or not np.all(np.isfinite(c)):
+        return  # Plate() names it
+    side = float(max(np.linalg.norm(c[j] - c[j - 1]) for j in range(4)))
+    lo, hi = PLATE_SIDES
+    if side == 0 or lo <= side <= hi:
+        return
+    units = str(f.param("POINT", "UNITS", ["mm"])[0]).strip()
+    fits = [u for u, s in _LENGTH.items() if lo <= side / f.scale * s <= hi]
+    raise DataError(f"{f.path}: force plate {index}: FORCE_PLATFORM:CORNERS make a plate {side:.4g} m long with "
+                    f"POINT:UNITS {units!r} (the corners' unit): expected {lo:g}–{hi:g} m; the corners look like "
+                    f"{' or '.join(fits) or 'no length unit'}: fix FORCE_PLATFORM:CORNERS or POINT:UNITS in the file")
 
 
 def _need(f: C3DFile, names: List[str], what: str) -> Dict[str, np.ndarray]:

@@ -211,3 +211,17 @@ def test_a_label_shared_with_a_point_never_seen_is_the_point_with_data(tmp_path,
     t = gidsym.read_c3d(p, side="right")
     same_loads(t, walk_right, rel=0)
     assert np.array_equal(t.p, walk_right.p, equal_nan=True)
+
+
+# -- plate corners in another unit than the points ------------------------------------------------------------
+@needs_walk
+def test_plate_corners_in_metres_in_a_millimetre_file_are_refused(tmp_path):
+    def metres(c):
+        F = c["parameters"]["FORCE_PLATFORM"]
+        F["CORNERS"]["value"] = np.asarray(F["CORNERS"]["value"], float) / 1000.0
+
+    p = rewrite(tmp_path, "corners_m.c3d", metres)
+    # walk.c3d's plate 1 is 0.464 × 0.508 m: its longest side 0.508 mm read in mm
+    with pytest.raises(DataError, match=r"force plate 1: FORCE_PLATFORM:CORNERS make a plate 0.000508 m long with "
+                                        r"POINT:UNITS 'mm'.* expected 0.1–5 m; the corners look like m"):
+        gidsym.read_c3d(p, side="right")
