@@ -2,7 +2,7 @@
 
 What is read, and how (docs/method.md §6):
 
-* points in ``POINT:UNITS`` (mm, cm or m) → m; a point at exactly (0, 0, 0) or with a negative
+* points in ``POINT:UNITS`` (mm, cm or m, any case; absent: mm) → m; a point at exactly (0, 0, 0) or with a negative
   residual is missing (NaN); subject prefixes (``"Name:RASI"``) are dropped (two points with
   data under one label then, ``"A:LASI"`` and ``"B:LASI"``, two subjects: a :class:`DataError`
   naming them, never one picked; :func:`_same_label`); labels and units
@@ -13,7 +13,8 @@ What is read, and how (docs/method.md §6):
 * force plates (``FORCE_PLATFORM``, types 1–4; ``CHANNEL``, ``CORNERS``, ``ORIGIN``,
   ``CAL_MATRIX`` also with their last dimension, the plate, left out for a single plate, as
   some writers store them; ``CORNERS`` in the point unit, a plate whose side is not 0.1–5 m
-  refused, :func:`check_plate_size`): channels in their ``ANALOG:UNITS`` → SI
+  refused, :func:`check_plate_size`): channels in their ``ANALOG:UNITS`` → SI (a sample NaN
+  or ±inf: missing, the plate's wrench NaN over its time)
   (type 4: ``CAL_MATRIX`` applied to the raw channels, giving N and N × the point unit, as
   ezc3d and BTK read it), moments moved to the surface centre with the plate origin's
   depth, resampled to the kinematic rate with anti-aliasing, CoP where ``|F_z| ≥
@@ -158,9 +159,9 @@ class C3DFile:
             raise DataError(f"{self.path}: POINT:RATE {self.rate}: expected a positive frame rate")
         self.t0 = self._first_frame(int(h["first_frame"])) / self.rate
         units = str(self.param("POINT", "UNITS", ["mm"])[0]).strip()
-        if units not in _LENGTH:
+        if units.lower() not in _LENGTH:  # "MM", "Mm": mm
             raise DataError(f"{self.path}: POINT:UNITS {units!r}: expected one of {sorted(_LENGTH)}")
-        self.scale = _LENGTH[units]
+        self.scale = _LENGTH[units.lower()]
         full = [str(s).strip() for s in self.param_list("POINT", "LABELS", [])][: pts.shape[1]]
         labels = [s.split(":")[-1].strip() for s in full]
         xyz = pts[:3] * self.scale
@@ -183,6 +184,7 @@ class C3DFile:
             self.points[k][frames] = np.nan
         an = np.asarray(c["data"]["analogs"], float).astype(np.float32).astype(float)
         self.analogs = an[0] if an.ndim == 3 else np.zeros((0, 0))
+        self.analogs[~np.isfinite(self.analogs)] = np.nan  # ±inf (a saturated or corrupt sample): missing, as NaN
         self.analog_rate = float(self.param("ANALOG", "RATE", [0.0])[0])
         if self.analogs.size and self.analogs.shape[1] != round(self.T * self.analog_rate / self.rate):
             raise DataError(f"{self.path}: truncated or damaged: {self.analogs.shape[1]} analog samples at "

@@ -225,3 +225,38 @@ def test_plate_corners_in_metres_in_a_millimetre_file_are_refused(tmp_path):
     with pytest.raises(DataError, match=r"force plate 1: FORCE_PLATFORM:CORNERS make a plate 0.000508 m long with "
                                         r"POINT:UNITS 'mm'.* expected 0.1–5 m; the corners look like m"):
         gidsym.read_c3d(p, side="right")
+
+
+# -- POINT:UNITS in capitals; infinite analog samples -----------------------------------------------------------
+@needs_walk
+@pytest.mark.parametrize("unit", ["MM", "Mm"])
+def test_point_units_in_capitals(tmp_path, walk_right, unit):
+    def edit(c):
+        c["parameters"]["POINT"]["UNITS"]["value"] = [unit]
+
+    t = gidsym.read_c3d(rewrite(tmp_path, "MM.c3d", edit), side="right")
+    same_loads(t, walk_right, rel=0)
+    assert np.array_equal(t.p, walk_right.p, equal_nan=True)
+
+
+@needs_walk
+def test_infinite_analog_samples_are_missing_as_nan_ones(tmp_path):
+    """±inf in a plate's channels (a saturated or corrupt sample) is a missing sample: the
+    same trial as with NaN there, and no numpy warning on the way."""
+    import warnings
+
+    def put(value):
+        def edit(c):
+            a = np.asarray(c["data"]["analogs"], float)
+            a[0, 20, 600:610] = value  # plate 4's Fz during the right foot's stance
+            a[0, 2, 3000] = -value if value == np.inf else value
+            c["data"]["analogs"] = a
+        return edit
+
+    nan = gidsym.read_c3d(rewrite(tmp_path, "nan.c3d", put(np.nan)), side="right")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        inf = gidsym.read_c3d(rewrite(tmp_path, "inf.c3d", put(np.inf)), side="right")
+    same_loads(inf, nan, rel=0)
+    assert np.isnan(inf.loads["plate4"].grf[30]).all()  # samples 600–609: frame 30 (20 per frame)
+    assert any("force plate 4: 10 analog sample(s) missing" in n.text for n in inf.notes)
