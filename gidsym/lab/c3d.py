@@ -30,7 +30,9 @@ What is read, and how (docs/method.md §6):
   (minutes × 60 + seconds; dimensions ``[2, N]`` or ``[2N]``, pairs one after the other),
   put on the frames' clock when they are not on it (relative to the first frame, or an offset
   the plates' contact onsets give; else the events outside the trial are dropped), noted
-  (:func:`gidsym.lab.events.align_events`);
+  (:func:`gidsym.lab.events.align_events`); a side whose foot strikes and offs do not
+  alternate (only the strikes marked, say) has its stance judged from its heel/toe markers, as
+  a side without events, with a warning (:func:`gidsym.lab.events.stance_mask`);
 * body mass (kg) and height (``PROCESSING:Bodymass``, ``PROCESSING:Height``, or
   ``SUBJECTS:WEIGHT``/``HEIGHT``; a height above 3 is taken as mm);
 * the vertical: opposite to the plates' normals (their z axes point into the floor), else Z.
@@ -65,7 +67,7 @@ import numpy as np
 
 from ..errors import DataError, InputError
 from .arrays import finite_runs
-from .events import align_events, stance_mask
+from .events import align_events, events_alternate, stance_mask
 from .forceplate import (DEFAULT_THRESHOLD_N, Assignment, Foot, Plate, PlateData, PlateGeometryError, assign_feet, channel_units,
                          frame_list, grounded, known_unit, on_plate, parse_plate_units,
                          plate_channels, process_plate, unit_alias)
@@ -901,6 +903,10 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
     chosen = parse_plates(plates, f.n_plates) if plates is not None else None
     events, ev_notes = trial_events(f, data)
     notes += ev_notes
+    for sd in SIDES:
+        if not events_alternate(events, sd):
+            notes.append(warning(f"{sd} foot strikes and foot offs do not alternate (two of a kind in a row: events "
+                                 f"left out): its stance phases are judged from its heel/toe markers, as without events"))
     feet = {sd: _foot(f, SIDES[sd], sd, legs[sd], events) for sd in legs}
     times = f.t0 + np.arange(f.T) / f.rate
     unknown: str | None = None  # the other foot when neither its frames nor its heel and toe markers exist
@@ -975,7 +981,9 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
             np.nanpercentile(np.concatenate([ft.heel @ up, ft.toe @ up]), 2)) - 0.04
         low = grounded(ft.heel, up, level, f.rate) | grounded(ft.toe, up, level, f.rate)
         stance = _dilate(low, STANCE_SLACK)
-        how = (f"no {side} events: judged from the heel/toe markers below 0.08 m "
+        lack = (f"the {side} foot strikes and offs do not alternate (events left out)"
+                if not events_alternate(events, side) else f"no {side} events")
+        how = (f"{lack}: judged from the heel/toe markers below 0.08 m "
                f"{'over the plates' if data else 'above the lowest foot marker'} and slower than 0.5 m/s")
     over = np.zeros(f.T, bool)  # over a plate that measures (a frame below its threshold: a zero load, known)
     for d in data:

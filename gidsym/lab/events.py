@@ -113,11 +113,14 @@ def stance_mask(events: Mapping[str, Sequence[float]] | None, side: str, time: A
     each foot strike to the next foot off (from the start when the first event is a foot off,
     to the end when the last one is a strike), shrunk by ``margin`` frames at each event
     (plate thresholds and event detection differ by a frame or two). ``None`` when ``events``
-    hold no strike or off of that side."""
+    hold no strike or off of that side, or when they do not alternate (two strikes without a
+    foot off between them, or two foot offs: events left out, e.g. only the foot strikes or
+    only the foot offs marked): the stance phases cannot be told from them
+    (:func:`events_alternate`)."""
     strikes = event_times(events, "strike", side).get(side, np.zeros(0))
     offs = event_times(events, "off", side).get(side, np.zeros(0))
     marks = sorted([(float(t), 1) for t in strikes] + [(float(t), 0) for t in offs])
-    if not marks:
+    if not marks or not events_alternate(events, side):
         return None
     time = np.asarray(time, dtype=float)
     mask = np.zeros(len(time), bool)
@@ -128,6 +131,15 @@ def stance_mask(events: Mapping[str, Sequence[float]] | None, side: str, time: A
         if on:
             mask |= (time >= t_a + margin * dt) & (time <= t_b - margin * dt)
     return mask
+
+
+def events_alternate(events: Mapping[str, Sequence[float]] | None, side: str) -> bool:
+    """The ``side`` foot's strikes and offs alternate in time (none of them: True). A strike
+    followed by a strike (or an off by an off) means events are missing between them."""
+    strikes = event_times(events, "strike", side).get(side, np.zeros(0))
+    offs = event_times(events, "off", side).get(side, np.zeros(0))
+    kinds = [k for _, k in sorted([(float(t), 1) for t in strikes] + [(float(t), 0) for t in offs])]
+    return all(a != b for a, b in zip(kinds[:-1], kinds[1:]))
 
 
 def _strike_times(events: Mapping[str, Sequence[float]]) -> Array:

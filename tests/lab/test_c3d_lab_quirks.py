@@ -260,3 +260,30 @@ def test_infinite_analog_samples_are_missing_as_nan_ones(tmp_path):
     same_loads(inf, nan, rel=0)
     assert np.isnan(inf.loads["plate4"].grf[30]).all()  # samples 600–609: frame 30 (20 per frame)
     assert any("force plate 4: 10 analog sample(s) missing" in n.text for n in inf.notes)
+
+
+# -- events: only some kinds marked ---------------------------------------------------------------------------
+def _keep_events(c, labels):
+    E = c["parameters"]["EVENT"]
+    keep = [i for i, lab in enumerate(E["LABELS"]["value"]) if lab in labels]
+    for k in ("CONTEXTS", "LABELS", "DESCRIPTIONS", "SUBJECTS"):
+        E[k]["value"] = [E[k]["value"][i] for i in keep]
+    for k in ("ICON_IDS", "GENERIC_FLAGS"):
+        E[k]["value"] = np.asarray(E[k]["value"])[keep]
+    E["TIMES"]["value"] = np.asarray(E["TIMES"]["value"], float)[:, keep]
+    E["USED"]["value"] = np.array([len(keep)])
+
+
+@needs_walk
+@pytest.mark.parametrize("kind", ["Foot Off", "Foot Strike"])
+def test_events_of_one_kind_only_give_the_stance_of_no_events(tmp_path, kind):
+    """walk.c3d with only its foot offs (or strikes): two in a row per side, the stance phases
+    cannot come from them (foot offs only made the right foot's second stance, on plate 1, a
+    swing with a zero load); the loads are those of the trial without events, and a warning
+    says why."""
+    one = gidsym.read_c3d(rewrite(tmp_path, "one_kind.c3d", lambda c: _keep_events(c, (kind,))), side="right")
+    none = gidsym.read_c3d(rewrite(tmp_path, "no_events.c3d", lambda c: _keep_events(c, ())), side="right")
+    assert one.events and not none.events
+    same_loads(one, none, rel=0)
+    assert any(n.level == "warning" and n.text.startswith("right foot strikes and foot offs do not alternate")
+               for n in one.notes)
