@@ -14,7 +14,13 @@ What is read, and how (docs/method.md §6):
   ``CAL_MATRIX`` also with their last dimension, the plate, left out for a single plate, as
   some writers store them; ``CORNERS`` in the point unit, a plate whose side is not 0.1–5 m
   refused, :func:`check_plate_size`): channels in their ``ANALOG:UNITS`` → SI (a sample NaN
-  or ±inf: missing, the plate's wrench NaN over its time)
+  or ±inf: missing, the plate's wrench NaN over its time). The channels are ezc3d's,
+  ``(stored − ANALOG:OFFSET) × SCALE × GEN_SCALE`` in integer and float files (c3d.org; checked
+  by hand in tests/lab/test_c3d_lab_quirks.py). ``FORCE_PLATFORM:ZERO`` (a frame range whose
+  mean some software, Visual3D, subtracts as the plates' baseline) is not applied, as ezc3d
+  and BTK do not: the recording software has zeroed the plates of most files, and frames
+  1–10, its usual value, hold a foot in a trial that starts in stance; an unzeroed plate
+  shows as a plate loaded over the whole recording (:func:`cut_contacts`)
   (type 4: ``CAL_MATRIX`` applied to the raw channels, giving N and N × the point unit, as
   ezc3d and BTK read it), moments moved to the surface centre with the plate origin's
   depth, resampled to the kinematic rate with anti-aliasing, CoP where ``|F_z| ≥

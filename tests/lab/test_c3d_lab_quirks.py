@@ -287,3 +287,51 @@ def test_events_of_one_kind_only_give_the_stance_of_no_events(tmp_path, kind):
     same_loads(one, none, rel=0)
     assert any(n.level == "warning" and n.text.startswith("right foot strikes and foot offs do not alternate")
                for n in one.notes)
+
+
+# -- ANALOG:OFFSET, SCALE, GEN_SCALE applied once ----------------------------------------------------------------
+def _patch_param(path, group, name, values):
+    """Overwrite the values of parameter ``group:name`` of an Intel C3D file in place (same
+    type and size): what ezc3d cannot write (it resets ANALOG:OFFSET and rescales the data by
+    SCALE)."""
+    raw = bytearray(path.read_bytes())
+    pos = (raw[0] - 1) * 512 + 4
+    groups, found = {}, None
+    while found is None:
+        n, gid = struct.unpack("<bb", raw[pos:pos + 2])
+        assert n != 0, f"{group}:{name} not found"
+        label = raw[pos + 2:pos + 2 + abs(n)].decode("latin-1").upper()
+        p = pos + 2 + abs(n)
+        step = struct.unpack("<h", raw[p:p + 2])[0]
+        if gid < 0:
+            groups[-gid] = label
+        elif groups.get(gid) == group and label == name:
+            kind, nd = struct.unpack("<bB", raw[p + 2:p + 4])
+            found = (p + 4 + nd, kind, int(np.prod(list(raw[p + 4:p + 4 + nd]))))
+        pos = p + step
+    off, kind, count = found
+    vals = np.ravel(values)
+    assert len(vals) == count and kind in (2, 4)
+    fmt = "<h" if kind == 2 else "<f"
+    for i, v in enumerate(vals):
+        raw[off + i * abs(kind):off + (i + 1) * abs(kind)] = struct.pack(fmt, int(v) if kind == 2 else float(v))
+    path.write_bytes(bytes(raw))
+
+
+@needs_walk
+def test_analog_offset_scale_and_gen_scale_are_applied_once(tmp_path):
+    """A C3D analog value is (stored − OFFSET) × SCALE × GEN_SCALE (c3d.org), in integer and
+    float files alike: walk.c3d (float, OFFSET 0, SCALE 1, GEN_SCALE 1: its stored values
+    are its physical ones) with plate 4's Fz given OFFSET 100, SCALE −2 and GEN_SCALE 0.5,
+    by hand."""
+    p = rewrite(tmp_path, "scaled.c3d", lambda c: None)
+    stored = C3DFile(p).analogs.copy()
+    n = stored.shape[0]
+    offset, scale = np.zeros(n, int), np.ones(n)
+    offset[20], scale[20] = 100, -2.0
+    _patch_param(p, "ANALOG", "OFFSET", offset)
+    _patch_param(p, "ANALOG", "SCALE", scale)
+    _patch_param(p, "ANALOG", "GEN_SCALE", [0.5])
+    got = C3DFile(p).analogs
+    assert np.allclose(got[20], (stored[20] - 100) * -2.0 * 0.5, rtol=1e-6, atol=1e-3)
+    assert np.allclose(got[:20], stored[:20] * 0.5, rtol=1e-6, atol=1e-6)  # GEN_SCALE on every channel
