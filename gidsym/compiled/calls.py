@@ -294,6 +294,8 @@ class CallSpec:
             if g is None:
                 return None
         T = q.shape[0]
+        if not out and STREAM_FRAMES is not None and T >= STREAM_FRAMES:
+            return None  # streaming stores for fresh outputs: the Python fast path passes the flag
         n = self.n
         th = threads if threads < 1 << 16 else 1 << 16
         names = _NAMES[bool(scs)]

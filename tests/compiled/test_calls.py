@@ -242,6 +242,26 @@ def test_a_gravity_differing_only_in_the_sign_of_a_zero_is_not_taken_for_the_cac
     assert set(taken) == {path}
 
 
+def test_stream_frames_is_honoured_on_ready_arrays(setup, monkeypatch):
+    """STREAM_FRAMES (streaming stores for fresh outputs of long batches) reaches the ready
+    arrays' calls: the C object path, which runs without streaming, steps aside from T >=
+    STREAM_FRAMES for the Python fast path, which passes the flag; same bits."""
+    chain, solver, inp = setup
+    ref = _slow(solver, inp)
+    taken = _spy_paths(monkeypatch)
+    flags = []
+    real = solver.library.run_packed
+    monkeypatch.setattr(solver.library, "run_packed", lambda block, addr: flags.append(block[3]) or real(block, addr))
+    monkeypatch.setattr(calls, "STREAM_FRAMES", 16)
+    res = solver(**inp)  # 40 frames
+    assert all(np.array_equal(res[k], ref[k]) for k in ref)
+    short = {k: v if k == "gravity" else v[:8] for k, v in inp.items()}
+    assert np.array_equal(solver(**short)["M"], ref["M"][:8])
+    out = {k: np.empty((40, chain.n, 3)) for k in ("F", "M")}
+    assert np.array_equal(solver(out=out, **inp)["M"], ref["M"])  # given outputs: no streaming
+    assert taken == ["python", "c", "c"] and flags == [1]
+
+
 def test_the_c_object_path_is_available_and_checks_every_array(setup):
     """On 64-bit CPython with numpy's usual layout the probes succeed and the plain call checks
     its arrays in C (NAME_run_objects): each array not as the C code reads it makes it step aside
