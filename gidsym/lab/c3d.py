@@ -41,7 +41,10 @@ What is read, and how (docs/method.md §6):
   a side without events, with a warning (:func:`gidsym.lab.events.stance_mask`);
 * body mass (kg) and height (``PROCESSING:Bodymass``, ``PROCESSING:Height``, or
   ``SUBJECTS:WEIGHT``/``HEIGHT``; a height above 3 is taken as mm);
-* the vertical: opposite to the plates' normals (their z axes point into the floor), else Z.
+* the vertical: opposite to the plates' normals (their z axes point into the floor), else Z;
+  a ``gravity=`` given more than 45° from the plates' downward normal (a sign or axis slip)
+  or above 100 m/s² (mm/s²) is refused, one of another magnitude than the Earth's warned
+  (:func:`gravity_against_plates`).
 
 Segment frames, ``frames=``:
 
@@ -67,7 +70,7 @@ import copy
 from collections import OrderedDict
 from dataclasses import replace
 from pathlib import Path
-from typing import Any, Dict, List, Tuple, Union
+from typing import Any, Dict, List, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -675,10 +678,20 @@ def check_lengths(f: C3DFile, leg: Dict[str, np.ndarray], side: str) -> None:
                             "fix POINT:UNITS in the file")
 
 
+#: ``read_c3d(gravity=)`` magnitudes (m/s²): above the largest, refused (10 g: a value in mm/s²
+#: or cm/s², 9810 or 981); outside the range, a warning (Earth's is 9.78-9.83 m/s²)
+GRAVITY_MAX = 100.0
+GRAVITY_EARTH = (9.7, 9.9)
+#: the largest angle (degrees) between a given gravity and the plates' downward normals
+#: (their z axes, which point into the floor): beyond it, refused (a sign or axis slip: the
+#: moments would be wrong by the body's weight); an inclined plate (a ramp) stays within it
+GRAVITY_PLATE_ANGLE = 45.0
+
+
 def check_gravity(gravity: object) -> np.ndarray:
     """``read_c3d(gravity=)`` as a (3,) float array: three finite real numbers (m/s², ICS), not
-    all zero (a bool, string or complex array, another length: one :class:`DataError` naming
-    ``gravity``)."""
+    all zero, of magnitude at most :data:`GRAVITY_MAX` (a bool, string or complex array,
+    another length, a value in another unit: one :class:`DataError` naming ``gravity``)."""
     try:
         arr = np.asarray(gravity)
     except (TypeError, ValueError):  # ragged sequences
@@ -687,7 +700,34 @@ def check_gravity(gravity: object) -> np.ndarray:
             or not np.linalg.norm(arr.astype(float)) > 0:
         raise DataError(f"gravity {gravity!r}: expected 3 finite real numbers (m/s², ICS), not all zero, "
                         "e.g. (0, 0, -9.81) for a Z-up laboratory")
-    return arr.astype(float)
+    g = arr.astype(float)
+    if np.linalg.norm(g) > GRAVITY_MAX:
+        raise DataError(f"gravity {g.tolist()}: magnitude {np.linalg.norm(g):.6g} m/s², more than {GRAVITY_MAX:g}: "
+                        "expected m/s² (Earth's gravity is 9.81 m/s²; 9810 is mm/s²), e.g. (0, 0, -9.81)")
+    return g
+
+
+def gravity_against_plates(g: np.ndarray, data: Sequence[PlateData]) -> List[Note]:
+    """A given gravity ``g`` (m/s², ICS) checked against the plates: more than
+    :data:`GRAVITY_PLATE_ANGLE` degrees from their mean downward normal is a :class:`DataError`
+    naming both (a sign or an axis slip); a magnitude outside :data:`GRAVITY_EARTH`: a warning."""
+    notes: List[Note] = []
+    mag = float(np.linalg.norm(g))
+    if not GRAVITY_EARTH[0] <= mag <= GRAVITY_EARTH[1]:
+        notes.append(warning(f"gravity {g.tolist()}: magnitude {mag:.4g} m/s², not the Earth's 9.78-9.83 m/s²: "
+                             "the moments use it as given"))
+    if data:
+        down = np.mean([d.plate.frame[:, 2] for d in data], axis=0)
+        if np.linalg.norm(down) > 0:
+            down = down / np.linalg.norm(down)
+            angle = float(np.degrees(np.arccos(np.clip(g @ down / mag, -1.0, 1.0))))
+            if angle > GRAVITY_PLATE_ANGLE:
+                raise DataError(f"gravity {g.tolist()}: {angle:.0f}° from the force plates' downward normal "
+                                f"{np.round(down, 3).tolist()} (their z axes point into the floor): expected gravity "
+                                f"to point down, e.g. {(np.round(9.81 * down, 3) + 0.0).tolist()} m/s²; "
+                                f"more than {GRAVITY_PLATE_ANGLE:g}° is a sign or axis slip (leave gravity out: "
+                                "it is then taken from the plates)")
+    return notes
 
 
 def parse_plates(spec: Union[str, Dict[int, str]], n_plates: int) -> Dict[int, str]:
@@ -903,7 +943,10 @@ def read_c3d(path: Union[str, Path], side: str = "right", frames: str = "axis-po
             up_axis = np.array([0.0, 0.0, 1.0])
         gravity = -9.81 * up_axis + 0.0  # + 0.0: no −0.0 components in the note
         notes.append(info(f"gravity {gravity.tolist()} m/s² (vertical {'from the plate normals' if data else 'assumed Z'})"))
-    g = check_gravity(gravity)
+        g = check_gravity(gravity)
+    else:
+        g = check_gravity(gravity)
+        notes += gravity_against_plates(g, data)
     up = -g / np.linalg.norm(g)
     loads: Dict[str, Load] = {}
     chosen = parse_plates(plates, f.n_plates) if plates is not None else None

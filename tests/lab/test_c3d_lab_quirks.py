@@ -335,3 +335,26 @@ def test_analog_offset_scale_and_gen_scale_are_applied_once(tmp_path):
     got = C3DFile(p).analogs
     assert np.allclose(got[20], (stored[20] - 100) * -2.0 * 0.5, rtol=1e-6, atol=1e-3)
     assert np.allclose(got[:20], stored[:20] * 0.5, rtol=1e-6, atol=1e-6)  # GEN_SCALE on every channel
+
+
+# -- a gravity given by the user, against the plates ---------------------------------------------------------
+@needs_walk
+def test_a_given_gravity_against_the_plates_and_in_another_unit(walk_right):
+    """walk.c3d's plates point their z axes into the floor (-Z): a gravity given upwards or
+    along Y (a sign or axis slip: moments off by the body's weight) or in mm/s² is refused,
+    naming it; the plates' own gravity, one tilted 18° (a ramp) and the Moon's are read (the
+    latter with a warning), and the default one is the given (0, 0, -9.81)'s loads and notes."""
+    for g, match in [((0, 0, 9.81), r"180° from the force plates' downward normal \[0.0, 0.0, -1.0\]"),
+                     ((0, -9.81, 0), r"90° from the force plates' downward normal"),
+                     ((9.81, 0, 0), r"90° from the force plates' downward normal"),
+                     ((0, 0, -9810), r"magnitude 9810 m/s², more than 100: expected m/s²")]:
+        with pytest.raises(DataError, match=match):
+            gidsym.read_c3d(WALK, side="right", gravity=g)
+    given = gidsym.read_c3d(WALK, side="right", gravity=(0, 0, -9.81))
+    assert given.gravity.tolist() == walk_right.gravity.tolist() == [0, 0, -9.81]
+    same_loads(given, walk_right, rel=0)
+    assert not any("gravity" in n.text and n.level == "warning" for n in given.notes)
+    ramp = gidsym.read_c3d(WALK, side="right", gravity=(0, 3.0, -9.3))
+    assert not any("gravity" in n.text and n.level == "warning" for n in ramp.notes)
+    moon = gidsym.read_c3d(WALK, side="right", gravity=(0, 0, -1.62))
+    assert any(n.level == "warning" and "magnitude 1.62 m/s², not the Earth's" in n.text for n in moon.notes)
