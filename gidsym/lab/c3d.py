@@ -633,7 +633,7 @@ def _leg_markerset(f: C3DFile, ms: MarkerSet, side: str, measurements: Dict[str,
     """One leg's frames from a marker set (:func:`gidsym.lab.markerset.build_leg`), its notes added to ``notes``."""
     st = C3DFile(static).points if static is not None and ms.clusters else None
     leg, extra = build_leg(ms, f.points, processing_values(f.params), side, f.T, measurements, where=str(f.path), static=st)
-    notes += extra + nan_note(leg, side, ms)
+    notes += extra + nan_note(leg, side, ms, f.points)
     return leg
 
 

@@ -42,7 +42,7 @@ from typing import Any, Dict, List, Optional, Tuple, Union
 import numpy as np
 
 from ..errors import DataError
-from .arrays import unit
+from .arrays import frame_ranges, unit
 from .clusters import describe, fit_pose, reference_shape, reject, score
 from .frames import harrington_offsets
 from .notes import Note, info, warning
@@ -57,6 +57,16 @@ POINT_KINDS = ("marker", "midpoint", "offset", "regression", "chord", "landmark"
 MAX_RESIDUAL_MM = 10.0
 REGRESSIONS = ("davis", "bell", "harrington")
 AXES = ("X", "Y", "Z", "-X", "-Y", "-Z", "lateral", "medial")
+#: A segment's primary and secondary directions less than this apart (degrees) at a frame give
+#: no frame there (NaN, a warning naming the frames); at every frame: a MarkerSetError.
+MIN_AXIS_ANGLE_DEG = 2.0
+#: Adjacent segments of a leg whose axes point further apart than this, in the median over
+#: the trial, are a flipped or mirrored frame (:func:`check_orientation`): the cosine of the
+#: angle between the mediolateral (Z) axes, and between the anterior (X) or the long (Y) axes.
+MIN_COS_Z = 0.0
+MIN_COS_XY = -0.5
+#: Adjacent segments of a leg (proximal, distal) and their joint (:func:`check_orientation`).
+PAIRS = (("pelvis", "thigh", "hip"), ("thigh", "shank", "knee"), ("shank", "foot", "ankle"))
 
 
 class MarkerSetError(DataError):
@@ -293,9 +303,17 @@ def _check_segment(name: str, sg: Any, err: Any) -> None:
                 raise err(f"{f}: {d[k]!r} has {{S}} (one per side), but the pelvis is one for both: use R/L names", f)
         if "segment" in d and d["segment"] not in SEGMENTS:
             raise err(f"{f}: segment {d['segment']!r}: expected one of {list(SEGMENTS)}", f)
+        if "segment" in d and d["segment"] == name:
+            raise err(f"{f}: segment {name!r} along its own axis: expected another segment", f)
+        if "from" in d and d["from"] == d.get("to"):
+            raise err(f"{f}: from and to are both {d['from']!r}: a direction needs two different points", f)
         axes.append(d["axis"].lstrip("-").replace("lateral", "Z").replace("medial", "Z"))
     if axes[0] == axes[1]:
         raise err(f"primary and secondary both give axis {axes[0]}: expected two different axes", "secondary")
+    ends = [frozenset((sg[f].get("from"), sg[f].get("to"))) for f in ("primary", "secondary")]
+    if "from" in sg["primary"] and "from" in sg["secondary"] and ends[0] == ends[1]:
+        raise err(f"primary and secondary both run between {sorted(ends[0])}: parallel directions give no frame; "
+                  "expected the secondary from or to another point", "secondary")
     for r in sg.get("rotate", []):
         if not (isinstance(r, dict) and r.get("axis") in ("X", "Y", "Z") and (isinstance(r.get("angle"), str)
                                                                             or _number(r.get("angle")))):
@@ -308,11 +326,25 @@ def _axis(token: str, side: Optional[str]) -> Tuple[int, float]:
     return "XYZ".index(token.lstrip("-")), -1.0 if token.startswith("-") else 1.0
 
 
-def frame_from_axes(a: int, u: np.ndarray, b: int, v: np.ndarray) -> np.ndarray:
+def axis_angle_deg(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """(T,) the angle (degrees, 0–90) between the lines of the directions ``u`` and ``v`` (T, 3);
+    NaN where either is missing or zero."""
+    with np.errstate(invalid="ignore", divide="ignore"):
+        sine = np.linalg.norm(np.cross(u, v), axis=-1) / (np.linalg.norm(u, axis=-1) * np.linalg.norm(v, axis=-1))
+        cosine = np.abs(np.sum(u * v, -1)) / (np.linalg.norm(u, axis=-1) * np.linalg.norm(v, axis=-1))
+        return np.degrees(np.arctan2(sine, cosine))
+
+
+def frame_from_axes(a: int, u: np.ndarray, b: int, v: np.ndarray, min_angle_deg: float = 0.0) -> np.ndarray:
     """(T, 3, 3) columns X, Y, Z: axis ``a`` along ``u`` exactly, axis ``b`` along ``v`` made
-    orthogonal, the third the right-handed completion; NaN where degenerate."""
+    orthogonal, the third the right-handed completion; NaN where degenerate: ``u`` or ``v``
+    zero, or their lines less than ``min_angle_deg`` apart (:func:`axis_angle_deg`; nearly
+    parallel directions: the orthogonalised ``v`` is the markers' noise, the frame spins)."""
     A = unit(u)
     B = unit(v - np.sum(v * A, -1, keepdims=True) * A, 1e-12)
+    if min_angle_deg > 0:
+        with np.errstate(invalid="ignore"):
+            B[axis_angle_deg(u, v) < min_angle_deg] = np.nan
     c = 3 - a - b
     out = np.empty(u.shape[:-1] + (3, 3))
     out[..., a], out[..., b] = A, B
@@ -338,6 +370,9 @@ class _Evaluation:
         self._points: Dict[str, np.ndarray] = {}
         self._axes: Dict[Tuple[str, str], np.ndarray] = {}
         self._stack: List[str] = []
+        #: (segment, side) → (frames whose primary and secondary directions are less than
+        #: MIN_AXIS_ANGLE_DEG apart, the angle at every frame)
+        self.degenerate: Dict[Tuple[str, str], Tuple[np.ndarray, np.ndarray]] = {}
         self._measured: set = set()  # markers of the trial seen finite at some frame
         self.zero_stored: set = set()  # lengths PROCESSING stores as 0 (not entered): absent
 
@@ -547,7 +582,12 @@ class _Evaluation:
                 v = self.point(self._sub(d["to"], side), me) - self.point(self._sub(d["from"], side), me)
             vecs.append((a, sign * v))
         (a, u), (b, v) = vecs
-        R = frame_from_axes(a, u, b, v)
+        with np.errstate(invalid="ignore"):
+            angle = axis_angle_deg(u, v)
+            flat = angle < MIN_AXIS_ANGLE_DEG
+        if flat.any():
+            self.degenerate[memo] = (flat, angle)
+        R = frame_from_axes(a, u, b, v, MIN_AXIS_ANGLE_DEG)
         for r in sg.get("rotate", []):
             ang = r["angle"]
             if isinstance(ang, str):
@@ -563,7 +603,8 @@ class _Evaluation:
 
 def build_leg(ms: MarkerSet, markers: Dict[str, np.ndarray], processing: Dict[str, float], side: str,
               T: int, overrides: Optional[Dict[str, float]] = None, where: str = "",
-              static: Optional[Dict[str, np.ndarray]] = None) -> Tuple[Dict[str, np.ndarray], List[Note]]:
+              static: Optional[Dict[str, np.ndarray]] = None, orientation: bool = True
+              ) -> Tuple[Dict[str, np.ndarray], List[Note]]:
     """The frames of one leg from the marker set ``ms``: ``R_pelvis``, ``R_thigh``, ``R_shank``,
     ``R_foot`` (T, 3, 3) and the segments' origins ``p_*`` (T, 3) ICS, with notes.
 
@@ -573,7 +614,9 @@ def build_leg(ms: MarkerSet, markers: Dict[str, np.ndarray], processing: Dict[st
     value: one :class:`MarkerSetError` (markers) or :class:`DataError` (measurements) naming
     them all, where the set uses them, and ``where`` (the trial). ``static``: the markers of the
     static trial (name → (S, 3) m), the calibration of the clusters' landmarks and shapes;
-    without it the trial itself is the calibration (noted)."""
+    without it the trial itself is the calibration (noted). Frames flipped or mirrored between
+    adjacent segments (markers swapped): :func:`check_orientation` (``orientation=False``: not
+    checked, for geometry that is no leg)."""
     ev = _Evaluation(ms, markers, processing, dict(overrides or {}), T, static)
     if static is None and ms.clusters:
         ev.notes.append(info(f"marker set {ms.name!r}: no static trial: the clusters' shapes and landmarks are "
@@ -596,13 +639,169 @@ def build_leg(ms: MarkerSet, markers: Dict[str, np.ndarray], processing: Dict[st
         raise MarkerSetError(f"{where}: the marker set {ms.name!r} ({ms.path}) needs the marker(s) "
                              f"{', '.join(ev.missing_markers)}, not in the trial or never measured ({len(markers)} points: "
                              f"{', '.join(list(markers)[:15])}…): {'; '.join(parts)}")
+    _check_degenerate(ev, side, where)
     if ev.missing_measures:
         raise DataError(f"{where}: the subject measurement(s) {', '.join(sorted(ev.missing_measures))} are not in "
                         f"the file's PROCESSING group, and the marker set {ms.name!r} ({ms.path}) needs them "
                         "(mm, angles in rad): give them (read_c3d(..., measurements={'NAME': value}), gidsym run "
                         "--measurement NAME=VALUE)" + (f"; {', '.join(sorted(ev.zero_stored))} = 0 there: 0 is stored for "
                                                        "one not entered" if ev.zero_stored else ""))
-    return out, ev.notes
+    if not orientation:
+        return out, ev.notes
+    out, flips = check_orientation(out, side, ms, where)
+    return out, ev.notes + flips
+
+
+def _direction_text(d: Dict[str, Any], side: Optional[str]) -> str:
+    sub = (lambda t: t.replace("{S}", SIDE_LETTER[side])) if side else (lambda t: t)  # noqa: E731
+    if "segment" in d:
+        return f"{d['axis']} along the {d['segment']}'s {d['along']}"
+    if "cluster" in d:
+        return f"{d['axis']} along cluster {sub(d['cluster'])}'s {d['along']}"
+    return f"{d['axis']} from {sub(d['from'])} to {sub(d['to'])}"
+
+
+def axes_text(ms: MarkerSet, segment: str, side: str) -> str:
+    """How the marker set defines a segment's axes, for the messages: ``Z from LASI to RASI, X
+    from MPSI to MASI (file:line)``."""
+    sg = ms.segments[segment]
+    sd = None if segment == "pelvis" else side
+    return (f"{_direction_text(sg['primary'], sd)}, {_direction_text(sg['secondary'], sd)} "
+            f"({ms.where('segments.' + segment)})")
+
+
+def _check_degenerate(ev: "_Evaluation", side: str, where: str) -> None:
+    """Segments whose primary and secondary directions are nearly parallel (points that coincide
+    or lie on one line): at every frame where both are seen a :class:`MarkerSetError`, at some
+    a warning naming the frames (NaN there, :func:`frame_from_axes`)."""
+    for (seg, sd), (flat, angle) in ev.degenerate.items():
+        seen = np.isfinite(angle)
+        what = (f"the marker set {ev.ms.name!r}: {(sd + ' ') if sd else ''}{seg} ({axes_text(ev.ms, seg, side)}): its "
+                f"primary and secondary directions")
+        if flat[seen].all():
+            raise MarkerSetError(f"{where}: {what} are less than {MIN_AXIS_ANGLE_DEG:g}° apart at all {int(seen.sum())} "
+                                 f"frames where they are seen (median {float(np.median(angle[seen])):.2g}°): parallel "
+                                 "directions give no frame; expected two directions across the segment (points that "
+                                 "coincide or lie on one line? a wrong marker?)")
+        ev._note(warning(f"{what} are less than {MIN_AXIS_ANGLE_DEG:g}° apart at {int(flat.sum())} frame(s) "
+                         f"({frame_ranges(np.flatnonzero(flat))}; median elsewhere "
+                         f"{float(np.median(angle[seen & ~flat])):.0f}°): "
+                         f"no {seg} frame there (NaN)"))
+
+
+_AXIS_NAMES = ("anterior (X)", "long (Y)", "mediolateral (Z)")
+
+
+def check_orientation(leg: Dict[str, np.ndarray], side: str, ms: MarkerSet, where: str = ""
+                      ) -> Tuple[Dict[str, np.ndarray], List[Note]]:
+    """Flipped or mirrored segment frames (docs/method.md §10): of each pair of adjacent
+    segments (:data:`PAIRS`), the mediolateral (Z) axes of a joint are less than 90° apart in
+    any pose (its ab/adduction and rotation together stay well below that), the anterior (X)
+    and the long (Y) axes less than 120° (flexion). Where the median over the trial is beyond
+    (markers swapped: ASIS and PSIS, left and right labels, lateral and medial; an axis of the
+    marker set with the wrong sign): one :class:`MarkerSetError` naming the segments, the axes,
+    the angle and how the marker set defines them, never mirrored moments. Frames where only
+    the Z axes are beyond 90° (a label swap for a few frames) are NaN in both segments, with a
+    warning naming the frames. Returns the leg (copied where changed) and the notes."""
+    leg = dict(leg)
+    notes: List[Note] = []
+    stats = []
+    for prox, dist, joint in PAIRS:
+        with np.errstate(invalid="ignore"):
+            cos = np.einsum("tik,tik->tk", leg[f"R_{prox}"], leg[f"R_{dist}"])  # of each axis, column by column
+        ok = np.isfinite(cos).all(axis=1)
+        med = np.median(cos[ok], axis=0) if ok.any() else np.ones(3)
+        bad = [k for k in (2, 1, 0) if med[k] < (MIN_COS_Z if k == 2 else MIN_COS_XY)]
+        stats.append((prox, dist, joint, cos, ok, med, bad))
+    failed = [s for s in stats if s[6]]
+    if failed:
+        parts = []
+        for prox, dist, joint, _cos, ok, med, bad in failed:
+            apart = ", ".join(f"the {_AXIS_NAMES[k]} axes {np.degrees(np.arccos(np.clip(med[k], -1, 1))):.0f}° apart"
+                              f" ({'an' if joint[0] in 'aeiou' else 'a'} {joint} keeps them within {90 if k == 2 else 120}°)"
+                              for k in bad)
+            parts.append(f"{prox} and {dist} frames point in opposite directions: {apart}, in the median over "
+                         f"{int(ok.sum())} frames")
+        segs = list(dict.fromkeys(x for f in failed for x in f[:2]))
+        both = [x for x in segs if sum(x in f[:2] for f in failed) == 2]  # between two failed pairs: the one flipped
+        who = (f"the {both[0]} frame is flipped or mirrored" if both else
+               f"the {failed[0][0]} or the {failed[0][1]} frame is flipped or mirrored")
+        raise MarkerSetError(
+            f"{where}: the marker set {ms.name!r} ({ms.path}), {side} leg: {'; '.join(parts)}: {who}, and the joint "
+            f"moments would be too. Check the markers that define "
+            f"{'; '.join(f'the {x}: {axes_text(ms, x, side)}' for x in (both or segs))}: labels swapped (ASIS and "
+            "PSIS, left and right, a lateral and a medial marker) or an axis of the marker set with the wrong sign "
+            "('lateral' / 'medial', '-Z')")
+    for prox, dist, _joint, cos, ok, _med, _bad in stats:
+        if not ok.any():
+            continue
+        with np.errstate(invalid="ignore"):
+            flip = ok & (cos[:, 2] < MIN_COS_Z)
+        if flip.any():
+            for seg in (prox, dist):
+                for k in (f"R_{seg}", f"p_{seg}"):
+                    leg[k] = np.array(leg[k], dtype=float, copy=True)
+                    leg[k][flip] = np.nan
+            notes.append(warning(
+                f"marker set {ms.name!r}, {side} leg: {prox} and {dist} mediolateral (Z) axes more than 90° apart at "
+                f"{int(flip.sum())} frame(s) ({frame_ranges(np.flatnonzero(flip))}; median elsewhere "
+                f"{np.degrees(np.arccos(np.clip(np.median(cos[ok & ~flip, 2]), -1, 1))):.0f}°): a frame flipped there "
+                f"(markers swapped for those frames?): both NaN there ({prox}: {axes_text(ms, prox, side)}; {dist}: "
+                f"{axes_text(ms, dist, side)})"))
+    return leg, notes
+
+
+def segment_markers(ms: MarkerSet, side: str) -> Dict[str, List[str]]:
+    """The names each segment's frame and origin are built from, points resolved to the
+    markers (and measured names) they use, for ``side`` (the notes on missing frames)."""
+    S = SIDE_LETTER[side]
+    memo: Dict[str, List[str]] = {}
+
+    def point(name: str, stack: Tuple[str, ...]) -> List[str]:
+        key, sd = name, None
+        if name not in ms.points and len(name) > 1 and name[0] in "RL" and "{S}" + name[1:] in ms.points:
+            key, sd = "{S}" + name[1:], name[0]
+        if key not in ms.points:
+            return [name]
+        if name in memo or name in stack:
+            return memo.get(name, [])
+        sub = (lambda t: t.replace("{S}", sd)) if sd else (lambda t: t)  # noqa: E731
+        p = ms.points[key]
+        out: List[str] = []
+        for f in ("marker", "offset", "toward", "chord", "joint", "wand", "origin", "landmark", "fallback"):
+            if isinstance(p.get(f), str):
+                out += point(sub(p[f]), stack + (name,))
+        for n in p.get("midpoint", []) if isinstance(p.get("midpoint"), list) else []:
+            out += point(sub(n), stack + (name,))
+        for c in ([p["cluster"]] if "landmark" in p else list(p.get("score", [])) if "score" in p else []):
+            out += cluster(sub(c))
+        if "regression" in p:
+            out += segment("pelvis", stack + (name,)) + ["RASI", "LASI"] + (
+                ["RPSI", "LPSI"] if p["regression"] == "harrington" else [])
+        memo[name] = list(dict.fromkeys(out))
+        return memo[name]
+
+    def cluster(name: str) -> List[str]:
+        key = name if name in ms.clusters else "{S}" + name[1:]
+        return [m.replace("{S}", name[0]) if key != name else m for m in ms.clusters.get(key, [])]
+
+    def segment(seg: str, stack: Tuple[str, ...]) -> List[str]:
+        if seg in stack:
+            return []
+        sg = ms.segments[seg]
+        sub = (lambda t: t.replace("{S}", S))  # noqa: E731
+        out = point(sub(sg["origin"]), stack + (seg,))
+        for f in ("primary", "secondary"):
+            d = sg[f]
+            if "segment" in d:
+                out += segment(d["segment"], stack + (seg,))
+            elif "cluster" in d:
+                out += cluster(sub(d["cluster"]))
+            else:
+                out += point(sub(d["from"]), stack + (seg,)) + point(sub(d["to"]), stack + (seg,))
+        return list(dict.fromkeys(out))
+
+    return {seg: segment(seg, ()) for seg in SEGMENTS}
 
 
 def processing_values(params: Dict[str, Any]) -> Dict[str, float]:
@@ -620,11 +819,22 @@ def processing_values(params: Dict[str, Any]) -> Dict[str, float]:
     return out
 
 
-def nan_note(leg: Dict[str, np.ndarray], side: str, ms: MarkerSet) -> List[Note]:
-    """A warning per segment whose frame is NaN at some frames (marker gaps)."""
+def nan_note(leg: Dict[str, np.ndarray], side: str, ms: MarkerSet,
+             markers: Optional[Dict[str, np.ndarray]] = None) -> List[Note]:
+    """A warning per segment whose frame is NaN at some frames, naming the frames and, given the
+    trial's ``markers``, those of the segment (:func:`segment_markers`) missing there."""
     out = []
+    uses = segment_markers(ms, side) if markers is not None else {}
     for seg in SEGMENTS:
         bad = ~np.isfinite(leg[f"R_{seg}"]).all(axis=(1, 2)) | ~np.isfinite(leg[f"p_{seg}"]).all(axis=1)
-        if bad.any():
-            out.append(warning(f"{side} {seg} ({ms.name}): {int(bad.sum())} frame(s) without a frame (markers missing)"))
+        if not bad.any():
+            continue
+        why = "markers missing"
+        if markers is not None:
+            gone = {m: int((~np.isfinite(markers[m]).all(axis=1) & bad).sum()) for m in uses[seg] if m in markers}
+            gone = {m: k for m, k in gone.items() if k}
+            why = (", ".join(f"{m} missing at {k}" for m, k in gone.items()) if gone else
+                   "its markers seen: a degenerate or flipped frame, or a cluster fit rejected (notes above)")
+        out.append(warning(f"{side} {seg} ({ms.name}): {int(bad.sum())} frame(s) without a frame "
+                           f"({frame_ranges(np.flatnonzero(bad))}): {why}"))
     return out

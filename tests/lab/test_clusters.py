@@ -122,7 +122,7 @@ def test_static_calibration_rebuilds_the_landmarks():
     dyn = {k: v for k, v in _body(np.random.default_rng(4), 30).items()}
     truth = {k: dyn[k] for k in ("RHJC", "RKJC", "RAJC")}
     trial = {k: v for k, v in dyn.items() if k[1:] not in ("HJC", "KNE", "KJC", "AJC", "TOE")}  # clusters only
-    leg, notes = build_leg(ms, trial, {}, "right", 30, static=static)
+    leg, notes = build_leg(ms, trial, {}, "right", 30, static=static, orientation=False)  # segments turned at random
     assert np.max(np.abs(leg["p_thigh"] - truth["RHJC"])) < 1e-12
     assert np.max(np.abs(leg["p_shank"] - truth["RKJC"])) < 1e-12
     assert np.max(np.abs(leg["p_foot"] - truth["RAJC"])) < 1e-12
@@ -130,7 +130,7 @@ def test_static_calibration_rebuilds_the_landmarks():
     # a deformed cluster: frames above 5 mm NaN, named in a warning
     trial["RT2"] = trial["RT2"].copy()
     trial["RT2"][7:9] += [0.03, 0.0, 0.0]
-    leg, notes = build_leg(ms, trial, {}, "right", 30, static=static)
+    leg, notes = build_leg(ms, trial, {}, "right", 30, static=static, orientation=False)  # segments turned at random
     bad = ~np.isfinite(leg["R_thigh"]).all(axis=(1, 2))
     assert np.flatnonzero(bad).tolist() == [7, 8]
     assert any(n.level == "warning" and "2 frame(s) above 5 mm (7–8): NaN there" in str(n) for n in notes)

@@ -201,7 +201,8 @@ def test_marker_gap_is_nan_frames_and_a_note(tmp_path):
     bad = ~np.isfinite(t.R[:, 0]).all(axis=(1, 2))
     assert np.flatnonzero(bad).tolist() == list(range(40, 45))
     assert np.isfinite(t.R[:, 1:]).all(axis=(2, 3))[~np.isnan(C3DFile(WALK).points["RTHI"][:, 0])].all()
-    assert any("right foot (plug-in-gait): 5 frame(s)" in str(n) for n in t.notes)
+    assert any("right foot (plug-in-gait): 5 frame(s) without a frame (40–44): RTOE missing at 5" in str(n)
+               for n in t.notes)  # names the marker and the frames (was "markers missing")
 
 
 # -- marker-set files ------------------------------------------------------------------------------------------
@@ -371,7 +372,8 @@ def test_offset_point_along_a_direction_by_measured_widths():
     ms = parse_markerset(text, "o.toml")
     rng = np.random.default_rng(5)
     m = {n: rng.normal(size=(3, 3)) for n in ("LASI", "RASI", "LPSI", "RPSI", "RKNE", "RKNM", "RANK", "RMED", "RHEE", "RTOE")}
-    leg, notes = build_leg(ms, m, {"RKneeWidth": 100.0}, "right", 3, {"InterAsisDistance": 250.0})
+    leg, notes = build_leg(ms, m, {"RKneeWidth": 100.0}, "right", 3, {"InterAsisDistance": 250.0},
+                           orientation=False)  # random markers: no leg
     d = np.linalg.norm(leg["p_shank"] - m["RKNE"], axis=1)
     assert np.allclose(d, 0.057, rtol=0, atol=1e-15)  # (100 + 14) / 2 mm
     u = (m["RKNM"] - m["RKNE"]) / np.linalg.norm(m["RKNM"] - m["RKNE"], axis=1, keepdims=True)
@@ -429,3 +431,109 @@ def test_c3d_options_on_a_toolbox_folder_are_refused(tmp_path, capsys):
                      "--no-plots"]) == 2
     err = capsys.readouterr().err
     assert "Lower_Limb_Gait" in err and "frames" in err and "apply to .c3d trials only" in err
+
+
+# -- flipped, mirrored and degenerate frames (hostile inputs of other labs) ----------------------------------
+def _standing(T=1, swap=None, frames=None):
+    """A standing subject (ICS = ISB: X forward, Y up, Z right) for the 'isb' preset; the left leg
+    the mirror image. ``swap``: two marker names whose positions are exchanged at ``frames``
+    (all when None): a label swap."""
+    base = {"ASI": (0.05, 1.0, 0.12), "PSI": (-0.1, 1.02, 0.05), "KNE": (0.0, 0.5, 0.14), "KNM": (0.0, 0.5, 0.04),
+            "ANK": (-0.01, 0.08, 0.12), "MED": (0.0, 0.08, 0.05), "HEE": (-0.06, 0.03, 0.09), "TOE": (0.14, 0.03, 0.1)}
+    m = {}
+    for name, (x, y, z) in base.items():
+        m["R" + name] = np.tile([x, y, z], (T, 1))
+        m["L" + name] = np.tile([x, y, -z], (T, 1))
+    if swap:
+        a, b = swap
+        sel = slice(None) if frames is None else frames
+        m[a][sel], m[b][sel] = m[b][sel].copy(), m[a][sel].copy()
+    return m
+
+
+@pytest.mark.parametrize("swap, pair, who", [
+    (("RASI", "RPSI"), "pelvis and thigh", "the pelvis or the thigh frame is flipped"),  # one ASIS/PSIS pair swapped
+    (("RKNE", "RKNM"), "pelvis and thigh", "the thigh frame is flipped"),  # the epicondyles: between hip and knee
+    (("RANK", "RMED"), "thigh and shank", "the shank frame is flipped")])  # malleoli (the foot's Z is the shank's:
+#   its Y turns down)
+def test_swapped_markers_flip_a_frame_one_error_naming_the_segments(swap, pair, who):
+    # was: a frame turned by 180° about its long or its anterior axis, moments mirrored, silently
+    ms = load_markerset("isb")
+    m = _standing(4, swap)
+    with pytest.raises(MarkerSetError, match=rf"right leg: {pair} frames point in opposite directions") as e:
+        build_leg(ms, m, {}, "right", 4, where="lab.c3d")
+    msg = str(e.value)
+    assert "lab.c3d" in msg and "isb.toml:" in msg and "swapped" in msg and "°" in msg and who in msg
+    legs, notes = build_leg(ms, _standing(4), {}, "right", 4)  # the same markers, not swapped: accepted
+    assert not notes and np.isfinite(legs["R_thigh"]).all()
+
+
+@pytest.mark.parametrize("swap", [{"RASI": "LASI", "LASI": "RASI"}, {"RASI": "RPSI", "RPSI": "RASI", "LASI": "LPSI",
+                                                                     "LPSI": "LASI"}])
+def test_a_marker_set_reads_the_pelvis_upside_down_is_refused_on_walk(tmp_path, swap):
+    # walk.c3d with the ASIS labels swapped left/right, or the ASIS and PSIS swapped: the pelvis Y
+    # axis pointed down and the run "succeeded" with hip moments of another sign
+    from tests.lab.test_markerset import _rewrite as rewrite
+
+    def relabel(c):
+        labels = c["parameters"]["POINT"]["LABELS"]["value"]
+        c["parameters"]["POINT"]["LABELS"]["value"] = [swap.get(x, x) for x in labels]
+
+    p = rewrite(tmp_path, "swapped.c3d", relabel)
+    with pytest.raises(MarkerSetError, match=r"pelvis and thigh frames point in opposite directions: .*the long \(Y\) "
+                                             r"axes 1[5-7][0-9]° apart"):
+        gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=WALK_MARKERS)
+
+
+def test_a_label_swap_for_a_few_frames_is_nan_there_with_a_warning():
+    ms = load_markerset("isb")
+    m = _standing(20, ("RKNE", "RKNM"), slice(5, 8))
+    leg, notes = build_leg(ms, m, {}, "right", 20)
+    bad = ~np.isfinite(leg["R_thigh"]).all(axis=(1, 2))
+    assert np.flatnonzero(bad).tolist() == [5, 6, 7]
+    text = " ".join(map(str, notes))
+    assert "mediolateral (Z) axes more than 90° apart at 3 frame(s) (5–7" in text and "RKNM" in text
+    assert np.isfinite(leg["R_foot"]).all()  # the shank-foot pair is not concerned
+
+
+DEGENERATE = GOOD.replace('secondary = { axis = "lateral", from = "{S}KNM", to = "{S}KNE" }',
+                          'secondary = { axis = "lateral", from = "{S}KJC", to = "{S}THI" }')
+
+
+def test_collinear_markers_give_no_frame_one_error_or_nan_frames():
+    # the secondary direction along the primary one: was a NaN thigh at every frame, noted as
+    # "markers missing" (they were not), or a frame spinning with the markers' noise
+    ms = parse_markerset(DEGENERATE, "d.toml")
+    T = 6
+    m = _standing(T)
+    hjc = build_leg(ms, dict(m, RTHI=m["RKNE"]), {}, "right", T, {"InterAsisDistance": 140.0})[0]["p_thigh"]
+    kjc = (m["RKNE"] + m["RKNM"]) / 2
+    on_line = kjc + 0.4 * (hjc - kjc)  # RTHI on the thigh's long axis
+    with pytest.raises(MarkerSetError, match=r"d\.toml: the marker set 't': right thigh \(Y from RKJC to RHJC, lateral "
+                                             r"from RKJC to RTHI \(d\.toml:1[0-9]\)\): its primary and secondary "
+                                             r"directions are less than 2° apart at all 6 frames"):
+        build_leg(ms, dict(m, RTHI=on_line), {}, "right", T, {"InterAsisDistance": 140.0}, where="d.toml")
+    some = m["RKNE"].copy()
+    some[2:4] = on_line[2:4]
+    leg, notes = build_leg(ms, dict(m, RTHI=some), {}, "right", T, {"InterAsisDistance": 140.0})
+    assert np.flatnonzero(~np.isfinite(leg["R_thigh"]).all(axis=(1, 2))).tolist() == [2, 3]
+    assert any("less than 2° apart at 2 frame(s) (2–3" in str(n) for n in notes)
+    assert np.isfinite(leg["R_shank"]).all()
+
+
+@pytest.mark.parametrize("old, new, match", [
+    ('secondary = { axis = "lateral", from = "{S}KNM", to = "{S}KNE" }',
+     'secondary = { axis = "lateral", from = "{S}KNE", to = "{S}KNE" }',
+     r"f\.toml:15: segment 'thigh': secondary: from and to are both '\{S\}KNE'"),
+    ('secondary = { axis = "lateral", from = "{S}KNM", to = "{S}KNE" }',
+     'secondary = { axis = "lateral", from = "{S}HJC", to = "{S}KJC" }',
+     r"f\.toml:15: segment 'thigh': primary and secondary both run between"),
+    ('secondary = { axis = "Z", segment = "shank", along = "Z" }', 'secondary = { axis = "Z", segment = "foot", along = "Z" }',
+     r"f\.toml:23: segment 'foot': secondary: segment 'foot' along its own axis"),
+])
+def test_degenerate_directions_are_refused_when_read(tmp_path, old, new, match):
+    assert old in GOOD
+    p = tmp_path / "f.toml"
+    p.write_text(GOOD.replace(old, new, 1))
+    with pytest.raises(MarkerSetError, match=match):
+        load_markerset(p)
