@@ -57,6 +57,12 @@ POINT_KINDS = ("marker", "midpoint", "offset", "regression", "chord", "landmark"
 MAX_RESIDUAL_MM = 10.0
 REGRESSIONS = ("davis", "bell", "harrington")
 AXES = ("X", "Y", "Z", "-X", "-Y", "-Z", "lateral", "medial")
+#: The lengths (mm) of a person's Plug-in Gait measurements, children to tall adults with margins
+#: (a leg length of 0.88 or 88.4, a knee width of 10.9: m or cm, the centres placed mm from the
+#: markers): a value outside, stored or given, is a DataError naming it and the unit it fits.
+MEASUREMENT_RANGES_MM = {"LegLength": (300.0, 1400.0), "KneeWidth": (30.0, 250.0), "AnkleWidth": (20.0, 200.0),
+                         "MarkerDiameter": (3.0, 40.0), "InterAsisDistance": (100.0, 500.0),
+                         "AsisTrocanterDistance": (10.0, 250.0)}
 #: A segment's primary and secondary directions less than this apart (degrees) at a frame give
 #: no frame there (NaN, a warning naming the frames); at every frame: a MarkerSetError.
 MIN_AXIS_ANGLE_DEG = 2.0
@@ -399,6 +405,14 @@ class _Evaluation:
                             continue
                         raise DataError(f"{key} = {v:g}: the marker set {self.ms.name!r} ({self.ms.path}) reads it as a "
                                         "length (mm): expected a positive value")
+                    span = MEASUREMENT_RANGES_MM.get(name)
+                    if span is not None and not span[0] <= v <= span[1]:
+                        fits = [u for u, f in (("cm", 10.0), ("m", 1000.0), ("inches", 25.4)) if span[0] <= v * f <= span[1]]
+                        where = "the file's PROCESSING group" if src is self.processing else "given"
+                        raise DataError(f"{key} = {v:g} ({where}): the marker set {self.ms.name!r} ({self.ms.path}) reads "
+                                        f"it in mm, and a person's {name} is {span[0]:g}–{span[1]:g} mm"
+                                        + (f": in {' or '.join(fits)}?" if fits else "")
+                                        + " give it in mm (--measurement NAME=VALUE)")
                     return v
         if name in self.ms.optional:
             v = self.ms.optional[name]
@@ -420,6 +434,11 @@ class _Evaluation:
         if name not in self.ms.points and len(name) > 1 and name[0] in "RL" and "{S}" + name[1:] in self.ms.points:
             key, side = "{S}" + name[1:], "right" if name[0] == "R" else "left"
         if key not in self.ms.points:
+            label = trial_label(name, self.markers)
+            if label is not None and label != name:
+                self._note(info(f"marker set {self.ms.name!r}: marker {name} is the trial's {label!r} (the same name but "
+                                "for case and separators)"))
+                name = label
             if name in self.markers:
                 if name in self._measured or np.isfinite(self.markers[name]).any():
                     self._measured.add(name)
@@ -636,9 +655,14 @@ def build_leg(ms: MarkerSet, markers: Dict[str, np.ndarray], processing: Dict[st
                         f"such measurement (it uses {sorted(ev.asked)}, with or without the side letter R/L)")
     if ev.missing_markers:
         parts = [f"{m} (for {', '.join(dict.fromkeys(u))})" for m, u in ev.missing_markers.items()]
+        close = {m: similar_labels(m, markers) for m in ev.missing_markers if " " not in m}  # not "X (static trial)"
+        hint = "; ".join(f"{m}: the trial has {', '.join(map(repr, c))}" for m, c in close.items() if c)
         raise MarkerSetError(f"{where}: the marker set {ms.name!r} ({ms.path}) needs the marker(s) "
                              f"{', '.join(ev.missing_markers)}, not in the trial or never measured ({len(markers)} points: "
-                             f"{', '.join(list(markers)[:15])}…): {'; '.join(parts)}")
+                             f"{', '.join(list(markers)[:15])}…): {'; '.join(parts)}"
+                             + (f". Similar names: {hint}: if they are these markers, use a marker-set file that names "
+                                "them (a point of the missing name, e.g. \"{S}ASI\" = { marker = \"{S}_ASIS\" })"
+                                if hint else ""))
     _check_degenerate(ev, side, where)
     if ev.missing_measures:
         raise DataError(f"{where}: the subject measurement(s) {', '.join(sorted(ev.missing_measures))} are not in "
@@ -751,6 +775,36 @@ def check_orientation(leg: Dict[str, np.ndarray], side: str, ms: MarkerSet, wher
     return leg, notes
 
 
+def _plain(label: str) -> str:
+    return re.sub(r"[^0-9a-z]", "", label.casefold())
+
+
+def trial_label(name: str, markers: Dict[str, Any]) -> Optional[str]:
+    """The trial's label of the marker ``name``: itself, else the one label equal to it but for
+    case (``rasi``), else the one equal but for case and separators (``R.ASI``, ``R_ASI``,
+    ``R ASI``); None when there is none or several (``RAsi`` and ``R_ASI``: which?)."""
+    if name in markers:
+        return name
+    for key in (str.casefold, _plain):
+        hits = [m for m in markers if key(m) == key(name)]
+        if len(hits) == 1:
+            return hits[0]
+        if hits:
+            return None
+    return None
+
+
+def similar_labels(name: str, markers: Dict[str, Any], n: int = 3) -> List[str]:
+    """Up to ``n`` labels of the trial close to ``name`` (``LASIS``, ``L_ASIS`` for ``LASI``;
+    case and separators ignored), for the error on a missing marker."""
+    import difflib
+
+    by = {}
+    for m in markers:
+        by.setdefault(_plain(m), []).append(m)
+    return [m for k in difflib.get_close_matches(_plain(name), list(by), n=n, cutoff=0.8) for m in by[k]][:n]
+
+
 def segment_markers(ms: MarkerSet, side: str) -> Dict[str, List[str]]:
     """The names each segment's frame and origin are built from, points resolved to the
     markers (and measured names) they use, for ``side`` (the notes on missing frames)."""
@@ -831,7 +885,8 @@ def nan_note(leg: Dict[str, np.ndarray], side: str, ms: MarkerSet,
             continue
         why = "markers missing"
         if markers is not None:
-            gone = {m: int((~np.isfinite(markers[m]).all(axis=1) & bad).sum()) for m in uses[seg] if m in markers}
+            labels = {m: trial_label(m, markers) for m in uses[seg]}
+            gone = {m: int((~np.isfinite(markers[lb]).all(axis=1) & bad).sum()) for m, lb in labels.items() if lb}
             gone = {m: k for m, k in gone.items() if k}
             why = (", ".join(f"{m} missing at {k}" for m, k in gone.items()) if gone else
                    "its markers seen: a degenerate or flipped frame, or a cluster fit rejected (notes above)")

@@ -537,3 +537,67 @@ def test_degenerate_directions_are_refused_when_read(tmp_path, old, new, match):
     p.write_text(GOOD.replace(old, new, 1))
     with pytest.raises(MarkerSetError, match=match):
         load_markerset(p)
+
+
+@needs_walk
+@pytest.mark.parametrize("given, match", [
+    ({"RKneeWidth": 10.9}, r"RKneeWidth = 10.9 \(given\): .* a person's KneeWidth is 30–250 mm: in cm\?"),
+    ({"RLegLength": 0.884}, r"RLegLength = 0.884 \(given\): .* LegLength is 300–1400 mm: in m\?"),
+    ({"MarkerDiameter": 0.0095}, r"MarkerDiameter = 0.0095 \(given\): .* in m\?"),
+])
+def test_a_measurement_in_cm_or_m_is_refused(given, match):
+    # a knee width of 10.9 (cm) put the knee centre 12 mm from the marker instead of 59 mm, silently
+    with pytest.raises(DataError, match=match):
+        gidsym.read_c3d(WALK, side="right", frames="plug-in-gait", measurements=dict(WALK_MARKERS, **given))
+
+
+@needs_walk
+def test_a_leg_length_stored_in_m_is_refused_naming_processing(tmp_path):
+    def metres(c):
+        c["parameters"]["PROCESSING"]["RLegLength"]["value"] = [0.884]
+
+    p = _rewrite(tmp_path, "leg_m.c3d", metres)
+    with pytest.raises(DataError, match=r"RLegLength = 0.884 \(the file's PROCESSING group\).*in m\? give it in mm"):
+        gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=WALK_MARKERS)
+    t = gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=dict(WALK_MARKERS, RLegLength=884.0))
+    assert np.isfinite(t.R).any()  # the user's value replaces the stored one
+
+
+MARKERS = ("ASI", "PSI", "THI", "KNE", "TIB", "ANK", "HEE", "TOE")
+
+
+@needs_walk
+@pytest.mark.parametrize("rename", [lambda s, m: (s + m).lower(), lambda s, m: f"{s}.{m}", lambda s, m: f"{s}_{m}"])
+def test_marker_names_differing_in_case_or_separators_are_the_same_markers(tmp_path, rename):
+    # a lab writing 'rasi' or 'R.ASI': was "needs the marker(s) RASI, LASI..." with no hint
+    def relabel(c):
+        labels = c["parameters"]["POINT"]["LABELS"]["value"]
+        c["parameters"]["POINT"]["LABELS"]["value"] = [rename(x[0], x[1:]) if x[1:] in MARKERS and x[0] in "RL" else x
+                                                       for x in labels]
+
+    p = _rewrite(tmp_path, "names.c3d", relabel)
+    ref = gidsym.read_c3d(WALK, side="right", frames="plug-in-gait", measurements=WALK_MARKERS)
+    t = gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=WALK_MARKERS)
+    assert np.array_equal(t.R, ref.R, equal_nan=True) and np.array_equal(t.p, ref.p, equal_nan=True)
+    assert any(f"marker RASI is the trial's {rename('R', 'ASI')!r}" in str(n) for n in t.notes)
+
+
+@needs_walk
+def test_a_missing_marker_error_names_the_similar_labels(tmp_path):
+    def relabel(c):
+        labels = c["parameters"]["POINT"]["LABELS"]["value"]
+        c["parameters"]["POINT"]["LABELS"]["value"] = [f"{x[0]}_{x[1:]}S" if x[1:] == "ASI" else x for x in labels]
+
+    p = _rewrite(tmp_path, "asis.c3d", relabel)
+    with pytest.raises(MarkerSetError, match=r"needs the marker\(s\) RASI, LASI.*Similar names: RASI: the trial has "
+                                             r"'R_ASIS'; LASI: the trial has 'L_ASIS'"):
+        gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=WALK_MARKERS)
+
+
+def test_two_labels_equal_but_for_case_are_not_guessed():
+    from gidsym.lab.markerset import trial_label
+
+    assert trial_label("RASI", {"rasi": 0, "R_ASI": 0}) == "rasi"  # case first
+    assert trial_label("RASI", {"rasi": 0, "RAsi": 0}) is None  # which one?
+    assert trial_label("RASI", {"R.ASI": 0, "R_ASI": 0}) is None
+    assert trial_label("RASI", {"RASIS": 0}) is None  # another name: a hint in the error, not a guess
