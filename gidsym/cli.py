@@ -529,6 +529,10 @@ def _main(argv: List[str] | None) -> int:
     except GidsymError as e:
         print(f"gidsym: error: {e}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:  # Ctrl-C: no traceback; gidsym run has rolled back the write it cut
+        tail = " (the outputs written before stay; none is left half written)" if args.command == "run" else ""
+        print(f"gidsym: interrupted{tail}", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

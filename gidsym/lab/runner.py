@@ -376,7 +376,9 @@ def run_many(paths: List[Path], opts: RunOptions, jobs: int = 1,
     next trial when done; reports in input order. A worker that dies (a reader or a compiled
     library crashing, out of memory, killed) fails its trial only, reported with the signal
     and the step (``crashed: signal 11 in the C3D reader``); its interrupted writes are rolled
-    back (:func:`gidsym._fs.recover`) and a new worker takes the remaining trials."""
+    back (:func:`gidsym._fs.recover`) and a new worker takes the remaining trials. Interrupted
+    (Ctrl-C, ``KeyboardInterrupt``): the workers are killed and a write they had begun rolled
+    back before the interrupt goes on (the trials written before stay, whole; none half)."""
     stems = dict(zip(map(str, paths), trial_stems(paths, opts.side)))
     reports: Dict[str, TrialReport] = {}
     todo = [str(p) for p in paths]
@@ -416,6 +418,11 @@ def run_many(paths: List[Path], opts: RunOptions, jobs: int = 1,
                         give(workers[-1])
                 else:
                     give(w)
+    except KeyboardInterrupt:  # Ctrl-C: the trials' writes that were cut are rolled back, then it goes on up
+        for w in workers:
+            w.kill()
+        recover(opts.out)
+        raise
     finally:
         for w in workers:
             w.kill()

@@ -234,3 +234,29 @@ def test_both_legs_failing_name_the_file_once(tmp_path):
     rep = runner.run_trial(str(WALK), runner.RunOptions(out=str(tmp_path / "o"), preset="lower_limb", frames="isb"))
     assert rep.error and rep.error.startswith("right leg: the marker set 'isb'") and "; left leg: the marker set" in rep.error
     assert str(WALK) not in rep.error
+
+
+def test_ctrl_c_rolls_back_the_cut_write_and_ends_without_a_traceback(tmp_path, monkeypatch, capsys):
+    # Ctrl-C while a worker was writing left the output folder mixed (new and old files) until
+    # the next run, and the command ended in a KeyboardInterrupt traceback
+    from tests.test_fs import OLD, _mixed_folder, _visible
+
+    from gidsym import cli
+    from gidsym.lab import runner
+
+    out = _mixed_folder(tmp_path)  # a write of a new set cut after its first file
+    assert _visible(out) != OLD
+    trial = tmp_path / "t.c3d"
+    trial.write_bytes(b"not read")
+
+    def interrupted(*a, **k):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(runner, "wait", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        runner.run_many([trial], runner.RunOptions(out=str(out), plots=False))
+    assert _visible(out) == OLD  # rolled back before the interrupt went on
+    monkeypatch.setattr(runner, "run_many", interrupted)
+    assert cli.main(["run", "--preset", "lower_limb", str(trial), "-o", str(tmp_path / "o2"), "--no-plots"]) == 130
+    err = capsys.readouterr().err
+    assert "gidsym: interrupted" in err and "Traceback" not in err
