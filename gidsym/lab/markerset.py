@@ -799,7 +799,7 @@ def similar_labels(name: str, markers: Dict[str, Any], n: int = 3) -> List[str]:
     case and separators ignored), for the error on a missing marker."""
     import difflib
 
-    by = {}
+    by: Dict[str, List[str]] = {}
     for m in markers:
         by.setdefault(_plain(m), []).append(m)
     return [m for k in difflib.get_close_matches(_plain(name), list(by), n=n, cutoff=0.8) for m in by[k]][:n]
