@@ -530,7 +530,10 @@ def _main(argv: List[str] | None) -> int:
         print(f"gidsym: error: {e}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:  # Ctrl-C: no traceback; gidsym run has rolled back the write it cut
-        tail = " (the outputs written before stay; none is left half written)" if args.command == "run" else ""
+        cohort = args.command == "run" and (args.scheduler or args.jobs is not None or args.resume)
+        tail = ("" if args.command != "run" else
+                " (the trials written before stay; a write the interrupt cut is rolled back by the next run)" if cohort
+                else " (the outputs written before stay; none is left half written)")
         print(f"gidsym: interrupted{tail}", file=sys.stderr)
         return 130
 

@@ -12,8 +12,9 @@ What is read, and how (docs/method.md §6):
   frame beyond the header's 16 bits from ``TRIAL:ACTUAL_START_FIELD``);
 * force plates (``FORCE_PLATFORM``, types 1–4; ``CHANNEL``, ``CORNERS``, ``ORIGIN``,
   ``CAL_MATRIX`` also with their last dimension, the plate, left out for a single plate, as
-  some writers store them; ``CORNERS`` in the point unit, a plate whose side is not 0.1–5 m
-  refused, :func:`check_plate_size`): channels in their ``ANALOG:UNITS`` → SI (a sample NaN
+  some writers store them; ``CORNERS`` in the point unit, a plate whose side is not 0.05–5 m
+  ignored with a warning, the file refused when every plate is so, :func:`plate_size_error`):
+  channels in their ``ANALOG:UNITS`` → SI (a sample NaN
   or ±inf: missing, the plate's wrench NaN over its time). The channels are ezc3d's,
   ``(stored − ANALOG:OFFSET) × SCALE × GEN_SCALE`` in integer and float files (c3d.org; checked
   by hand in tests/lab/test_c3d_lab_quirks.py). ``FORCE_PLATFORM:ZERO`` (a frame range whose
@@ -203,16 +204,18 @@ class C3DFile:
 
     def _first_frame(self, header_first: int) -> int:
         """The first frame's number (0-based): the header's, a 16-bit word (ezc3d gives it
-        0-based); a header word at its largest (65535) means a later first frame, kept as two
-        16-bit words (low, high; 1-based) in ``TRIAL:ACTUAL_START_FIELD`` (Vicon; c3d.org "The
-        C3D frame count"), read as unsigned."""
-        if header_first != 65534:
-            return header_first
+        0-based); a later first frame is kept as two 16-bit words (low, high; 1-based) in
+        ``TRIAL:ACTUAL_START_FIELD`` (Vicon; c3d.org "The C3D frame count"), read as unsigned,
+        and taken where the header word is at its largest (65535) or holds it modulo 65536."""
         v = np.ravel(self.param("TRIAL", "ACTUAL_START_FIELD", []))
         if len(v) < 2:
             return header_first
         start = (int(v[0]) & 0xFFFF) | (int(v[1]) & 0xFFFF) << 16
-        return start - 1 if start >= 65535 else header_first
+        # the field (1-based) past the header's 16 bits, where the header saturates (65535) or
+        # holds it modulo 65536 (as some writers do); else the header's own
+        if start > 65535 and (header_first == 65534 or (header_first + 1) % 65536 == start % 65536):
+            return start - 1
+        return header_first
 
     def param(self, group: str, name: str, default: Any = None) -> Any:
         """The value of parameter ``group:name``, else ``default`` (absent or empty)."""
@@ -323,7 +326,13 @@ class C3DFile:
         corners = corners.reshape(3, 4, -1, order="F") if corners.ndim != 3 else corners
         origin = origin.reshape(3, -1, order="F") if origin.ndim != 2 else origin
         out = []
+        sized = [plate_size_error(self, k + 1, corners[:, :, k].T * self.scale) for k in range(used)]
+        if used and all(sized):  # every plate: the corners are in another unit than the points
+            raise DataError(sized[0])
         for k in range(used):
+            if sized[k]:  # this plate only (a handrail or load cell stored as a plate?): ignored
+                self.plate_notes.append(warning(f"{sized[k]}: the plate is ignored (a foot on it has an unknown load, NaN)"))
+                continue
             C = None
             if int(types[k]) == 4:
                 calm = np.asarray(cal, float) if cal is not None else np.zeros(0)
@@ -333,7 +342,6 @@ class C3DFile:
                     raise DataError(f"{self.path}: force plate {k + 1} is type 4 but FORCE_PLATFORM:CAL_MATRIX "
                                     f"holds no 6 × 6 matrix for it (shape {calm.shape})")
                 C = calm[:, :, k]
-            check_plate_size(self, k + 1, corners[:, :, k].T * self.scale)
             try:
                 out.append(Plate(k + 1, int(types[k]), corners[:, :, k].T * self.scale,
                                  origin[:, k] * self.scale, C, moment_scale=self.scale))
@@ -569,28 +577,29 @@ def _same_label(labels: List[str], full: List[str], xyz: np.ndarray, path: Path)
     return out
 
 
-#: The sides (m) a force plate's working surface has (a 0.2 m plate to a 3 m walkway or
+#: The sides (m) a force plate's working surface has (a 0.05 m load cell to a 5 m walkway or
 #: treadmill): outside, its CORNERS are in another unit than the points.
-PLATE_SIDES = (0.1, 5.0)
+PLATE_SIDES = (0.05, 5.0)
 
 
-def check_plate_size(f: C3DFile, index: int, corners: np.ndarray) -> None:
-    """Plate ``index``'s ``FORCE_PLATFORM:CORNERS`` (4, 3, m, read in ``POINT:UNITS`` as the
-    format says) must span a plate (its longest side within :data:`PLATE_SIDES`): corners in
-    metres in a millimetre file make a plate of half a millimetre, on which no foot ever
-    stands; a :class:`DataError` names the plate, its size and the unit the corners look like."""
+def plate_size_error(f: C3DFile, index: int, corners: np.ndarray) -> str:
+    """Why plate ``index``'s ``FORCE_PLATFORM:CORNERS`` (4, 3, m, read in ``POINT:UNITS`` as the
+    format says) span no plate (its longest side outside :data:`PLATE_SIDES`; corners in metres
+    in a millimetre file make a plate of half a millimetre, on which no foot ever stands),
+    naming the plate, its size and the unit the corners look like; "" when they do. The caller
+    ignores such a plate with a warning, and refuses the file when every plate is so."""
     c = np.asarray(corners, float)
     if c.shape != (4, 3) or not np.all(np.isfinite(c)):
-        return  # Plate() names it
+        return ""  # Plate() names it
     side = float(max(np.linalg.norm(c[j] - c[j - 1]) for j in range(4)))
     lo, hi = PLATE_SIDES
     if side == 0 or lo <= side <= hi:
-        return
+        return ""
     units = str(f.param("POINT", "UNITS", ["mm"])[0]).strip()
     fits = [u for u, s in _LENGTH.items() if lo <= side / f.scale * s <= hi]
-    raise DataError(f"{f.path}: force plate {index}: FORCE_PLATFORM:CORNERS make a plate {side:.4g} m long with "
-                    f"POINT:UNITS {units!r} (the corners' unit): expected {lo:g}–{hi:g} m; the corners look like "
-                    f"{' or '.join(fits) or 'no length unit'}: fix FORCE_PLATFORM:CORNERS or POINT:UNITS in the file")
+    return (f"{f.path}: force plate {index}: FORCE_PLATFORM:CORNERS make a plate {side:.4g} m long with "
+            f"POINT:UNITS {units!r} (the corners' unit): expected {lo:g}–{hi:g} m; the corners look like "
+            f"{' or '.join(fits) or 'no length unit'}: fix FORCE_PLATFORM:CORNERS or POINT:UNITS in the file")
 
 
 def _need(f: C3DFile, names: List[str], what: str) -> Dict[str, np.ndarray]:
@@ -709,24 +718,27 @@ def check_gravity(gravity: object) -> np.ndarray:
 
 def gravity_against_plates(g: np.ndarray, data: Sequence[PlateData]) -> List[Note]:
     """A given gravity ``g`` (m/s², ICS) checked against the plates: more than
-    :data:`GRAVITY_PLATE_ANGLE` degrees from their mean downward normal is a :class:`DataError`
-    naming both (a sign or an axis slip); a magnitude outside :data:`GRAVITY_EARTH`: a warning."""
+    :data:`GRAVITY_PLATE_ANGLE` degrees from every plate's downward normal is a
+    :class:`DataError` naming the closest (a sign or an axis slip); a magnitude outside
+    :data:`GRAVITY_EARTH`: a warning."""
     notes: List[Note] = []
     mag = float(np.linalg.norm(g))
     if not GRAVITY_EARTH[0] <= mag <= GRAVITY_EARTH[1]:
-        notes.append(warning(f"gravity {g.tolist()}: magnitude {mag:.4g} m/s², not the Earth's 9.78-9.83 m/s²: "
-                             "the moments use it as given"))
-    if data:
-        down = np.mean([d.plate.frame[:, 2] for d in data], axis=0)
-        if np.linalg.norm(down) > 0:
-            down = down / np.linalg.norm(down)
-            angle = float(np.degrees(np.arccos(np.clip(g @ down / mag, -1.0, 1.0))))
-            if angle > GRAVITY_PLATE_ANGLE:
-                raise DataError(f"gravity {g.tolist()}: {angle:.0f}° from the force plates' downward normal "
-                                f"{np.round(down, 3).tolist()} (their z axes point into the floor): expected gravity "
-                                f"to point down, e.g. {(np.round(9.81 * down, 3) + 0.0).tolist()} m/s²; "
-                                f"more than {GRAVITY_PLATE_ANGLE:g}° is a sign or axis slip (leave gravity out: "
-                                "it is then taken from the plates)")
+        notes.append(warning(f"gravity {g.tolist()}: magnitude {mag:.4g} m/s², outside {GRAVITY_EARTH[0]:g}-"
+                             f"{GRAVITY_EARTH[1]:g} (the Earth's is 9.78-9.83 m/s²): the moments use it as given"))
+    downs = [d.plate.frame[:, 2] / np.linalg.norm(d.plate.frame[:, 2]) for d in data
+             if np.linalg.norm(d.plate.frame[:, 2]) > 0]
+    if downs:
+        # the plate closest to gravity's direction: a lab's floor plates beside a wall or
+        # handrail plate (other normals) are not a slip
+        angles = [float(np.degrees(np.arccos(np.clip(g @ dn / mag, -1.0, 1.0)))) for dn in downs]
+        best = int(np.argmin(angles))
+        if angles[best] > GRAVITY_PLATE_ANGLE:
+            down = downs[best]
+            raise DataError(f"gravity {g.tolist()}: {angles[best]:.0f}° from the downward normal of every force "
+                            f"plate (the closest {np.round(down, 3).tolist()}; their z axes point into the floor): "
+                            f"expected gravity to point down, e.g. {(np.round(9.81 * down, 3) + 0.0).tolist()} m/s²; "
+                            f"more than {GRAVITY_PLATE_ANGLE:g}° is a sign or axis slip")
     return notes
 
 

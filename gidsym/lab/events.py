@@ -133,13 +133,19 @@ def stance_mask(events: Mapping[str, Sequence[float]] | None, side: str, time: A
     return mask
 
 
+#: two events of one kind and side closer than this (s) are one event detected twice
+DUPLICATE_EVENT_S = 0.03
+
+
 def events_alternate(events: Mapping[str, Sequence[float]] | None, side: str) -> bool:
     """The ``side`` foot's strikes and offs alternate in time (none of them: True). A strike
-    followed by a strike (or an off by an off) means events are missing between them."""
+    followed by a strike (or an off by an off) means events are missing between them; two of
+    a kind within :data:`DUPLICATE_EVENT_S` are one event stored twice (its stance edges are
+    the same to that much)."""
     strikes = event_times(events, "strike", side).get(side, np.zeros(0))
     offs = event_times(events, "off", side).get(side, np.zeros(0))
-    kinds = [k for _, k in sorted([(float(t), 1) for t in strikes] + [(float(t), 0) for t in offs])]
-    return all(a != b for a, b in zip(kinds[:-1], kinds[1:]))
+    marks = sorted([(float(t), 1) for t in strikes] + [(float(t), 0) for t in offs])
+    return all(a[1] != b[1] or b[0] - a[0] < DUPLICATE_EVENT_S for a, b in zip(marks[:-1], marks[1:]))
 
 
 def _strike_times(events: Mapping[str, Sequence[float]]) -> Array:

@@ -70,7 +70,9 @@ MIN_AXIS_ANGLE_DEG = 2.0
 #: the trial, are a flipped or mirrored frame (:func:`check_orientation`): the cosine of the
 #: angle between the mediolateral (Z) axes, and between the anterior (X) or the long (Y) axes.
 MIN_COS_Z = 0.0
-MIN_COS_XY = -0.5
+#: 150°: a knee flexed beyond 120° (a deep squat, kneeling) is no flip; a flipped frame turns
+#: them by 180°
+MIN_COS_XY = -0.8660254037844386  # cos(150°)
 #: Adjacent segments of a leg (proximal, distal) and their joint (:func:`check_orientation`).
 PAIRS = (("pelvis", "thigh", "hip"), ("thigh", "shank", "knee"), ("shank", "foot", "ankle"))
 
@@ -721,7 +723,7 @@ def check_orientation(leg: Dict[str, np.ndarray], side: str, ms: MarkerSet, wher
     """Flipped or mirrored segment frames (docs/method.md §10): of each pair of adjacent
     segments (:data:`PAIRS`), the mediolateral (Z) axes of a joint are less than 90° apart in
     any pose (its ab/adduction and rotation together stay well below that), the anterior (X)
-    and the long (Y) axes less than 120° (flexion). Where the median over the trial is beyond
+    and the long (Y) axes less than 150° (flexion). Where the median over the trial is beyond
     (markers swapped: ASIS and PSIS, left and right labels, lateral and medial; an axis of the
     marker set with the wrong sign): one :class:`MarkerSetError` naming the segments, the axes,
     the angle and how the marker set defines them, never mirrored moments. Frames where only
@@ -742,7 +744,7 @@ def check_orientation(leg: Dict[str, np.ndarray], side: str, ms: MarkerSet, wher
         parts = []
         for prox, dist, joint, _cos, ok, med, bad in failed:
             apart = ", ".join(f"the {_AXIS_NAMES[k]} axes {np.degrees(np.arccos(np.clip(med[k], -1, 1))):.0f}° apart"
-                              f" ({'an' if joint[0] in 'aeiou' else 'a'} {joint} keeps them within {90 if k == 2 else 120}°)"
+                              f" ({'an' if joint[0] in 'aeiou' else 'a'} {joint} keeps them within {90 if k == 2 else 150}°)"
                               for k in bad)
             parts.append(f"{prox} and {dist} frames point in opposite directions: {apart}, in the median over "
                          f"{int(ok.sum())} frames")

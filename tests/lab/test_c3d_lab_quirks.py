@@ -223,8 +223,30 @@ def test_plate_corners_in_metres_in_a_millimetre_file_are_refused(tmp_path):
     p = rewrite(tmp_path, "corners_m.c3d", metres)
     # walk.c3d's plate 1 is 0.464 × 0.508 m: its longest side 0.508 mm read in mm
     with pytest.raises(DataError, match=r"force plate 1: FORCE_PLATFORM:CORNERS make a plate 0.000508 m long with "
-                                        r"POINT:UNITS 'mm'.* expected 0.1–5 m; the corners look like m"):
+                                        r"POINT:UNITS 'mm'.* expected 0.05–5 m; the corners look like m"):
         gidsym.read_c3d(p, side="right")
+
+
+@needs_walk
+def test_one_plate_too_small_for_a_foot_is_ignored_with_a_warning(tmp_path, walk_right):
+    """One plate of 4 cm (a load cell or a handrail stored as a plate) beside real ones: that
+    plate ignored with a warning naming it, the others read as before (walk.c3d's plate 3,
+    never loaded, shrunk)."""
+    def shrink(c):
+        F = c["parameters"]["FORCE_PLATFORM"]
+        K = np.asarray(F["CORNERS"]["value"], float).copy()
+        mid = K[:, :, 2].mean(axis=1, keepdims=True)
+        K[:, :, 2] = mid + (K[:, :, 2] - mid) * (40.0 / 508.0)
+        F["CORNERS"]["value"] = K
+
+    t = gidsym.read_c3d(rewrite(tmp_path, "small_plate.c3d", shrink), side="right")
+    assert any(n.level == "warning" and n.text.startswith(str(tmp_path)) and "force plate 3" in n.text
+               and "the plate is ignored" in n.text for n in t.notes)
+    assert sorted(t.loads) == sorted(walk_right.loads)
+    for k in t.loads:
+        for f in LOADS:
+            x, y = getattr(t.loads[k], f), getattr(walk_right.loads[k], f)
+            assert np.array_equal(x, y, equal_nan=True), (k, f)
 
 
 # -- POINT:UNITS in capitals; infinite analog samples -----------------------------------------------------------
@@ -344,9 +366,9 @@ def test_a_given_gravity_against_the_plates_and_in_another_unit(walk_right):
     along Y (a sign or axis slip: moments off by the body's weight) or in mm/s² is refused,
     naming it; the plates' own gravity, one tilted 18° (a ramp) and the Moon's are read (the
     latter with a warning), and the default one is the given (0, 0, -9.81)'s loads and notes."""
-    for g, match in [((0, 0, 9.81), r"180° from the force plates' downward normal \[0.0, 0.0, -1.0\]"),
-                     ((0, -9.81, 0), r"90° from the force plates' downward normal"),
-                     ((9.81, 0, 0), r"90° from the force plates' downward normal"),
+    for g, match in [((0, 0, 9.81), r"180° from the downward normal of every force plate \(the closest \[0.0, 0.0, -1.0\]"),
+                     ((0, -9.81, 0), r"90° from the downward normal of every force plate"),
+                     ((9.81, 0, 0), r"90° from the downward normal of every force plate"),
                      ((0, 0, -9810), r"magnitude 9810 m/s², more than 100: expected m/s²")]:
         with pytest.raises(DataError, match=match):
             gidsym.read_c3d(WALK, side="right", gravity=g)
@@ -357,4 +379,40 @@ def test_a_given_gravity_against_the_plates_and_in_another_unit(walk_right):
     ramp = gidsym.read_c3d(WALK, side="right", gravity=(0, 3.0, -9.3))
     assert not any("gravity" in n.text and n.level == "warning" for n in ramp.notes)
     moon = gidsym.read_c3d(WALK, side="right", gravity=(0, 0, -1.62))
-    assert any(n.level == "warning" and "magnitude 1.62 m/s², not the Earth's" in n.text for n in moon.notes)
+    assert any(n.level == "warning" and "magnitude 1.62 m/s², outside 9.7-9.9" in n.text for n in moon.notes)
+
+
+@needs_walk
+def test_a_wall_plate_beside_the_floor_plates_does_not_refuse_the_gravity(tmp_path):
+    """walk.c3d's plates 2, 3 and 4 turned into wall plates (normals along -X, +Y, -X; their mean
+    with plate 1's -Z is 66° from -Z): a gravity along -Z is plate 1's (accepted); one along +Z
+    matches no plate (refused, naming the closest)."""
+    def walls(c):
+        F = c["parameters"]["FORCE_PLATFORM"]
+        K = np.asarray(F["CORNERS"]["value"], float).copy()
+        for k, (a, b) in ((1, (0, 2)), (2, (1, 2)), (3, (0, 2))):  # 90° about the Y / X axis through the centre
+            mid = K[:, :, k].mean(axis=1, keepdims=True)
+            d = K[:, :, k] - mid
+            d[[a, b]] = d[[b, a]] * np.array([[1.0], [-1.0]])
+            K[:, :, k] = mid + d
+        F["CORNERS"]["value"] = K
+
+    p = rewrite(tmp_path, "walls.c3d", walls)
+    t = gidsym.read_c3d(p, side="right", gravity=(0, 0, -9.81))
+    assert t.gravity.tolist() == [0, 0, -9.81]
+    with pytest.raises(DataError, match=r"90° from the downward normal of every force plate \(the closest \[-1.0, 0.0, 0.0\]"):
+        gidsym.read_c3d(p, side="right", gravity=(0, 0, 9.81))
+
+
+def test_a_near_duplicate_event_does_not_discard_the_side_s_events():
+    """A strike stored twice 10 ms apart (two detections of one event) still alternates with the
+    foot offs: the stance comes from the events, as with the strike once."""
+    from gidsym.lab.events import events_alternate, stance_mask
+
+    once = {"Right Foot Strike": [1.0, 2.0], "Right Foot Off": [1.6]}
+    twice = {"Right Foot Strike": [1.0, 1.01, 2.0], "Right Foot Off": [1.6]}
+    missing = {"Right Foot Strike": [1.0, 1.5, 2.0], "Right Foot Off": [1.6]}
+    t = np.arange(0.8, 2.4, 0.01)
+    assert events_alternate(twice, "right") and not events_alternate(missing, "right")
+    assert np.array_equal(stance_mask(twice, "right", t), stance_mask(once, "right", t))
+    assert stance_mask(missing, "right", t) is None

@@ -601,3 +601,41 @@ def test_two_labels_equal_but_for_case_are_not_guessed():
     assert trial_label("RASI", {"rasi": 0, "RAsi": 0}) is None  # which one?
     assert trial_label("RASI", {"R.ASI": 0, "R_ASI": 0}) is None
     assert trial_label("RASI", {"RASIS": 0}) is None  # another name: a hint in the error, not a guess
+
+
+def test_orientation_check_accepts_deep_flexion_crouch_and_in_toeing_and_refuses_a_flip():
+    """Legitimate postures pass check_orientation: a deep squat held (hip 115°, knee 130°), crouch
+    gait with severe in-toeing (hip 50° flexed, 15° adducted, 50° internally rotated, knee
+    60-90°, foot turned 30°); the pelvis turned 180° about its Z axis over the whole trial
+    (ASIS and PSIS swapped) is refused. Frames built from rotations (ISB axes: X anterior, Y
+    long, Z lateral)."""
+    from gidsym.lab.markerset import MarkerSetError, check_orientation, load_markerset
+
+    ms = load_markerset("plug-in-gait")
+    T = 60
+
+    def rot(axis, deg):
+        c, s = np.cos(np.radians(deg)), np.sin(np.radians(deg))
+        i, j = [(1, 2), (2, 0), (0, 1)][axis]
+        R = np.eye(3)
+        R[i, i], R[i, j], R[j, i], R[j, j] = c, -s, s, c
+        return R
+
+    def leg(pelvis, thigh, shank, foot):
+        d = {"R_pelvis": pelvis, "R_thigh": thigh, "R_shank": shank, "R_foot": foot}
+        d.update({f"p_{k}": np.zeros((T, 3)) for k in ("pelvis", "thigh", "shank", "foot")})
+        return d
+
+    I = np.tile(np.eye(3), (T, 1, 1))
+    th = np.tile(rot(2, 115), (T, 1, 1))
+    sh = th @ rot(2, -130)
+    out, notes = check_orientation(leg(I, th, sh, sh @ rot(2, 20)), "right", ms, "squat")
+    assert not notes and not any(np.isnan(v).any() for v in out.values())
+    knee = 75 + 15 * np.sin(np.linspace(0, 12, T))
+    th = np.tile(rot(2, 50) @ rot(0, 15) @ rot(1, 50), (T, 1, 1))
+    sh = np.array([t @ rot(2, -k) @ rot(1, 30) for t, k in zip(th, knee)])
+    out, notes = check_orientation(leg(I, th, sh, sh @ rot(2, 30) @ rot(1, 30)), "right", ms, "crouch")
+    assert not notes and not any(np.isnan(v).any() for v in out.values())
+    th = np.tile(rot(2, 20), (T, 1, 1))
+    with pytest.raises(MarkerSetError, match="pelvis and thigh frames point in opposite directions"):
+        check_orientation(leg(np.tile(rot(2, 180), (T, 1, 1)), th, th, th), "right", ms, "flipped")
