@@ -392,8 +392,8 @@ class _Evaluation:
         s = SIDE_LETTER[side]
         self.asked.add(name)
         computed = name in self.ms.optional and not np.isfinite(self.ms.optional[name])
-        for key in (s + name, name):
-            for src in (self.overrides, self.processing):
+        for src in (self.overrides, self.processing):  # the user's first, under either key
+            for key in (s + name, name):
                 k = key if key in src else next((n for n in src if n.lower() == key.lower()), None)
                 if k is not None and np.isfinite(src[k]) and not (computed and src[k] == 0):
                     v = float(src[k])
@@ -414,7 +414,7 @@ class _Evaluation:
                         raise DataError(f"{key} = {v:g} ({where}): the marker set {self.ms.name!r} ({self.ms.path}) reads "
                                         f"it in mm, and a person's {name} is {span[0]:g}–{span[1]:g} mm"
                                         + (f": in {' or '.join(fits)}?" if fits else "")
-                                        + " give it in mm (--measurement NAME=VALUE)")
+                                        + f" give it in mm (--measurement {k}=VALUE)")
                     return v
         if name in self.ms.optional:
             v = self.ms.optional[name]

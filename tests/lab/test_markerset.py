@@ -557,10 +557,17 @@ def test_a_leg_length_stored_in_m_is_refused_naming_processing(tmp_path):
         c["parameters"]["PROCESSING"]["RLegLength"]["value"] = [0.884]
 
     p = _rewrite(tmp_path, "leg_m.c3d", metres)
-    with pytest.raises(DataError, match=r"RLegLength = 0.884 \(the file's PROCESSING group\).*in m\? give it in mm"):
+    with pytest.raises(DataError, match=r"RLegLength = 0.884 \(the file's PROCESSING group\).*in m\? give it in mm "
+                                        r"\(--measurement RLegLength=VALUE\)"):
         gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=WALK_MARKERS)
     t = gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=dict(WALK_MARKERS, RLegLength=884.0))
     assert np.isfinite(t.R).any()  # the user's value replaces the stored one
+    # under the general name too: the user's LegLength wins over the file's RLegLength (it lost,
+    # and the run was refused for the stored value the user had replaced)
+    g = gidsym.read_c3d(p, side="right", frames="plug-in-gait", measurements=dict(WALK_MARKERS, LegLength=884.0))
+    both = gidsym.read_c3d(p, side="right", frames="plug-in-gait",
+                           measurements=dict(WALK_MARKERS, RLegLength=884.0, LLegLength=884.0))
+    assert np.array_equal(g.R, both.R, equal_nan=True)  # LegLength is both legs' (the hip centres use both)
 
 
 MARKERS = ("ASI", "PSI", "THI", "KNE", "TIB", "ANK", "HEE", "TOE")
