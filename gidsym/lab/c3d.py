@@ -562,7 +562,7 @@ def _same_label(labels: List[str], full: List[str], xyz: np.ndarray, path: Path)
     clash: Dict[str, List[int]] = {}
     for lab, idx in where.items():
         seen = [i for i in idx if np.isfinite(xyz[:, i, :]).any()]
-        if len(seen) > 1:
+        if len(seen) > 1 and lab:  # blank labels (no marker set reads them) never clash
             clash[lab] = seen
         out[lab] = seen[0] if seen else idx[0]
     if clash:

@@ -416,3 +416,26 @@ def test_a_near_duplicate_event_does_not_discard_the_side_s_events():
     assert events_alternate(twice, "right") and not events_alternate(missing, "right")
     assert np.array_equal(stance_mask(twice, "right", t), stance_mask(once, "right", t))
     assert stance_mask(missing, "right", t) is None
+
+
+@needs_walk
+def test_blank_labels_given_twice_do_not_refuse_the_file(tmp_path, walk_right):
+    """Two points with data and blank labels (unnamed trajectories some systems export): no
+    marker set reads them, the file is read as walk.c3d (the clash check is for names)."""
+    def blank(c):
+        labels = list(c["parameters"]["POINT"]["LABELS"]["value"])
+        a, b = labels.index("RTHI"), labels.index("LTHI")
+        pts = np.asarray(c["data"]["points"], float).copy()
+        extra = pts[:, [a, b], :] + np.array([0.0, 0.0, 500.0, 0.0]).reshape(4, 1, 1)
+        c["data"]["points"] = np.concatenate([pts, extra], axis=1)
+        for k in ("residuals", "camera_masks"):  # the new points' meta data: their sources'
+            m = c["data"]["meta_points"][k]
+            c["data"]["meta_points"][k] = np.concatenate([m, m[:, [a, b], :]], axis=1)
+        c["parameters"]["POINT"]["LABELS"]["value"] = labels + ["", ""]
+        if "DESCRIPTIONS" in c["parameters"]["POINT"]:
+            d = list(c["parameters"]["POINT"]["DESCRIPTIONS"]["value"])
+            c["parameters"]["POINT"]["DESCRIPTIONS"]["value"] = d + ["", ""]
+
+    t = gidsym.read_c3d(rewrite(tmp_path, "blank_labels.c3d", blank), side="right")
+    same_loads(t, walk_right, rel=0)
+    assert np.array_equal(t.R, walk_right.R, equal_nan=True)
