@@ -270,6 +270,11 @@ secondary = { axis = "Z", segment = "shank", along = "Z" }
      r"f\.toml:3: point 'MASI': '\{S\}ASI' has \{S\} \(one per side\), but the point's name has none"),
 ])
 def test_bad_markerset_file_one_clear_error(tmp_path, old, new, match):
+    _refused_when_read(tmp_path, old, new, match)
+
+
+def _refused_when_read(tmp_path, old, new, match):
+    """GOOD with ``old`` replaced by ``new``, read: one MarkerSetError matching ``match``."""
     assert old in GOOD
     p = tmp_path / "f.toml"
     p.write_text(GOOD.replace(old, new, 1))
@@ -532,11 +537,7 @@ def test_collinear_markers_give_no_frame_one_error_or_nan_frames():
      r"f\.toml:23: segment 'foot': secondary: segment 'foot' along its own axis"),
 ])
 def test_degenerate_directions_are_refused_when_read(tmp_path, old, new, match):
-    assert old in GOOD
-    p = tmp_path / "f.toml"
-    p.write_text(GOOD.replace(old, new, 1))
-    with pytest.raises(MarkerSetError, match=match):
-        load_markerset(p)
+    _refused_when_read(tmp_path, old, new, match)
 
 
 @needs_walk
